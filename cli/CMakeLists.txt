@@ -1,0 +1,4 @@
+# The `alidade` executable: thin sub-commands over io, models and lsq.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(alidade ${cli_sources})
+target_link_libraries(alidade PRIVATE alidade::io CLI11::CLI11 fmt::fmt)

@@ -1,0 +1,6 @@
+# alidade::io: project-file parsing, approximations and reports (text, JSON, CSV, SVG).
+file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(alidade_io ${io_sources})
+add_library(alidade::io ALIAS alidade_io)
+target_include_directories(alidade_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(alidade_io PUBLIC alidade::models fmt::fmt nlohmann_json::nlohmann_json)

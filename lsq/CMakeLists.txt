@@ -1,0 +1,6 @@
+# alidade::lsq: the general sparse Gauss-Markov engine (knows nothing of photogrammetry).
+file(GLOB lsq_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(alidade_lsq ${lsq_sources})
+add_library(alidade::lsq ALIAS alidade_lsq)
+target_include_directories(alidade_lsq PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(alidade_lsq PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD OpenMP::OpenMP_CXX)

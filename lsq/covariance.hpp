@@ -1,0 +1,45 @@
+// Cofactors of the estimated parameters, Q_xx = N^-1 (in units of the a
+// priori variance; multiply by sigma0^2 for covariances).
+//
+// The full inverse is never formed. For the reduced system S the entries of
+// S^-1 on the pattern of its Cholesky factor follow from the Takahashi
+// recurrences; for an eliminated (point) block p with its 3x3 normal block C
+// and coupling E to the reduced blocks,
+//     Q_pp = C^-1 + C^-1 E^T Q_cc E C^-1,     Q_pc = -C^-1 E^T Q_cc.
+// That yields the cofactor block of every pair of blocks that share an
+// observation, which is what reliability analysis needs.
+#pragma once
+
+#include "lsq/problem.hpp"
+#include "lsq/solver.hpp"
+
+#include <Eigen/Core>
+
+#include <memory>
+
+namespace alidade::lsq {
+
+class Covariance {
+ public:
+  // Factors the normal equations of `problem` at its current state (the
+  // estimates) with the given linear-solver path and computes the selected
+  // inverse. Throws std::runtime_error when the system is singular.
+  Covariance(const Problem& problem, const SolverOptions& options);
+  ~Covariance();
+  Covariance(Covariance&&) noexcept;
+  Covariance& operator=(Covariance&&) noexcept;
+
+  // Cofactor block Q(a, b), size(a) x size(b). Available for a == b and for
+  // any two blocks that share an observation (or are coupled through a
+  // point); throws std::out_of_range for others. Fixed blocks and fixed
+  // components have zero cofactors.
+  Eigen::MatrixXd cofactor(BlockId a, BlockId b) const;
+  // Whether cofactor(a, b) is available.
+  bool has_cofactor(BlockId a, BlockId b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace alidade::lsq

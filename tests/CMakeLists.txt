@@ -1,0 +1,29 @@
+# Catch2 suites, one executable per layer; every TEST_CASE is a CTest test.
+# Tests that read ../shared/data skip with a message when it is absent.
+add_library(alidade_catch_main OBJECT catch_main.cpp)
+target_link_libraries(alidade_catch_main PUBLIC Catch2::Catch2)
+
+set(ALIDADE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
+
+function(alidade_test_suite name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} $<TARGET_OBJECTS:alidade_catch_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    ALIDADE_SHARED_DATA_DIR="${ALIDADE_SHARED_DATA_DIR}"
+    ALIDADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(${name} TEST_PREFIX "${folder}: ")
+endfunction()
+
+alidade_test_suite(alidade_lsq_tests lsq alidade::lsq)
+alidade_test_suite(alidade_models_tests models alidade::models)
+alidade_test_suite(alidade_io_tests io alidade::io)
+alidade_test_suite(alidade_system_tests system alidade::io)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
