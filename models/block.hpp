@@ -1,0 +1,182 @@
+// The block: everything a project describes, as plain data in SI units
+// (metres, radians, seconds; image coordinates in metres), with references
+// resolved to indices. The project parser (io) fills it, the simulator
+// (models) generates it, and the problem builder (models) turns it into an
+// lsq::Problem with the parameter names of FORMAT.md section 3.
+//
+// Frames and axes (FORMAT.md "Conventions"): object coordinates are ECEF
+// X Y Z (geocentric), E N h (utm) or E N U (local). Photo attitude
+// (omega, phi, kappa) rotates camera vectors into the local-level ENU frame
+// at the projection centre (geocentric) or into the frame's axes (utm, local).
+// The lever arm is in camera axes; GPS drifts and control sigmas are in frame axes.
+#pragma once
+
+#include "models/input_error.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace alidade::models {
+
+enum class FrameKind { geocentric, utm, local };
+
+struct Frame {
+  FrameKind kind = FrameKind::local;
+  int utm_zone = 0;           // utm: 1..60
+  bool northern = true;       // utm: hemisphere
+  double origin_lat = 0;      // local: origin latitude, rad
+  double origin_lon = 0;      // local: origin longitude, rad
+  double origin_h = 0;        // local: origin ellipsoidal height, m
+};
+
+// How one parameter component enters the adjustment.
+enum class Estimation { fixed, free, weighted };
+
+enum class CalibrationModel { brown, ebner };
+
+struct Camera {
+  std::string id;
+  double c = 0;               // principal distance, m
+  double x0 = 0, y0 = 0;      // principal point, m
+  // Brown: k1 [m^-2], k2 [m^-4], k3 [m^-6], p1, p2 [m^-1]
+  double k1 = 0, k2 = 0, k3 = 0, p1 = 0, p2 = 0;
+  CalibrationModel calibration = CalibrationModel::brown;
+  std::array<double, 12> ebner{};  // Ebner b1..b12, m (used when calibration == ebner)
+  double ebner_base = 0;      // Ebner base length b, m (image units), e.g. 2/3 of half the format
+  SourceLocation where;
+};
+
+struct Mount {
+  std::string id;
+  int camera = -1;
+  Eigen::Vector3d lever_m_camera = Eigen::Vector3d::Zero();     // GPS antenna offset, camera axes
+  Eigen::Vector3d boresight_rad = Eigen::Vector3d::Zero();      // omega, phi, kappa camera->IMU
+  double sync_s = 0;          // GPS/camera synchronisation offset dt
+  SourceLocation where;
+};
+
+enum class StripT0 { first, mean, given };
+
+struct Strip {
+  std::string id;
+  StripT0 t0_mode = StripT0::mean;
+  double t0_s = 0;            // resolved reference time of drift parameters
+  SourceLocation where;
+};
+
+struct Photo {
+  std::string id;
+  int mount = -1;
+  int strip = -1;             // -1: belongs to no strip
+  double t_s = 0;
+  std::optional<std::array<double, 6>> eo;  // X, Y, Z (m), omega, phi, kappa (rad) approximation
+  std::optional<Eigen::Vector3d> velocity_m_s;  // antenna velocity in frame axes
+  SourceLocation where;
+};
+
+enum class PointKind { tie, control, check };
+
+struct Point {
+  std::string id;
+  PointKind kind = PointKind::tie;
+  std::optional<Eigen::Vector3d> approx;    // tie: optional approximation
+  // control and check: given coordinates; a component not observed is false
+  Eigen::Vector3d given = Eigen::Vector3d::Zero();
+  std::array<bool, 3> observed{false, false, false};
+  Eigen::Vector3d sigma_m = Eigen::Vector3d::Constant(-1);  // control; -1: group default; 0: fixed
+  SourceLocation where;
+};
+
+struct ImageObservation {
+  int photo = -1, point = -1;
+  Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d sigma_m = Eigen::Vector2d::Constant(-1);     // -1: group default
+  SourceLocation where;
+};
+
+struct GpsObservation {
+  int photo = -1;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();        // antenna, frame coordinates
+  Eigen::Vector3d sigma_m = Eigen::Vector3d::Constant(-1);
+  SourceLocation where;
+};
+
+struct ImuObservation {
+  int photo = -1;
+  Eigen::Vector3d rph_rad = Eigen::Vector3d::Zero();           // roll, pitch, heading
+  std::array<bool, 3> observed{true, true, true};
+  Eigen::Vector3d sigma_rad = Eigen::Vector3d::Constant(-1);
+  SourceLocation where;
+};
+
+enum class DriftScope { none, block, strip };
+
+struct GpsDrift {
+  DriftScope scope = DriftScope::none;
+  bool shift = false, velocity = false;
+  SourceLocation where;
+};
+
+struct ImuDrift {
+  DriftScope scope = DriftScope::none;
+  bool offset = false, rate = false;
+  std::array<bool, 3> angles{true, true, true};  // roll, pitch, heading
+  SourceLocation where;
+};
+
+struct DatumTransfer {
+  bool shift = false, scale = false, rotation = false;
+  SourceLocation where;
+};
+
+// `estimate NAME` / `sigma.NAME=`: resolved by the problem builder, which
+// knows every parameter name; an unknown name is an InputError at `where`.
+struct EstimateRequest {
+  std::string name;
+  std::optional<double> sigma;  // SI units; absent: free
+  SourceLocation where;
+};
+
+struct DefaultSigmas {
+  double image_m = 5e-6;
+  double gps_m = 0.05;
+  double imu_rad = 0.003 * 3.14159265358979323846 / 180.0;
+  double control_m = 0.02;
+};
+
+enum class Robust { off, huber, danish };
+
+struct AdjustSettings {
+  int iterations = 20;
+  double tolerance = 1e-8;
+  bool vce = false;
+  bool snooping = false;
+  double alpha = 0.001;
+  double beta = 0.20;
+  Robust robust = Robust::off;
+};
+
+struct Block {
+  std::string title;
+  Frame frame;
+  std::vector<Camera> cameras;
+  std::vector<Mount> mounts;
+  std::vector<Strip> strips;
+  std::vector<Photo> photos;
+  std::vector<Point> points;
+  std::vector<ImageObservation> images;
+  std::vector<GpsObservation> gps;
+  std::vector<ImuObservation> imu;
+  GpsDrift gps_drift;
+  ImuDrift imu_drift;
+  DatumTransfer datum;
+  std::vector<EstimateRequest> estimates;
+  DefaultSigmas sigmas;
+  AdjustSettings adjust;
+};
+
+}  // namespace alidade::models
