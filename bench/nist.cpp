@@ -1,0 +1,65 @@
+// NIST StRD nonlinear regression benchmark: solves all 27 problems from both
+// start points with the same solver options and prints one line per run,
+//     PROBLEM START LRE_PARAMS LRE_SD
+// (minimum log relative errors against the certified values and standard
+// deviations, see io/nist_runner.hpp), or PROBLEM START REASON for a run
+// that did not converge. Details of runs below the target (LRE_PARAMS >= 6,
+// LRE_SD >= 4) go to stderr; the last line counts the runs on target.
+//
+// Usage: nist DIR      (DIR holds Misra1a.dat, ..., Bennett5.dat)
+#include "io/nist_dataset.hpp"
+#include "io/nist_runner.hpp"
+#include "models/input_error.hpp"
+#include "models/nist_functions.hpp"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <string>
+
+namespace {
+
+constexpr double kTargetLreValues = 6;
+constexpr double kTargetLreSds = 4;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    fmt::print(stderr, "usage: {} DIR   (the folder of the NIST StRD .dat files)\n", argv[0]);
+    return 2;
+  }
+  const std::filesystem::path dir = argv[1];
+  const alidade::lsq::SolverOptions options = alidade::io::nist_solver_options();
+  int runs = 0;
+  int on_target = 0;
+  for (std::string_view name : alidade::models::nist_function_names()) {
+    alidade::io::NistDataset dataset;
+    try {
+      dataset = alidade::io::read_nist_dataset(dir / (std::string(name) + ".dat"));
+    } catch (const alidade::models::InputError& e) {
+      fmt::print(stderr, "ERROR: {}\n", e.what());
+      return 1;
+    }
+    for (int start : {1, 2}) {
+      const alidade::io::NistRun run = alidade::io::run_nist(dataset, start, options);
+      ++runs;
+      const bool good =
+          run.ok() && run.lre_values >= kTargetLreValues && run.lre_sds >= kTargetLreSds;
+      on_target += good;
+      if (run.ok()) {
+        fmt::print("{:<9} {} {:4.1f} {:4.1f}\n", name, start, run.lre_values, run.lre_sds);
+      } else {
+        fmt::print("{:<9} {} {}\n", name, start, run.failure);
+      }
+      if (!good) {
+        fmt::print(stderr, "# {} {}: {} iterations, v^T P v {:.10e} -> {:.10e}: {}\n", name, start,
+                   run.summary.iterations, run.summary.initial_vtpv, run.summary.final_vtpv,
+                   run.summary.message);
+      }
+    }
+  }
+  fmt::print("# {} of {} runs reach LRE_PARAMS >= {} and LRE_SD >= {}\n", on_target, runs,
+             kTargetLreValues, kTargetLreSds);
+  return 0;
+}
