@@ -1,0 +1,31 @@
+// Ground control: the given coordinates of a point, all three (3D),
+// planimetric (first two) or height only (third), selected by a mask.
+//
+//   residual = P[observed] - given[observed]           (m, frame axes)
+//
+// computed (the point's current coordinates) minus observed, in the frame's
+// axes (ECEF X Y Z, UTM E N h or local E N U).
+// Block: 0 point (X, Y, Z m). Data (3): given X, Y, Z (m; unobserved
+// components are not read). The residual holds the observed components in
+// the order X, Y, Z.
+#pragma once
+
+#include "lsq/observation_model.hpp"
+
+#include <array>
+
+namespace alidade::models {
+
+class ControlObservationModel final : public lsq::DynamicObservationModel {
+ public:
+  explicit ControlObservationModel(std::array<bool, 3> observed);
+
+  std::string kind() const override { return "control"; }
+  bool evaluate(const double* data, const double* const* blocks, double* residual,
+                double* const* jacobians) const override;
+
+ private:
+  std::array<bool, 3> observed_;
+};
+
+}  // namespace alidade::models

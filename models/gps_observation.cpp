@@ -1,0 +1,70 @@
+// GPS antenna observation model (see gps_observation.hpp).
+#include "models/gps_observation.hpp"
+
+#include "models/frames.hpp"
+#include "models/rotation.hpp"
+
+namespace alidade::models {
+
+bool GpsObservationModel::evaluate(const double* data, const double* const* blocks,
+                                   double* residual, double* const* jacobians) const {
+  const Eigen::Map<const Eigen::Vector3d> observed_m(data);
+  const double dt_s = data[3];
+  const Eigen::Map<const Eigen::Vector3d> velocity_m_s(data + 4);
+  const Eigen::Map<const Eigen::Vector3d> x0_m(blocks[0]);
+  const Eigen::Map<const Eigen::Vector3d> opk_rad(blocks[0] + 3);
+  const Eigen::Map<const Eigen::Vector3d> lever_m_camera(blocks[1]);
+  const Eigen::Map<const Eigen::Vector3d> shift_m(blocks[2]);
+  const Eigen::Map<const Eigen::Vector3d> drift_m_s(blocks[3]);
+  const Eigen::Map<const Eigen::Vector3d> datum_shift_m(blocks[4]);
+  const double datum_scale = 1 + blocks[4][3];
+  const Eigen::Map<const Eigen::Vector3d> datum_rotation_rad(blocks[4] + 4);
+  const double sync_s = blocks[5][0];
+
+  // L = frame_axes_from_attitude R: T (geocentric), R(mu) (utm) or identity (local).
+  Eigen::Matrix3d frame_axes_from_attitude = Eigen::Matrix3d::Identity();
+  LocalLevel level;
+  if (frame_.kind == FrameKind::geocentric) {
+    level = local_level_at(x0_m);
+    frame_axes_from_attitude = level.ecef_from_enu;
+  } else if (frame_.kind == FrameKind::utm) {
+    const double mu = utm_lever_arm_scale({frame_.utm_zone, frame_.northern}, observed_m);
+    frame_axes_from_attitude = Eigen::Vector3d(mu, mu, 1).asDiagonal();
+  }
+  const Eigen::Matrix3d r = rotation_opk(opk_rad);
+  const Eigen::Matrix3d l = frame_axes_from_attitude * r;
+  const Eigen::Vector3d q = x0_m + l * lever_m_camera;
+  const Eigen::Matrix3d r_dt = rotation_opk(datum_rotation_rad);
+  Eigen::Map<Eigen::Vector3d> v(residual);
+  v = datum_shift_m + datum_scale * r_dt * q + shift_m + drift_m_s * dt_s + velocity_m_s * sync_s -
+      observed_m;
+  if (!jacobians) return true;
+
+  const Eigen::Matrix3d s_r_dt = datum_scale * r_dt;
+  if (jacobians[0]) {
+    Jacobian<0> j(jacobians[0]);
+    Eigen::Matrix3d dq_dx0 = Eigen::Matrix3d::Identity();
+    if (frame_.kind == FrameKind::geocentric) {
+      const Eigen::Vector3d r_a = r * lever_m_camera;
+      for (int i = 0; i < 3; ++i) dq_dx0.col(i) += level.d_ecef[i] * r_a;
+    }
+    j.leftCols<3>() = s_r_dt * dq_dx0;
+    const std::array<Eigen::Matrix3d, 3> d_r = rotation_opk_derivatives(opk_rad);
+    for (int k = 0; k < 3; ++k)
+      j.col(3 + k) = s_r_dt * frame_axes_from_attitude * d_r[k] * lever_m_camera;
+  }
+  if (jacobians[1]) Jacobian<1>{jacobians[1]} = s_r_dt * l;
+  if (jacobians[2]) Jacobian<2>{jacobians[2]}.setIdentity();
+  if (jacobians[3]) Jacobian<3>{jacobians[3]} = Eigen::Matrix3d::Identity() * dt_s;
+  if (jacobians[4]) {
+    Jacobian<4> j(jacobians[4]);
+    j.leftCols<3>().setIdentity();
+    j.col(3) = r_dt * q;
+    const std::array<Eigen::Matrix3d, 3> d_r_dt = rotation_opk_derivatives(datum_rotation_rad);
+    for (int k = 0; k < 3; ++k) j.col(4 + k) = datum_scale * d_r_dt[k] * q;
+  }
+  if (jacobians[5]) Jacobian<5>{jacobians[5]} = velocity_m_s;
+  return true;
+}
+
+}  // namespace alidade::models

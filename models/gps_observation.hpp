@@ -1,0 +1,46 @@
+// GPS antenna position at an exposure (seed paper eqs. of 2.2 and 2.3, plus
+// synchronisation):
+//
+//   f = X_DT + (1 + mu_DT) R_DT (X0 + L a) + S + V (t - t0) + v dt
+//   residual = f - observed                                      (3, m)
+//
+//   geocentric: L = T(lambda, phi) R(omega, phi, kappa), T the local-level ENU ->
+//               ECEF rotation at the geodetic position of X0 (Jacobian wrt X0
+//               includes dT/dX0);
+//   utm:        L = R(mu^j) R(omega, phi, kappa), R(mu^j) = diag(mu, mu, 1),
+//               mu = k R/(R + h) (frames.hpp) evaluated at the observed
+//               antenna position, a per-observation constant (its change over
+//               the metres between antenna and projection centre is < 1e-8);
+//   local:      L = R(omega, phi, kappa).
+// R_DT = R(rx, ry, rz) = Rx Ry Rz (full rotation, identity at zero). The
+// synchronisation term: the position observed at the recorded exposure time is
+// the antenna position at the true exposure plus v dt, v the antenna velocity
+// in frame axes and dt the mount's synchronisation offset (s).
+//
+// Blocks: 0 photo EO (X0, Y0, Z0 m frame axes, omega, phi, kappa rad);
+//         1 lever arm a (m, camera axes); 2 GPS drift shift S (m, frame axes);
+//         3 GPS drift velocity V (m/s, frame axes); 4 datum transfer
+//         (X_DT, Y_DT, Z_DT m, mu_DT, rx, ry, rz rad); 5 sync dt (s).
+// Parameters not estimated are fixed blocks held at zero by the engine.
+// Data (7): observed antenna position (3, m, frame coordinates), t - t0 (s),
+//           antenna velocity v (3, m/s, frame axes).
+#pragma once
+
+#include "lsq/observation_model.hpp"
+#include "models/block.hpp"
+
+namespace alidade::models {
+
+class GpsObservationModel final : public lsq::SizedObservationModel<3, 7, 6, 3, 3, 3, 7, 1> {
+ public:
+  explicit GpsObservationModel(const Frame& frame) : frame_(frame) {}
+
+  std::string kind() const override { return "gps"; }
+  bool evaluate(const double* data, const double* const* blocks, double* residual,
+                double* const* jacobians) const override;
+
+ private:
+  Frame frame_;
+};
+
+}  // namespace alidade::models
