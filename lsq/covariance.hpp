@@ -37,8 +37,10 @@ class Covariance {
   // Whether cofactor(a, b) is available.
   bool has_cofactor(BlockId a, BlockId b) const;
 
- private:
   struct Impl;
+  explicit Covariance(std::unique_ptr<Impl> impl);
+
+ private:
   std::unique_ptr<Impl> impl_;
 };
 

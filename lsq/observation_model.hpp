@@ -59,9 +59,10 @@ class SizedObservationModel : public ObservationModel {
   int data_size() const final { return DataSize; }
 
   template <int Block>
-  using Jacobian = Eigen::Map<
-      Eigen::Matrix<double, ResidualSize, kBlockSizes[Block],
-                    (kBlockSizes[Block] == 1 && ResidualSize != 1) ? Eigen::ColMajor : Eigen::RowMajor>>;
+  using Jacobian =
+      Eigen::Map<Eigen::Matrix<double, ResidualSize, kBlockSizes[Block],
+                               (kBlockSizes[Block] == 1 && ResidualSize != 1) ? Eigen::ColMajor
+                                                                              : Eigen::RowMajor>>;
 };
 
 // Models whose block sizes are known only at run time (a curve fit with p
@@ -69,7 +70,9 @@ class SizedObservationModel : public ObservationModel {
 class DynamicObservationModel : public ObservationModel {
  public:
   DynamicObservationModel(int residual_size, std::vector<int> block_sizes, int data_size)
-      : residual_size_(residual_size), block_sizes_(std::move(block_sizes)), data_size_(data_size) {}
+      : residual_size_(residual_size),
+        block_sizes_(std::move(block_sizes)),
+        data_size_(data_size) {}
   int residual_size() const final { return residual_size_; }
   std::span<const int> block_sizes() const final { return block_sizes_; }
   int data_size() const final { return data_size_; }

@@ -39,10 +39,10 @@ enum class ComponentState : std::uint8_t { free, fixed, weighted };
 struct ObservationRecord {
   ModelId model;
   GroupId group;
-  bool active = true;            // false: rejected (kept, reported, not adjusted)
-  std::int64_t blocks_offset;    // into Problem's flat block-id list
-  std::int64_t data_offset;      // into Problem's flat data
-  std::int64_t weight_offset;    // into the flat covariance / whitening arrays (m*m each)
+  bool active = true;          // false: rejected (kept, reported, not adjusted)
+  std::int64_t blocks_offset;  // into Problem's flat block-id list
+  std::int64_t data_offset;    // into Problem's flat data
+  std::int64_t weight_offset;  // into the flat covariance / whitening arrays (m*m each)
 };
 
 class Problem {
@@ -65,10 +65,14 @@ class Problem {
   const std::string& block_name(BlockId b) const { return block_name_[b]; }
   std::string component_name(BlockId b, int component) const;
   const std::vector<std::string>& component_names(BlockId b) const { return *components_[b]; }
-  ComponentState state(BlockId b, int component) const { return state_[block_offset_[b] + component]; }
+  ComponentState state(BlockId b, int component) const {
+    return state_[block_offset_[b] + component];
+  }
   bool is_block_fixed(BlockId b) const;
 
-  std::span<double> values(BlockId b) { return {values_.data() + block_offset_[b], size_t(block_size_[b])}; }
+  std::span<double> values(BlockId b) {
+    return {values_.data() + block_offset_[b], size_t(block_size_[b])};
+  }
   std::span<const double> values(BlockId b) const {
     return {values_.data() + block_offset_[b], size_t(block_size_[b])};
   }
@@ -76,7 +80,9 @@ class Problem {
   double prior_sigma(BlockId b, int c) const { return prior_sigma_[block_offset_[b] + c]; }
 
   // All parameter values, block after block (block b starts at offset(b)).
-  Eigen::Map<Eigen::VectorXd> all_values() { return {values_.data(), Eigen::Index(values_.size())}; }
+  Eigen::Map<Eigen::VectorXd> all_values() {
+    return {values_.data(), Eigen::Index(values_.size())};
+  }
   Eigen::Map<const Eigen::VectorXd> all_values() const {
     return {values_.data(), Eigen::Index(values_.size())};
   }
@@ -109,7 +115,9 @@ class Problem {
   const ObservationRecord& observation(ObservationId i) const { return observations_[i]; }
   std::span<const BlockId> observation_blocks(ObservationId i) const;
   std::span<const double> observation_data(ObservationId i) const;
-  int residual_size(ObservationId i) const { return models_[observations_[i].model]->residual_size(); }
+  int residual_size(ObservationId i) const {
+    return models_[observations_[i].model]->residual_size();
+  }
   // m x m a priori covariance (without the group's variance factor).
   Eigen::Map<const Eigen::MatrixXd> covariance(ObservationId i) const;
   // W with W^T W = Q_ll^-1 (lower triangular, m x m, without the group factor).

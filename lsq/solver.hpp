@@ -29,46 +29,52 @@ enum class LinearSolverType {
 };
 
 struct IterationInfo {
-  int iteration = 0;            // 1-based
-  double vtpv = 0;              // v^T P v after the step (or of the rejected trial)
-  double sigma0 = 0;            // sqrt(vtpv / redundancy)
+  int iteration = 0;                // 1-based
+  double vtpv = 0;                  // v^T P v after the step (or of the rejected trial)
+  double sigma0 = 0;                // sqrt(vtpv / redundancy)
   double max_correction_ratio = 0;  // max |dx_i| * sqrt(N_ii)
-  double lambda = 0;            // Levenberg-Marquardt damping used (0: Gauss-Newton)
+  double lambda = 0;                // Levenberg-Marquardt damping used (0: Gauss-Newton)
   bool accepted = false;
-  double seconds = 0;           // wall time of this iteration
+  double seconds = 0;  // wall time of this iteration
 };
 
 struct SolverOptions {
-  int max_iterations = 20;              // accepted plus rejected steps
-  double correction_tolerance = 1e-4;   // max |dx_i| / sigma_i at convergence
-  double cost_tolerance = 1e-8;         // relative change of v^T P v at convergence
+  int max_iterations = 20;             // accepted plus rejected steps
+  double correction_tolerance = 1e-4;  // max |dx_i| / sigma_i at convergence
+  double cost_tolerance = 1e-8;        // relative change of v^T P v at convergence
   LinearSolverType linear_solver = LinearSolverType::automatic;
-  int dense_unknown_limit = 2000;       // automatic picks dense below this many unknowns
-  int threads = 0;                      // 0: all hardware threads
-  double rank_tolerance = 1e-11;        // pivot of the equilibrated system below this: deficient
-  bool levenberg_marquardt = true;      // fallback when a Gauss-Newton step increases v^T P v
-  double initial_lambda = 1e-4;         // first damping factor of the fallback
+  int dense_unknown_limit = 2000;   // automatic picks dense below this many unknowns
+  int threads = 0;                  // 0: all hardware threads
+  double rank_tolerance = 1e-11;    // pivot of the equilibrated system below this: deficient
+  bool levenberg_marquardt = true;  // fallback when a Gauss-Newton step increases v^T P v
+  double initial_lambda = 1e-4;     // first damping factor of the fallback
   std::function<void(const IterationInfo&)> on_iteration;  // progress, e.g. a line on stderr
 
   // Empty when valid, otherwise what is wrong.
   std::string validate() const;
 };
 
-enum class Termination { converged, no_convergence, rank_deficient, invalid_state, invalid_options };
+enum class Termination {
+  converged,
+  no_convergence,
+  rank_deficient,
+  invalid_state,
+  invalid_options
+};
 
 struct SolverSummary {
   Termination termination = Termination::no_convergence;
-  std::string message;                  // why it stopped, in words
+  std::string message;  // why it stopped, in words
   bool converged() const { return termination == Termination::converged; }
   LinearSolverType linear_solver = LinearSolverType::automatic;  // the path actually used
   int iterations = 0;
   std::vector<IterationInfo> log;
   double initial_vtpv = 0;
   double final_vtpv = 0;
-  std::int64_t observations = 0;        // residual components incl. weighted priors
+  std::int64_t observations = 0;  // residual components incl. weighted priors
   std::int64_t unknowns = 0;
-  std::int64_t redundancy = 0;          // observations - unknowns
-  double sigma0 = 0;                    // a posteriori, sqrt(vtpv / redundancy)
+  std::int64_t redundancy = 0;                       // observations - unknowns
+  double sigma0 = 0;                                 // a posteriori, sqrt(vtpv / redundancy)
   std::vector<std::string> undetermined_parameters;  // rank deficiency: the names involved
   double seconds = 0;
 };

@@ -26,11 +26,11 @@ enum class FrameKind { geocentric, utm, local };
 
 struct Frame {
   FrameKind kind = FrameKind::local;
-  int utm_zone = 0;           // utm: 1..60
-  bool northern = true;       // utm: hemisphere
-  double origin_lat = 0;      // local: origin latitude, rad
-  double origin_lon = 0;      // local: origin longitude, rad
-  double origin_h = 0;        // local: origin ellipsoidal height, m
+  int utm_zone = 0;       // utm: 1..60
+  bool northern = true;   // utm: hemisphere
+  double origin_lat = 0;  // local: origin latitude, rad
+  double origin_lon = 0;  // local: origin longitude, rad
+  double origin_h = 0;    // local: origin ellipsoidal height, m
 };
 
 // How one parameter component enters the adjustment.
@@ -40,22 +40,22 @@ enum class CalibrationModel { brown, ebner };
 
 struct Camera {
   std::string id;
-  double c = 0;               // principal distance, m
-  double x0 = 0, y0 = 0;      // principal point, m
+  double c = 0;           // principal distance, m
+  double x0 = 0, y0 = 0;  // principal point, m
   // Brown: k1 [m^-2], k2 [m^-4], k3 [m^-6], p1, p2 [m^-1]
   double k1 = 0, k2 = 0, k3 = 0, p1 = 0, p2 = 0;
   CalibrationModel calibration = CalibrationModel::brown;
   std::array<double, 12> ebner{};  // Ebner b1..b12, m (used when calibration == ebner)
-  double ebner_base = 0;      // Ebner base length b, m (image units), e.g. 2/3 of half the format
+  double ebner_base = 0;  // Ebner base length b, m (image units), e.g. 2/3 of half the format
   SourceLocation where;
 };
 
 struct Mount {
   std::string id;
   int camera = -1;
-  Eigen::Vector3d lever_m_camera = Eigen::Vector3d::Zero();     // GPS antenna offset, camera axes
-  Eigen::Vector3d boresight_rad = Eigen::Vector3d::Zero();      // omega, phi, kappa camera->IMU
-  double sync_s = 0;          // GPS/camera synchronisation offset dt
+  Eigen::Vector3d lever_m_camera = Eigen::Vector3d::Zero();  // GPS antenna offset, camera axes
+  Eigen::Vector3d boresight_rad = Eigen::Vector3d::Zero();   // omega, phi, kappa camera->IMU
+  double sync_s = 0;                                         // GPS/camera synchronisation offset dt
   SourceLocation where;
 };
 
@@ -64,14 +64,14 @@ enum class StripT0 { first, mean, given };
 struct Strip {
   std::string id;
   StripT0 t0_mode = StripT0::mean;
-  double t0_s = 0;            // resolved reference time of drift parameters
+  double t0_s = 0;  // resolved reference time of drift parameters
   SourceLocation where;
 };
 
 struct Photo {
   std::string id;
   int mount = -1;
-  int strip = -1;             // -1: belongs to no strip
+  int strip = -1;  // -1: belongs to no strip
   double t_s = 0;
   std::optional<std::array<double, 6>> eo;  // X, Y, Z (m), omega, phi, kappa (rad) approximation
   std::optional<Eigen::Vector3d> velocity_m_s;  // antenna velocity in frame axes
@@ -83,7 +83,7 @@ enum class PointKind { tie, control, check };
 struct Point {
   std::string id;
   PointKind kind = PointKind::tie;
-  std::optional<Eigen::Vector3d> approx;    // tie: optional approximation
+  std::optional<Eigen::Vector3d> approx;  // tie: optional approximation
   // control and check: given coordinates; a component not observed is false
   Eigen::Vector3d given = Eigen::Vector3d::Zero();
   std::array<bool, 3> observed{false, false, false};
@@ -94,20 +94,20 @@ struct Point {
 struct ImageObservation {
   int photo = -1, point = -1;
   Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();
-  Eigen::Vector2d sigma_m = Eigen::Vector2d::Constant(-1);     // -1: group default
+  Eigen::Vector2d sigma_m = Eigen::Vector2d::Constant(-1);  // -1: group default
   SourceLocation where;
 };
 
 struct GpsObservation {
   int photo = -1;
-  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();        // antenna, frame coordinates
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // antenna, frame coordinates
   Eigen::Vector3d sigma_m = Eigen::Vector3d::Constant(-1);
   SourceLocation where;
 };
 
 struct ImuObservation {
   int photo = -1;
-  Eigen::Vector3d rph_rad = Eigen::Vector3d::Zero();           // roll, pitch, heading
+  Eigen::Vector3d rph_rad = Eigen::Vector3d::Zero();  // roll, pitch, heading
   std::array<bool, 3> observed{true, true, true};
   Eigen::Vector3d sigma_rad = Eigen::Vector3d::Constant(-1);
   SourceLocation where;

@@ -30,7 +30,8 @@ class InputError : public std::runtime_error {
     std::string text;
     if (!where.file.empty()) text += where.file + ":" + std::to_string(where.line) + ": ";
     text += message;
-    if (!token.empty()) text += " (got '" + (token.size() > 60 ? token.substr(0, 60) + "..." : token) + "')";
+    if (!token.empty())
+      text += " (got '" + (token.size() > 60 ? token.substr(0, 60) + "..." : token) + "')";
     return text;
   }
   SourceLocation where_;

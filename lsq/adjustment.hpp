@@ -1,0 +1,34 @@
+// One adjustment of a problem: the normal-equation structure is built once
+// (pattern, fill-reducing ordering, symbolic factorisation) and serves every
+// Gauss-Newton / Levenberg-Marquardt iteration, every re-adjustment after
+// observations are switched off (data snooping), and the covariance.
+#pragma once
+
+#include "lsq/covariance.hpp"
+#include "lsq/problem.hpp"
+#include "lsq/solver.hpp"
+
+#include <memory>
+
+namespace alidade::lsq {
+
+struct LinearizedSystem;
+
+class Adjustment {
+ public:
+  Adjustment(Problem& problem, SolverOptions options);
+  ~Adjustment();
+
+  // Iterates from the problem's current values; the problem holds the estimates afterwards.
+  SolverSummary solve();
+  // Cofactors at the current state, from the same structure.
+  Covariance covariance() const;
+  LinearSolverType path() const;
+
+ private:
+  Problem& problem_;
+  SolverOptions options_;
+  std::unique_ptr<LinearizedSystem> system_;
+};
+
+}  // namespace alidade::lsq

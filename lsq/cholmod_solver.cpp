@@ -1,0 +1,236 @@
+// CHOLMOD supernodal Cholesky of the normal matrix; see linear_solver.hpp.
+//
+// The matrix handed to CHOLMOD is a cholmod_sparse header over the
+// BlockSparseMatrix arrays (no copy). Analysis (ordering and symbolic
+// factorisation) happens once in the constructor; factorize() is numeric only.
+#include "lsq/linear_solver.hpp"
+#include "lsq/selected_inverse.hpp"
+
+#include <cholmod.h>
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace alidade::lsq {
+namespace {
+
+cholmod_sparse header_of(const BlockSparseMatrix& S) {
+  cholmod_sparse A{};
+  A.nrow = A.ncol = static_cast<size_t>(S.scalar_size());
+  A.nzmax = static_cast<size_t>(S.nonzero_count());
+  A.p = const_cast<int*>(S.column_pointers().data());
+  A.i = const_cast<int*>(S.row_indices().data());
+  A.x = const_cast<double*>(S.values().data());
+  A.stype = 1;
+  A.itype = CHOLMOD_INT;
+  A.xtype = CHOLMOD_REAL;
+  A.dtype = CHOLMOD_DOUBLE;
+  A.sorted = 1;
+  A.packed = 1;
+  return A;
+}
+
+class CholmodInverse final : public SelectedInverse {
+ public:
+  CholmodInverse(SimplicialFactor factor, std::vector<int> inverse_permutation)
+      : factor_(std::move(factor)),
+        inverse_permutation_(std::move(inverse_permutation)),
+        z_(takahashi_inverse(factor_)) {}
+
+  double operator()(int i, int j) const override {
+    const long pos = position(i, j);
+    if (pos < 0) throw std::out_of_range("selected inverse: entry outside the factor pattern");
+    return z_[pos];
+  }
+  bool contains(int i, int j) const override { return position(i, j) >= 0; }
+
+ private:
+  long position(int i, int j) const {
+    int a = inverse_permutation_[i], b = inverse_permutation_[j];
+    if (a < b) std::swap(a, b);
+    return factor_position(factor_, a, b);
+  }
+  SimplicialFactor factor_;
+  std::vector<int> inverse_permutation_;
+  std::vector<double> z_;
+};
+
+class CholmodSolver final : public LinearSolver {
+ public:
+  CholmodSolver(const BlockSparseMatrix& S, const std::vector<bool>& order_last) {
+    cholmod_start(&common_);
+    common_.supernodal = CHOLMOD_SUPERNODAL;
+    common_.final_ll = 1;
+    common_.quick_return_if_not_posdef = 1;
+    common_.print = 0;  // statuses are handled here, not printed
+    const std::vector<int> permutation = block_ordering(S, order_last);
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_GIVEN;
+    common_.postorder = 1;
+    cholmod_sparse A = header_of(S);
+    factor_ = cholmod_analyze_p(&A, const_cast<int*>(permutation.data()), nullptr, 0, &common_);
+    if (factor_ == nullptr || common_.status < CHOLMOD_OK)
+      throw std::runtime_error("CHOLMOD analysis failed (status " + std::to_string(common_.status) +
+                               ")");
+  }
+
+  ~CholmodSolver() override {
+    cholmod_free_factor(&factor_, &common_);
+    cholmod_finish(&common_);
+  }
+
+  bool factorize(const BlockSparseMatrix& S) override {
+    cholmod_sparse A = header_of(S);
+    cholmod_factorize(&A, factor_, &common_);
+    if (common_.status == CHOLMOD_NOT_POSDEF) return false;
+    if (common_.status < CHOLMOD_OK)
+      throw std::runtime_error("CHOLMOD factorisation failed (status " +
+                               std::to_string(common_.status) + ")");
+    return factor_->minor == factor_->n;
+  }
+
+  void solve(Eigen::VectorXd& b) const override {
+    cholmod_dense B = dense_header(b);
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor_, &B, &common_);
+    if (x == nullptr) throw std::runtime_error("CHOLMOD solve failed");
+    std::copy_n(static_cast<double*>(x->x), b.size(), b.data());
+    cholmod_free_dense(&x, &common_);
+  }
+
+  std::vector<double> equilibrated_pivots(const BlockSparseMatrix& S) const override {
+    const int n = static_cast<int>(factor_->n);
+    std::vector<double> pivots(n, 0.0);
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    const double* x = static_cast<const double*>(factor_->x);
+    const int* super = static_cast<const int*>(factor_->super);
+    const int* pi = static_cast<const int*>(factor_->pi);
+    const int* px = static_cast<const int*>(factor_->px);
+    for (size_t s = 0; s < factor_->nsuper; ++s) {
+      const int nsrow = pi[s + 1] - pi[s];
+      for (int j = super[s]; j < super[s + 1]; ++j) {
+        const int local = j - super[s];
+        const double l = x[px[s] + static_cast<long>(local) * nsrow + local];
+        const double diag = S.coefficient(perm[j], perm[j]);
+        pivots[j] = diag > 0 ? l * l / diag : 0.0;
+      }
+    }
+    return pivots;
+  }
+
+  std::vector<int> factor_order() const override {
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    return std::vector<int>(perm, perm + factor_->n);
+  }
+
+  Eigen::VectorXd null_vector(int factor_column) const override {
+    const int n = static_cast<int>(factor_->n);
+    Eigen::VectorXd e = Eigen::VectorXd::Unit(n, factor_column);
+    cholmod_dense E = dense_header(e);
+    cholmod_dense* y = cholmod_solve(CHOLMOD_Lt, factor_, &E, &common_);
+    cholmod_dense Y = *y;
+    cholmod_dense* x = cholmod_solve(CHOLMOD_Pt, factor_, &Y, &common_);
+    Eigen::VectorXd result = Eigen::Map<const Eigen::VectorXd>(static_cast<double*>(x->x), n);
+    cholmod_free_dense(&y, &common_);
+    cholmod_free_dense(&x, &common_);
+    return result;
+  }
+
+  std::unique_ptr<SelectedInverse> selected_inverse() const override {
+    cholmod_factor* copy = cholmod_copy_factor(factor_, &common_);
+    if (!cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/0, /*to_super=*/0, /*to_packed=*/1,
+                               /*to_monotonic=*/1, copy, &common_))
+      throw std::runtime_error("CHOLMOD factor conversion failed");
+    const int n = static_cast<int>(copy->n);
+    SimplicialFactor f;
+    f.n = n;
+    f.column_pointer.resize(n + 1);
+    const int* lp = static_cast<const int*>(copy->p);
+    const int* li = static_cast<const int*>(copy->i);
+    const int* lnz = static_cast<const int*>(copy->nz);
+    const double* lx = static_cast<const double*>(copy->x);
+    for (int j = 0; j < n; ++j) f.column_pointer[j + 1] = f.column_pointer[j] + lnz[j];
+    f.row_index.resize(f.column_pointer[n]);
+    f.value.resize(f.column_pointer[n]);
+    std::vector<std::pair<int, double>> entries;
+    for (int j = 0; j < n; ++j) {
+      entries.clear();
+      for (int k = lp[j]; k < lp[j] + lnz[j]; ++k) entries.emplace_back(li[k], lx[k]);
+      std::sort(entries.begin(), entries.end());
+      if (entries.empty() || entries.front().first != j)
+        throw std::logic_error("CHOLMOD factor column without diagonal");
+      for (size_t k = 0; k < entries.size(); ++k) {
+        f.row_index[f.column_pointer[j] + k] = entries[k].first;
+        f.value[f.column_pointer[j] + k] = entries[k].second;
+      }
+    }
+    std::vector<int> inverse(n);
+    const int* perm = static_cast<const int*>(copy->Perm);
+    for (int k = 0; k < n; ++k) inverse[perm[k]] = k;
+    cholmod_free_factor(&copy, &common_);
+    return std::make_unique<CholmodInverse>(std::move(f), std::move(inverse));
+  }
+
+ private:
+  static cholmod_dense dense_header(Eigen::VectorXd& v) {
+    cholmod_dense B{};
+    B.nrow = static_cast<size_t>(v.size());
+    B.ncol = 1;
+    B.nzmax = B.nrow;
+    B.d = B.nrow;
+    B.x = v.data();
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
+    return B;
+  }
+
+  // Constrained AMD on the block graph, expanded to a scalar permutation.
+  std::vector<int> block_ordering(const BlockSparseMatrix& S, const std::vector<bool>& order_last) {
+    const int nb = S.block_count();
+    std::vector<int> cp(nb + 1, 0), ri;
+    for (int c = 0; c < nb; ++c) {
+      for (int r : S.column_blocks(c)) ri.push_back(r);
+      cp[c + 1] = static_cast<int>(ri.size());
+    }
+    std::vector<double> dummy(ri.size(), 1.0);
+    cholmod_sparse G{};
+    G.nrow = G.ncol = static_cast<size_t>(nb);
+    G.nzmax = ri.size();
+    G.p = cp.data();
+    G.i = ri.data();
+    G.x = dummy.data();
+    G.stype = 1;
+    G.itype = CHOLMOD_INT;
+    G.xtype = CHOLMOD_PATTERN;
+    G.dtype = CHOLMOD_DOUBLE;
+    G.sorted = 1;
+    G.packed = 1;
+    std::vector<int> constraint(nb), block_perm(nb);
+    bool any_last = false;
+    for (int b = 0; b < nb; ++b) {
+      constraint[b] = order_last[b] ? 1 : 0;
+      any_last = any_last || order_last[b];
+    }
+    const bool ok = cholmod_camd(&G, nullptr, 0, any_last ? constraint.data() : nullptr,
+                                 block_perm.data(), &common_);
+    if (!ok) std::iota(block_perm.begin(), block_perm.end(), 0);
+    std::vector<int> scalar_perm;
+    scalar_perm.reserve(S.scalar_size());
+    for (int b : block_perm)
+      for (int k = 0; k < S.block_size(b); ++k) scalar_perm.push_back(S.block_start(b) + k);
+    return scalar_perm;
+  }
+
+  mutable cholmod_common common_{};
+  cholmod_factor* factor_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> make_cholmod_solver(const BlockSparseMatrix& pattern,
+                                                  const std::vector<bool>& order_last) {
+  return std::make_unique<CholmodSolver>(pattern, order_last);
+}
+
+}  // namespace alidade::lsq

@@ -1,0 +1,106 @@
+// Assembly of the normal equations, with or without the Schur complement of
+// the eliminated (tie-point) blocks.
+//
+// Whitened residuals e = W r / sqrt(f_g) and Jacobians A = W J / sqrt(f_g)
+// (W^T W = Q_ll^-1, f_g the group's variance factor) give, for the reduced
+// blocks r and the eliminated blocks p,
+//
+//     [ B    E ] [dx_r]   [b_r]        B = A_r^T A_r,  E = A_r^T A_p,
+//     [ E^T  C ] [dx_p] = [b_p],       C = A_p^T A_p (3x3 per point),  b = -A^T e,
+//
+// plus priors (1/sigma^2 on the diagonal) and, with damping lambda, lambda
+// times the undamped diagonal. Eliminating the points point by point,
+//
+//     S = B - sum_p E_p C_p^-1 E_p^T,     s = b_r - sum_p E_p C_p^-1 b_p,
+//     dx_p = C_p^-1 (b_p - E_p^T dx_r),
+//
+// S is accumulated into a block-sparse matrix whose pattern is computed
+// once, in parallel over chunks of points with one buffer per thread.
+// Fixed components take an identity row and column (their correction is 0).
+// Per-point quantities are recomputed when needed (back-substitution,
+// covariance) instead of stored, so memory grows with the reduced system
+// plus the observations, not with their Jacobians.
+#pragma once
+
+#include "lsq/block_sparse_matrix.hpp"
+#include "lsq/problem.hpp"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace alidade::lsq {
+
+// One eliminated block's normal-equation pieces at the current state.
+struct PointSystem {
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();  // damped, with priors and fixed rows
+  Eigen::Matrix3d C_inverse = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  std::vector<int> reduced;                                 // reduced block indices touched, unique
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>> E;  // coupling E_k = A_k^T A_p per entry
+  double min_equilibrated_pivot = 1.0;                      // of the undamped C
+};
+
+class NormalEquations {
+ public:
+  // eliminate_points: Schur path; otherwise every non-fixed block is reduced.
+  NormalEquations(const Problem& problem, bool eliminate_points, int threads);
+
+  const BlockSparseMatrix& reduced_matrix() const { return S_; }
+  const Eigen::VectorXd& reduced_rhs() const { return rhs_; }
+  int reduced_block_count() const { return static_cast<int>(reduced_blocks_.size()); }
+  BlockId reduced_block(int r) const { return reduced_blocks_[r]; }
+  int reduced_index(BlockId b) const { return reduced_index_[b]; }  // -1 when not reduced
+  // Reduced blocks that should be ordered last (coupled to many others).
+  std::vector<bool> global_blocks() const;
+
+  int point_count() const { return static_cast<int>(points_.size()); }
+  BlockId point_block(int p) const { return points_[p]; }
+
+  // Linearises at the problem's current values. Returns false where a model is undefined.
+  bool assemble(const Problem& problem, double lambda);
+  // Undamped diagonal of the full normal matrix for every parameter component
+  // (laid out like Problem::all_values(); 1 for fixed components), from the last assemble().
+  const Eigen::VectorXd& diagonal() const { return diagonal_; }
+  // Smallest equilibrated pivot of the point blocks in the last assemble(), and which point.
+  const std::vector<int>& undetermined_points() const { return undetermined_points_; }
+
+  // Full correction (laid out like Problem::all_values(), 0 at fixed
+  // components) from the reduced solution, by back-substitution of the points.
+  Eigen::VectorXd back_substitute(const Problem& problem, double lambda,
+                                  const Eigen::VectorXd& dx_reduced) const;
+
+  // The normal-equation pieces of eliminated point p (lambda = 0 for the covariance).
+  PointSystem point_system(const Problem& problem, int p, double lambda) const;
+
+  double rank_tolerance = 1e-11;
+
+ private:
+  struct Scratch;
+  template <class DirectFn>
+  bool linearize_observation(const Problem& problem, ObservationId i, Scratch& s,
+                             DirectFn&& direct) const;
+  bool linearize_point(const Problem& problem, int p, double lambda, Scratch& s, PointSystem& out,
+                       double* S_values, double* rhs, double* diag) const;
+  void add_priors_and_damping(const Problem& problem, double lambda);
+
+  int threads_;
+  std::vector<BlockId> reduced_blocks_;
+  std::vector<int> reduced_index_;
+  std::vector<BlockId> points_;
+  std::vector<int> point_index_;               // block -> point index or -1
+  std::vector<std::int64_t> point_obs_begin_;  // CSR: observations of each point
+  std::vector<ObservationId> point_obs_;
+  std::vector<ObservationId> direct_obs_;  // observations touching no eliminated block
+  BlockSparseMatrix S_;
+  Eigen::VectorXd rhs_;
+  Eigen::VectorXd diagonal_;
+  std::vector<int> undetermined_points_;
+  int max_residual_ = 1;
+  int max_block_ = 1;
+  int max_blocks_per_obs_ = 1;
+};
+
+}  // namespace alidade::lsq

@@ -1,0 +1,193 @@
+// Flat storage of blocks, groups and observations; see problem.hpp.
+#include "lsq/problem.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+namespace alidade::lsq {
+
+BlockId Problem::add_block(std::string name,
+                           std::shared_ptr<const std::vector<std::string>> components,
+                           std::span<const double> initial_value, bool eliminate) {
+  if (components == nullptr || components->size() != initial_value.size() || initial_value.empty())
+    throw std::invalid_argument("add_block: component names and initial value differ in size");
+  if (eliminate && initial_value.size() != 3)
+    throw std::invalid_argument("add_block: only blocks of size 3 can be eliminated");
+  const auto id = static_cast<BlockId>(block_offset_.size());
+  block_name_.push_back(std::move(name));
+  components_.push_back(std::move(components));
+  block_offset_.push_back(static_cast<std::int64_t>(values_.size()));
+  block_size_.push_back(static_cast<std::int32_t>(initial_value.size()));
+  eliminate_.push_back(eliminate ? 1 : 0);
+  values_.insert(values_.end(), initial_value.begin(), initial_value.end());
+  state_.insert(state_.end(), initial_value.size(), ComponentState::free);
+  prior_value_.insert(prior_value_.end(), initial_value.size(), 0.0);
+  prior_sigma_.insert(prior_sigma_.end(), initial_value.size(), 0.0);
+  return id;
+}
+
+void Problem::set_block_fixed(BlockId block) {
+  for (int c = 0; c < block_size_[block]; ++c) set_component_state(block, c, ComponentState::fixed);
+}
+
+void Problem::set_component_state(BlockId block, int component, ComponentState state) {
+  assert(component >= 0 && component < block_size_[block]);
+  if (state == ComponentState::weighted && !(prior_sigma_[block_offset_[block] + component] > 0))
+    throw std::invalid_argument("set_component_state: use set_component_prior for weighted");
+  state_[block_offset_[block] + component] = state;
+}
+
+void Problem::set_component_prior(BlockId block, int component, double prior_value, double sigma) {
+  if (!(sigma > 0) || !std::isfinite(sigma) || !std::isfinite(prior_value))
+    throw std::invalid_argument("set_component_prior: sigma must be positive and finite");
+  const auto k = block_offset_[block] + component;
+  prior_value_[k] = prior_value;
+  prior_sigma_[k] = sigma;
+  state_[k] = ComponentState::weighted;
+}
+
+std::string Problem::component_name(BlockId b, int component) const {
+  return block_name_[b] + "." + (*components_[b])[component];
+}
+
+bool Problem::is_block_fixed(BlockId b) const {
+  for (int c = 0; c < block_size_[b]; ++c)
+    if (state(b, c) != ComponentState::fixed) return false;
+  return true;
+}
+
+GroupId Problem::add_group(std::string name) {
+  group_name_.push_back(std::move(name));
+  variance_factor_.push_back(1.0);
+  return static_cast<GroupId>(group_name_.size() - 1);
+}
+
+void Problem::set_variance_factor(GroupId g, double factor) {
+  if (!(factor > 0) || !std::isfinite(factor))
+    throw std::invalid_argument("set_variance_factor: factor must be positive and finite");
+  variance_factor_[g] = factor;
+}
+
+ModelId Problem::add_model(std::shared_ptr<const ObservationModel> model) {
+  models_.push_back(std::move(model));
+  return static_cast<ModelId>(models_.size() - 1);
+}
+
+ObservationId Problem::add_observation(ModelId model, std::span<const BlockId> blocks,
+                                       std::span<const double> data,
+                                       const Eigen::Ref<const Eigen::MatrixXd>& covariance,
+                                       GroupId group) {
+  const ObservationModel& m = *models_.at(model);
+  const auto sizes = m.block_sizes();
+  const int n = m.residual_size();
+  if (blocks.size() != sizes.size())
+    throw std::invalid_argument("add_observation: wrong number of blocks for " + m.kind());
+  int eliminated = 0;
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    if (blocks[k] < 0 || blocks[k] >= block_count() || block_size_[blocks[k]] != sizes[k])
+      throw std::invalid_argument("add_observation: block " + std::to_string(k) +
+                                  " has the wrong size for " + m.kind());
+    eliminated += eliminate_[blocks[k]];
+  }
+  if (eliminated > 1)
+    throw std::invalid_argument("add_observation: touches more than one eliminated block");
+  if (static_cast<int>(data.size()) != m.data_size())
+    throw std::invalid_argument("add_observation: wrong data size for " + m.kind());
+  if (covariance.rows() != n || covariance.cols() != n)
+    throw std::invalid_argument("add_observation: covariance has the wrong size for " + m.kind());
+  if (group < 0 || group >= group_count())
+    throw std::invalid_argument("add_observation: unknown group");
+
+  const Eigen::MatrixXd sym = 0.5 * (covariance + covariance.transpose());
+  Eigen::LLT<Eigen::MatrixXd> llt(sym);
+  if (llt.info() != Eigen::Success || !sym.allFinite())
+    throw std::invalid_argument("add_observation: covariance is not positive definite");
+  const Eigen::MatrixXd whitening =
+      llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));  // W = L^-1, W^T W = Sigma^-1
+
+  ObservationRecord record;
+  record.model = model;
+  record.group = group;
+  record.blocks_offset = static_cast<std::int64_t>(observation_block_ids_.size());
+  record.data_offset = static_cast<std::int64_t>(observation_data_.size());
+  record.weight_offset = static_cast<std::int64_t>(covariance_.size());
+  observation_block_ids_.insert(observation_block_ids_.end(), blocks.begin(), blocks.end());
+  observation_data_.insert(observation_data_.end(), data.begin(), data.end());
+  covariance_.insert(covariance_.end(), sym.data(), sym.data() + n * n);
+  whitening_.insert(whitening_.end(), whitening.data(), whitening.data() + n * n);
+  observations_.push_back(record);
+  return static_cast<ObservationId>(observations_.size() - 1);
+}
+
+ObservationId Problem::add_observation_sigmas(ModelId model, std::span<const BlockId> blocks,
+                                              std::span<const double> data,
+                                              std::span<const double> sigmas, GroupId group) {
+  Eigen::VectorXd s(static_cast<Eigen::Index>(sigmas.size()));
+  for (size_t k = 0; k < sigmas.size(); ++k) {
+    if (!(sigmas[k] > 0) || !std::isfinite(sigmas[k]))
+      throw std::invalid_argument("add_observation_sigmas: sigma must be positive and finite");
+    s[static_cast<Eigen::Index>(k)] = sigmas[k] * sigmas[k];
+  }
+  return add_observation(model, blocks, data, s.asDiagonal().toDenseMatrix(), group);
+}
+
+std::span<const BlockId> Problem::observation_blocks(ObservationId i) const {
+  const auto& r = observations_[i];
+  return {observation_block_ids_.data() + r.blocks_offset, models_[r.model]->block_sizes().size()};
+}
+
+std::span<const double> Problem::observation_data(ObservationId i) const {
+  const auto& r = observations_[i];
+  return {observation_data_.data() + r.data_offset,
+          static_cast<size_t>(models_[r.model]->data_size())};
+}
+
+Eigen::Map<const Eigen::MatrixXd> Problem::covariance(ObservationId i) const {
+  const auto& r = observations_[i];
+  const int n = models_[r.model]->residual_size();
+  return {covariance_.data() + r.weight_offset, n, n};
+}
+
+Eigen::Map<const Eigen::MatrixXd> Problem::whitening(ObservationId i) const {
+  const auto& r = observations_[i];
+  const int n = models_[r.model]->residual_size();
+  return {whitening_.data() + r.weight_offset, n, n};
+}
+
+std::int64_t Problem::observation_component_count() const {
+  std::int64_t count = 0;
+  for (const auto& r : observations_)
+    if (r.active) count += models_[r.model]->residual_size();
+  for (BlockId b = 0; b < block_count(); ++b)
+    for (int c = 0; c < block_size_[b]; ++c)
+      if (state(b, c) == ComponentState::weighted) ++count;
+  return count;
+}
+
+std::int64_t Problem::unknown_count() const {
+  std::int64_t count = 0;
+  for (auto s : state_)
+    if (s != ComponentState::fixed) ++count;
+  return count;
+}
+
+bool Problem::evaluate(ObservationId i, double* residual, double* const* jacobians) const {
+  return evaluate(i, values_.data(), residual, jacobians);
+}
+
+bool Problem::evaluate(ObservationId i, const double* values, double* residual,
+                       double* const* jacobians) const {
+  const auto& r = observations_[i];
+  const ObservationModel& m = *models_[r.model];
+  const auto blocks = observation_blocks(i);
+  constexpr size_t kMaxBlocks = 16;
+  assert(blocks.size() <= kMaxBlocks);
+  const double* block_values[kMaxBlocks];
+  for (size_t k = 0; k < blocks.size(); ++k) block_values[k] = values + block_offset_[blocks[k]];
+  return m.evaluate(observation_data_.data() + r.data_offset, block_values, residual, jacobians);
+}
+
+}  // namespace alidade::lsq
