@@ -120,7 +120,8 @@ inline PinholeBundle make_pinhole_bundle(const PinholeBundleSpec& spec) {
   for (int s = 0; s < spec.strips; ++s)
     for (int k = 0; k < spec.cameras_per_strip; ++k) {
       Eigen::Matrix<double, 6, 1> truth;
-      truth << 20.0 * k, 30.0 * s, 100.0 + 2 * s, M_PI + 0.01 * k, 0.02 * s - 0.01, 0.03 * k;
+      truth << 20.0 * k, 30.0 * s, 100.0 + 2 * (s % 2), M_PI + 0.01 * (k % 3),
+          0.02 * (s % 2) - 0.01, 0.03 * (k % 4);
       bundle.true_cameras.push_back(truth);
       Eigen::Matrix<double, 6, 1> start = truth;
       for (int c = 0; c < 3; ++c) start[c] += 1.0 * spec.perturbation * gauss(rng);
