@@ -33,11 +33,12 @@ bool GpsObservationModel::evaluate(const double* data, const double* const* bloc
   }
   const Eigen::Matrix3d r = rotation_opk(opk_rad);
   const Eigen::Matrix3d l = frame_axes_from_attitude * r;
-  const Eigen::Vector3d q = x0_m + l * lever_m_camera;
   const Eigen::Matrix3d r_dt = rotation_opk(datum_rotation_rad);
   Eigen::Map<Eigen::Vector3d> v(residual);
-  v = datum_shift_m + datum_scale * r_dt * q + shift_m + drift_m_s * dt_s + velocity_m_s * sync_s -
-      observed_m;
+  // The large terms (frame coordinates) are differenced first, so the small
+  // ones keep their precision in the residual.
+  v = (datum_scale * r_dt * x0_m - observed_m) + datum_scale * r_dt * (l * lever_m_camera) +
+      datum_shift_m + shift_m + drift_m_s * dt_s + velocity_m_s * sync_s;
   if (!jacobians) return true;
 
   const Eigen::Matrix3d s_r_dt = datum_scale * r_dt;
@@ -59,6 +60,7 @@ bool GpsObservationModel::evaluate(const double* data, const double* const* bloc
   if (jacobians[4]) {
     Jacobian<4> j(jacobians[4]);
     j.leftCols<3>().setIdentity();
+    const Eigen::Vector3d q = x0_m + l * lever_m_camera;
     j.col(3) = r_dt * q;
     const std::array<Eigen::Matrix3d, 3> d_r_dt = rotation_opk_derivatives(datum_rotation_rad);
     for (int k = 0; k < 3; ++k) j.col(4 + k) = datum_scale * d_r_dt[k] * q;
