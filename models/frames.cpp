@@ -77,8 +77,11 @@ Eigen::Matrix3d ecef_wrt_geodetic(const Geodetic& g) {
   return j;
 }
 
-Eigen::Matrix3d geodetic_wrt_ecef(const Geodetic& g) {
-  const Eigen::Matrix3d t = ecef_from_enu(g.lat_rad, g.lon_rad);
+namespace {
+
+// d(lat, lon, h)/d(X, Y, Z) given T = ecef_from_enu at g: rows n^T/(M + h),
+// e^T/((N + h) cos lat), u^T.
+Eigen::Matrix3d geodetic_wrt_ecef(const Geodetic& g, const Eigen::Matrix3d& t) {
   Eigen::Matrix3d j;
   j.row(0) = t.col(1).transpose() / (meridian_radius_m(g.lat_rad) + g.h_m);
   j.row(1) =
@@ -87,12 +90,18 @@ Eigen::Matrix3d geodetic_wrt_ecef(const Geodetic& g) {
   return j;
 }
 
+}  // namespace
+
+Eigen::Matrix3d geodetic_wrt_ecef(const Geodetic& g) {
+  return geodetic_wrt_ecef(g, ecef_from_enu(g.lat_rad, g.lon_rad));
+}
+
 LocalLevel local_level_at(const Eigen::Vector3d& p_ecef_m) {
   const Geodetic g = geodetic_from_ecef(p_ecef_m);
-  const Eigen::Matrix3d d_geo = geodetic_wrt_ecef(g);
-  const EcefFromEnuDerivatives d_t = ecef_from_enu_derivatives(g.lat_rad, g.lon_rad);
   LocalLevel level;
   level.ecef_from_enu = ecef_from_enu(g.lat_rad, g.lon_rad);
+  const Eigen::Matrix3d d_geo = geodetic_wrt_ecef(g, level.ecef_from_enu);
+  const EcefFromEnuDerivatives d_t = ecef_from_enu_derivatives(g.lat_rad, g.lon_rad);
   for (int i = 0; i < 3; ++i) level.d_ecef[i] = d_t.d_lat * d_geo(0, i) + d_t.d_lon * d_geo(1, i);
   return level;
 }
