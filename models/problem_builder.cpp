@@ -1,0 +1,426 @@
+// Block -> lsq::Problem; see problem_builder.hpp.
+#include "models/problem_builder.hpp"
+
+#include "models/control_observation.hpp"
+#include "models/gps_observation.hpp"
+#include "models/image_observation.hpp"
+#include "models/imu_observation.hpp"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <numeric>
+
+namespace alidade::models {
+namespace {
+
+using Names = std::shared_ptr<const std::vector<std::string>>;
+
+Names names(std::vector<std::string> list) {
+  return std::make_shared<const std::vector<std::string>>(std::move(list));
+}
+
+const Names kPhotoNames = names({"X", "Y", "Z", "omega", "phi", "kappa"});
+const Names kPointNames = names({"X", "Y", "Z"});
+const Names kBrownNames = names({"c", "x0", "y0", "k1", "k2", "k3", "p1", "p2"});
+const Names kEbnerNames = names(
+    {"c", "x0", "y0", "b1", "b2", "b3", "b4", "b5", "b6", "b7", "b8", "b9", "b10", "b11", "b12"});
+const Names kXyzNames = names({"x", "y", "z"});
+const Names kAngleNames = names({"omega", "phi", "kappa"});
+const Names kSyncNames = names({"sync"});
+const Names kImuNames = names({"roll", "pitch", "heading"});
+const Names kDatumNames =
+    names({"shift.x", "shift.y", "shift.z", "scale", "rotation.x", "rotation.y", "rotation.z"});
+
+double or_default(double value, double fallback) {
+  return value < 0 ? fallback : value;
+}
+
+class Builder {
+ public:
+  explicit Builder(const Block& block) : block_(block) {}
+
+  BlockProblem build() {
+    add_auxiliary_blocks();
+    apply_estimate_requests();
+    add_photos_and_points();
+    add_groups();
+    add_image_observations();
+    add_gps_observations();
+    add_imu_observations();
+    add_control_observations();
+    return std::move(out_);
+  }
+
+ private:
+  lsq::BlockId add_block(const std::string& name, const Names& components,
+                         std::vector<double> values, bool reported, bool eliminate = false) {
+    const auto id = out_.problem.add_block(name, components, values, eliminate);
+    out_.reported.push_back(reported);
+    return id;
+  }
+
+  lsq::BlockId add_fixed(const std::string& name, const Names& components,
+                         std::vector<double> values, bool reported) {
+    const auto id = add_block(name, components, std::move(values), reported);
+    out_.problem.set_block_fixed(id);
+    if (reported) auxiliary_.push_back(id);
+    return id;
+  }
+
+  std::vector<std::string> scope_names(DriftScope scope, const SourceLocation& where) const {
+    if (scope != DriftScope::strip) return {"block"};
+    if (block_.strips.empty())
+      throw InputError(where, "drifts per strip, but no strip is declared");
+    std::vector<std::string> list;
+    for (const auto& strip : block_.strips) list.push_back(strip.id);
+    return list;
+  }
+
+  void add_auxiliary_blocks() {
+    for (const auto& camera : block_.cameras) {
+      std::vector<double> v;
+      if (camera.calibration == CalibrationModel::brown)
+        v = {camera.c, camera.x0, camera.y0, camera.k1, camera.k2, camera.k3, camera.p1, camera.p2};
+      else {
+        v = {camera.c, camera.x0, camera.y0};
+        v.insert(v.end(), camera.ebner.begin(), camera.ebner.end());
+      }
+      out_.camera.push_back(add_fixed(
+          "camera." + camera.id,
+          camera.calibration == CalibrationModel::brown ? kBrownNames : kEbnerNames, v, true));
+    }
+    for (const auto& mount : block_.mounts) {
+      const auto& a = mount.lever_m_camera;
+      const auto& b = mount.boresight_rad;
+      out_.lever.push_back(
+          add_fixed("mount." + mount.id + ".lever", kXyzNames, {a.x(), a.y(), a.z()}, true));
+      out_.boresight.push_back(
+          add_fixed("mount." + mount.id + ".boresight", kAngleNames, {b.x(), b.y(), b.z()}, true));
+      out_.sync.push_back(add_fixed("mount." + mount.id, kSyncNames, {mount.sync_s}, true));
+    }
+    const auto& gd = block_.gps_drift;
+    const bool gps_used = gd.scope != DriftScope::none;
+    for (const auto& scope : scope_names(gd.scope, gd.where)) {
+      const std::string prefix = "gps_drift." + scope;
+      const auto shift = add_fixed(prefix + ".shift", kXyzNames, {0, 0, 0}, gps_used);
+      const auto velocity = add_fixed(prefix + ".velocity", kXyzNames, {0, 0, 0}, gps_used);
+      for (int c = 0; c < 3; ++c) {
+        if (gd.shift) out_.problem.set_component_state(shift, c, lsq::ComponentState::free);
+        if (gd.velocity) out_.problem.set_component_state(velocity, c, lsq::ComponentState::free);
+      }
+      out_.gps_shift.push_back(shift);
+      out_.gps_velocity.push_back(velocity);
+    }
+    const auto& id = block_.imu_drift;
+    const bool imu_used = id.scope != DriftScope::none;
+    for (const auto& scope : scope_names(id.scope, id.where)) {
+      const std::string prefix = "imu_drift." + scope;
+      const auto offset = add_fixed(prefix + ".offset", kImuNames, {0, 0, 0}, imu_used);
+      const auto rate = add_fixed(prefix + ".rate", kImuNames, {0, 0, 0}, imu_used);
+      for (int c = 0; c < 3; ++c) {
+        if (!id.angles[c]) continue;
+        if (id.offset) out_.problem.set_component_state(offset, c, lsq::ComponentState::free);
+        if (id.rate) out_.problem.set_component_state(rate, c, lsq::ComponentState::free);
+      }
+      out_.imu_offset.push_back(offset);
+      out_.imu_rate.push_back(rate);
+    }
+    const auto& dt = block_.datum;
+    const bool datum_used = dt.shift || dt.scale || dt.rotation;
+    out_.datum = add_fixed("datum", kDatumNames, {0, 0, 0, 0, 0, 0, 0}, datum_used);
+    for (int c = 0; c < 7; ++c) {
+      const bool free = (c < 3 && dt.shift) || (c == 3 && dt.scale) || (c > 3 && dt.rotation);
+      if (free) out_.problem.set_component_state(out_.datum, c, lsq::ComponentState::free);
+    }
+  }
+
+  void apply_estimate_requests() {
+    auto& problem = out_.problem;
+    for (const auto& request : block_.estimates) {
+      bool matched = false;
+      for (lsq::BlockId b : auxiliary_)
+        for (int c = 0; c < problem.block_size(b); ++c) {
+          const std::string full = problem.component_name(b, c);
+          if (full != request.name && full.rfind(request.name + ".", 0) != 0) continue;
+          matched = true;
+          if (request.sigma)
+            problem.set_component_prior(b, c, problem.values(b)[c], *request.sigma);
+          else
+            problem.set_component_state(b, c, lsq::ComponentState::free);
+        }
+      if (!matched)
+        throw InputError(request.where,
+                         "no auxiliary parameter of this name (photos and points are always free)",
+                         request.name);
+    }
+  }
+
+  void add_photos_and_points() {
+    for (const auto& photo : block_.photos) {
+      if (!photo.eo)
+        throw InputError(photo.where, "photo has no approximate exterior orientation", photo.id);
+      const auto& eo = *photo.eo;
+      out_.photo.push_back(add_block("photo." + photo.id, kPhotoNames,
+                                     std::vector<double>(eo.begin(), eo.end()), true));
+    }
+    std::vector<int> image_count(block_.points.size(), 0);
+    for (const auto& image : block_.images) ++image_count[image.point];
+    for (size_t p = 0; p < block_.points.size(); ++p) {
+      const auto& point = block_.points[p];
+      const bool in_adjustment = point.kind != PointKind::check &&
+                                 (image_count[p] > 0 || point.kind == PointKind::control);
+      if (!in_adjustment) {
+        out_.point.push_back(-1);
+        continue;
+      }
+      Eigen::Vector3d start = point.approx ? *point.approx : point.given;
+      if (!point.approx && point.kind == PointKind::tie)
+        throw InputError(point.where, "tie point has no approximate coordinates", point.id);
+      if (point.kind == PointKind::control && !point.approx)
+        for (int c = 0; c < 3; ++c)
+          if (!point.observed[c])
+            throw InputError(point.where,
+                             "control point has no approximation for its unobserved coordinates",
+                             point.id);
+      const auto id = add_block("point." + point.id, kPointNames, {start.x(), start.y(), start.z()},
+                                true, /*eliminate=*/true);
+      out_.point.push_back(id);
+      if (point.kind == PointKind::control)
+        for (int c = 0; c < 3; ++c)
+          if (point.observed[c] && point.sigma_m[c] == 0) {
+            out_.problem.values(id)[c] = point.given[c];
+            out_.problem.set_component_state(id, c, lsq::ComponentState::fixed);
+          }
+    }
+  }
+
+  void add_groups() {
+    for (const auto& camera : block_.cameras)
+      out_.image_group.push_back(out_.problem.add_group("image." + camera.id));
+    out_.gps_group = out_.problem.add_group("gps");
+    out_.imu_group = out_.problem.add_group("imu");
+    out_.control_group = out_.problem.add_group("control");
+  }
+
+  void record(ObservationKind kind, int index) { out_.source.push_back({kind, index}); }
+
+  void add_image_observations() {
+    auto& problem = out_.problem;
+    std::vector<lsq::ModelId> model_of_camera;
+    for (const auto& camera : block_.cameras) {
+      std::shared_ptr<const lsq::ObservationModel> model;
+      if (camera.calibration == CalibrationModel::brown)
+        model = std::make_shared<ImageObservationModel<BrownCalibration>>(block_.frame,
+                                                                          BrownCalibration{});
+      else
+        model = std::make_shared<ImageObservationModel<EbnerCalibration>>(
+            block_.frame, EbnerCalibration{camera.ebner_base});
+      model_of_camera.push_back(problem.add_model(model));
+    }
+    out_.image_observation.assign(block_.images.size(), -1);
+    for (size_t i = 0; i < block_.images.size(); ++i) {
+      const auto& image = block_.images[i];
+      const lsq::BlockId point = out_.point[image.point];
+      if (point < 0) continue;  // check point: intersected after the adjustment
+      const int camera = block_.mounts[block_.photos[image.photo].mount].camera;
+      const lsq::BlockId blocks[3] = {out_.photo[image.photo], point, out_.camera[camera]};
+      const double data[2] = {image.xy_m.x(), image.xy_m.y()};
+      const double sigmas[2] = {or_default(image.sigma_m.x(), block_.sigmas.image_m),
+                                or_default(image.sigma_m.y(), block_.sigmas.image_m)};
+      out_.image_observation[i] = problem.add_observation_sigmas(
+          model_of_camera[camera], blocks, data, sigmas, out_.image_group[camera]);
+      record(ObservationKind::image, static_cast<int>(i));
+    }
+  }
+
+  int scope_index(DriftScope scope, const Photo& photo, const SourceLocation& where) const {
+    if (scope != DriftScope::strip) return 0;
+    if (photo.strip < 0)
+      throw InputError(where, "drifts are per strip, but the photo belongs to no strip", photo.id);
+    return photo.strip;
+  }
+
+  double reference_time(DriftScope scope, const Photo& photo) const {
+    if (scope == DriftScope::strip) return block_.strips[photo.strip].t0_s;
+    if (scope == DriftScope::block) return block_time0_;
+    return 0.0;
+  }
+
+  // Antenna velocity for the synchronisation term: given `v=`, or the
+  // central difference of the GPS positions of the neighbouring exposures of
+  // the same strip.
+  Eigen::Vector3d velocity(int photo) const {
+    const auto& p = block_.photos[photo];
+    if (p.velocity_m_s) return *p.velocity_m_s;
+    if (p.strip < 0 || gps_of_photo_[photo] < 0) return Eigen::Vector3d::Zero();
+    const auto& strip_photos = photos_of_strip_[p.strip];
+    const auto it = std::find(strip_photos.begin(), strip_photos.end(), photo);
+    const auto k = it - strip_photos.begin();
+    const int before = k > 0 ? strip_photos[k - 1] : photo;
+    const int after = k + 1 < static_cast<long>(strip_photos.size()) ? strip_photos[k + 1] : photo;
+    const double dt = block_.photos[after].t_s - block_.photos[before].t_s;
+    if (before == after || dt == 0 || gps_of_photo_[before] < 0 || gps_of_photo_[after] < 0)
+      return Eigen::Vector3d::Zero();
+    return (block_.gps[gps_of_photo_[after]].position_m -
+            block_.gps[gps_of_photo_[before]].position_m) /
+           dt;
+  }
+
+  void add_gps_observations() {
+    auto& problem = out_.problem;
+    if (!block_.photos.empty()) {
+      double sum = 0;
+      for (const auto& p : block_.photos) sum += p.t_s;
+      block_time0_ = sum / static_cast<double>(block_.photos.size());
+    }
+    gps_of_photo_.assign(block_.photos.size(), -1);
+    for (size_t g = 0; g < block_.gps.size(); ++g)
+      gps_of_photo_[block_.gps[g].photo] = static_cast<int>(g);
+    photos_of_strip_.assign(block_.strips.size(), {});
+    for (size_t p = 0; p < block_.photos.size(); ++p)
+      if (block_.photos[p].strip >= 0)
+        photos_of_strip_[block_.photos[p].strip].push_back(static_cast<int>(p));
+    for (auto& list : photos_of_strip_)
+      std::sort(list.begin(), list.end(),
+                [&](int a, int b) { return block_.photos[a].t_s < block_.photos[b].t_s; });
+
+    const auto model = problem.add_model(std::make_shared<GpsObservationModel>(block_.frame));
+    const auto scope = block_.gps_drift.scope;
+    out_.gps_observation.assign(block_.gps.size(), -1);
+    for (size_t g = 0; g < block_.gps.size(); ++g) {
+      const auto& obs = block_.gps[g];
+      const auto& photo = block_.photos[obs.photo];
+      const int s = scope_index(scope, photo, obs.where);
+      const lsq::BlockId blocks[6] = {out_.photo[obs.photo],
+                                      out_.lever[photo.mount],
+                                      out_.gps_shift[s],
+                                      out_.gps_velocity[s],
+                                      out_.datum,
+                                      out_.sync[photo.mount]};
+      const Eigen::Vector3d v = velocity(obs.photo);
+      const double data[7] = {obs.position_m.x(),
+                              obs.position_m.y(),
+                              obs.position_m.z(),
+                              photo.t_s - reference_time(scope, photo),
+                              v.x(),
+                              v.y(),
+                              v.z()};
+      const double sigmas[3] = {or_default(obs.sigma_m.x(), block_.sigmas.gps_m),
+                                or_default(obs.sigma_m.y(), block_.sigmas.gps_m),
+                                or_default(obs.sigma_m.z(), block_.sigmas.gps_m)};
+      out_.gps_observation[g] =
+          problem.add_observation_sigmas(model, blocks, data, sigmas, out_.gps_group);
+      record(ObservationKind::gps, static_cast<int>(g));
+    }
+  }
+
+  void add_imu_observations() {
+    auto& problem = out_.problem;
+    std::map<std::array<bool, 3>, lsq::ModelId> model_of_mask;
+    const auto scope = block_.imu_drift.scope;
+    out_.imu_observation.assign(block_.imu.size(), -1);
+    for (size_t k = 0; k < block_.imu.size(); ++k) {
+      const auto& obs = block_.imu[k];
+      const auto& photo = block_.photos[obs.photo];
+      auto found = model_of_mask.find(obs.observed);
+      if (found == model_of_mask.end())
+        found = model_of_mask
+                    .emplace(obs.observed, problem.add_model(std::make_shared<ImuObservationModel>(
+                                               block_.frame, obs.observed)))
+                    .first;
+      const int s = scope_index(scope, photo, obs.where);
+      const lsq::BlockId blocks[4] = {out_.photo[obs.photo], out_.boresight[photo.mount],
+                                      out_.imu_offset[s], out_.imu_rate[s]};
+      const Eigen::Vector3d p_ref =
+          gps_of_photo_[obs.photo] >= 0
+              ? block_.gps[gps_of_photo_[obs.photo]].position_m
+              : Eigen::Vector3d((*photo.eo)[0], (*photo.eo)[1], (*photo.eo)[2]);
+      const double data[7] = {obs.rph_rad.x(), obs.rph_rad.y(),
+                              obs.rph_rad.z(), photo.t_s - reference_time(scope, photo),
+                              p_ref.x(),       p_ref.y(),
+                              p_ref.z()};
+      std::vector<double> sigmas;
+      for (int c = 0; c < 3; ++c)
+        if (obs.observed[c]) sigmas.push_back(or_default(obs.sigma_rad[c], block_.sigmas.imu_rad));
+      out_.imu_observation[k] =
+          problem.add_observation_sigmas(found->second, blocks, data, sigmas, out_.imu_group);
+      record(ObservationKind::imu, static_cast<int>(k));
+    }
+  }
+
+  void add_control_observations() {
+    auto& problem = out_.problem;
+    std::map<std::array<bool, 3>, lsq::ModelId> model_of_mask;
+    out_.control_observation.assign(block_.points.size(), -1);
+    for (size_t p = 0; p < block_.points.size(); ++p) {
+      const auto& point = block_.points[p];
+      if (point.kind != PointKind::control || out_.point[p] < 0) continue;
+      std::array<bool, 3> observed{};
+      std::vector<double> sigmas;
+      for (int c = 0; c < 3; ++c) {
+        observed[c] = point.observed[c] && point.sigma_m[c] != 0;
+        if (observed[c]) sigmas.push_back(or_default(point.sigma_m[c], block_.sigmas.control_m));
+      }
+      if (sigmas.empty()) continue;  // every observed coordinate is held fixed
+      auto found = model_of_mask.find(observed);
+      if (found == model_of_mask.end())
+        found = model_of_mask
+                    .emplace(observed,
+                             problem.add_model(std::make_shared<ControlObservationModel>(observed)))
+                    .first;
+      const lsq::BlockId blocks[1] = {out_.point[p]};
+      const double data[3] = {point.given.x(), point.given.y(), point.given.z()};
+      out_.control_observation[p] =
+          problem.add_observation_sigmas(found->second, blocks, data, sigmas, out_.control_group);
+      record(ObservationKind::control, static_cast<int>(p));
+    }
+  }
+
+  const Block& block_;
+  BlockProblem out_;
+  std::vector<lsq::BlockId> auxiliary_;
+  std::vector<int> gps_of_photo_;
+  std::vector<std::vector<int>> photos_of_strip_;
+  double block_time0_ = 0;
+};
+
+}  // namespace
+
+BlockProblem build_problem(const Block& block) {
+  return Builder(block).build();
+}
+
+void store_estimates(const BlockProblem& built, Block& block) {
+  const auto& problem = built.problem;
+  for (size_t p = 0; p < block.photos.size(); ++p) {
+    const auto v = problem.values(built.photo[p]);
+    block.photos[p].eo = std::array<double, 6>{v[0], v[1], v[2], v[3], v[4], v[5]};
+  }
+  for (size_t p = 0; p < block.points.size(); ++p) {
+    if (built.point[p] < 0) continue;
+    const auto v = problem.values(built.point[p]);
+    block.points[p].approx = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  for (size_t c = 0; c < block.cameras.size(); ++c) {
+    const auto v = problem.values(built.camera[c]);
+    auto& camera = block.cameras[c];
+    camera.c = v[0];
+    camera.x0 = v[1];
+    camera.y0 = v[2];
+    if (camera.calibration == CalibrationModel::brown) {
+      camera.k1 = v[3], camera.k2 = v[4], camera.k3 = v[5], camera.p1 = v[6], camera.p2 = v[7];
+    } else {
+      std::copy(v.begin() + 3, v.end(), camera.ebner.begin());
+    }
+  }
+  for (size_t m = 0; m < block.mounts.size(); ++m) {
+    const auto a = problem.values(built.lever[m]);
+    const auto b = problem.values(built.boresight[m]);
+    block.mounts[m].lever_m_camera = Eigen::Vector3d(a[0], a[1], a[2]);
+    block.mounts[m].boresight_rad = Eigen::Vector3d(b[0], b[1], b[2]);
+    block.mounts[m].sync_s = problem.values(built.sync[m])[0];
+  }
+}
+
+}  // namespace alidade::models

@@ -1,0 +1,66 @@
+// From a block to an lsq::Problem, and the estimates back.
+//
+// Parameter blocks and their names (FORMAT.md section 3):
+//   photo.ID            X Y Z omega phi kappa         always free
+//   point.ID            X Y Z                         free, eliminated (Schur)
+//   camera.ID           c x0 y0 k1 k2 k3 p1 p2        (Brown) or c x0 y0 b1..b12 (Ebner)
+//   mount.ID.lever      x y z
+//   mount.ID.boresight  omega phi kappa
+//   mount.ID            sync
+//   gps_drift.SCOPE.shift / .velocity      x y z
+//   imu_drift.SCOPE.offset / .rate         roll pitch heading
+//   datum               shift.x shift.y shift.z scale rotation.x rotation.y rotation.z
+// SCOPE is `block` or the strip ID. Auxiliary parameters start fixed at their
+// given values (drifts and datum at zero) unless the `gps_drift`,
+// `imu_drift`, `datum_transfer` records or `estimate NAME` free them;
+// `sigma.NAME=` makes them weighted around the given value. A name that
+// stops at a group (mount.m1.lever, datum.shift, camera.rmk) means all its
+// components. Blocks the project does not use (drifts without a drift
+// record, say) are held fixed at zero and marked unreported.
+//
+// Observation groups (variance components): image.CAMERA per camera, gps,
+// imu, control. Check points and their image observations stay out of the
+// adjustment. Photos and points need approximations (Photo::eo,
+// Point::approx) before building: see io/approximations.
+#pragma once
+
+#include "lsq/problem.hpp"
+#include "models/block.hpp"
+
+#include <vector>
+
+namespace alidade::models {
+
+enum class ObservationKind { image, gps, imu, control };
+
+struct ObservationSource {
+  ObservationKind kind;
+  int index;  // into Block::images, ::gps, ::imu, or the point index for control
+};
+
+struct BlockProblem {
+  lsq::Problem problem;
+  std::vector<lsq::BlockId> photo, point, camera;     // -1: not in the adjustment
+  std::vector<lsq::BlockId> lever, boresight, sync;   // per mount
+  std::vector<lsq::BlockId> gps_shift, gps_velocity;  // per scope (block: 1, strip: per strip)
+  std::vector<lsq::BlockId> imu_offset, imu_rate;
+  lsq::BlockId datum = -1;
+  std::vector<bool> reported;                         // per lsq block
+  std::vector<ObservationSource> source;              // per lsq observation
+  std::vector<lsq::ObservationId> image_observation;  // per Block::images, -1 when left out
+  std::vector<lsq::ObservationId> gps_observation, imu_observation;
+  std::vector<lsq::ObservationId> control_observation;  // per point, -1 when none
+  std::vector<lsq::GroupId> image_group;                // per camera
+  lsq::GroupId gps_group = -1, imu_group = -1, control_group = -1;
+};
+
+// Throws InputError (with the record's location) for what cannot be
+// adjusted: a missing approximation, an unknown `estimate` name, a photo
+// without a strip where drifts are per strip.
+BlockProblem build_problem(const Block& block);
+
+// Copies the adjusted values into the block: photo eo, point approximations,
+// camera, lever arm, boresight and sync.
+void store_estimates(const BlockProblem& built, Block& block);
+
+}  // namespace alidade::models
