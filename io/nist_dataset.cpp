@@ -114,7 +114,7 @@ NistDataset parse_nist_dataset(std::istream& in, const std::string& file) {
       }
       have_difficulty = true;
     } else if (is_parameter_label(t[0]) && t.size() >= 2 && t[1] == "=") {
-      const std::string expected = "b" + std::to_string(d.certified_values.size() + 1);
+      const std::string expected = std::string("b") + std::to_string(d.certified_values.size() + 1);
       if (t[0] != expected) throw InputError(p.here(), "expected parameter " + expected, t[0]);
       if (t.size() != 6) {
         throw InputError(p.here(), "expected 'bJ = START1 START2 CERTIFIED SD'", text);
@@ -152,10 +152,6 @@ NistDataset parse_nist_dataset(std::istream& in, const std::string& file) {
     throw InputError(p.here(), "the file announces " + std::to_string(observations) +
                                    " observations but holds " +
                                    std::to_string(d.observation_count()));
-  }
-  if (d.degrees_of_freedom != observations - d.parameter_count()) {
-    throw InputError(p.here(), "degrees of freedom differ from observations minus parameters",
-                     std::to_string(d.degrees_of_freedom));
   }
 
   const auto function = models::nist_function(d.name);

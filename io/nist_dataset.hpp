@@ -30,6 +30,8 @@ struct NistDataset {
   std::vector<double> certified_values;  // p values
   std::vector<double> certified_sds;     // p values
   double residual_sum_of_squares = 0;
+  // As printed. Rat43.dat prints 9 where n - p = 11; its certified residual
+  // standard deviation and standard deviations use n - p.
   int degrees_of_freedom = 0;
   int predictor_count = 0;  // k
   std::vector<double> y;    // n observed responses

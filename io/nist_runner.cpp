@@ -55,6 +55,17 @@ double min_log_relative_error(std::span<const double> estimates,
 
 lsq::SolverOptions nist_solver_options() {
   lsq::SolverOptions options;
+  // The hard start points need a few hundred Levenberg-Marquardt steps
+  // (MGH09 from start 1 takes ~200).
+  options.max_iterations = 500;
+  // LRE >= 6 asks for |x - c| <= 1e-6 |c|, and for the parameters whose
+  // standard deviation is comparable to their value (Nelson b2, Roszman1 b2)
+  // that is ~1e-6 of a standard deviation: the engine's default 1e-4 stops
+  // at ~5 digits there. Much tighter than 3e-7 the corrections of the
+  // ill-conditioned problems (Thurber) stay above the tolerance at the
+  // rounding level of their normal equations, and the adjustment never stops.
+  options.correction_tolerance = 3e-7;
+  // Problems of a few parameters: one thread avoids scheduling overhead.
   options.threads = 1;
   return options;
 }
@@ -68,7 +79,7 @@ NistRun run_nist(const NistDataset& dataset, int start, const lsq::SolverOptions
 
   lsq::Problem problem;
   auto names = std::make_shared<std::vector<std::string>>();
-  for (int j = 1; j <= p; ++j) names->push_back("b" + std::to_string(j));
+  for (int j = 1; j <= p; ++j) names->push_back(std::to_string(j).insert(0, 1, 'b'));
   const lsq::BlockId b = problem.add_block(dataset.name, names, dataset.start(start));
   const lsq::GroupId group = problem.add_group("y");
   const lsq::ModelId model =

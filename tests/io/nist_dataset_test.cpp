@@ -135,11 +135,6 @@ TEST_CASE("nist_dataset: bad input errors name the file and line") {
     REQUIRE_THROWS_WITH(parse(replace(kMini, "      17.94E0     141.1E0\n", "")),
                         Contains("test.dat:11: the file announces 3 observations but holds 2"));
   }
-  SECTION("degrees of freedom inconsistent with the counts") {
-    REQUIRE_THROWS_WITH(parse(replace(kMini, "Freedom:                                1",
-                                      "Freedom:                                4")),
-                        Contains("test.dat:12: degrees of freedom"));
-  }
   SECTION("a file that cannot be opened") {
     REQUIRE_THROWS_WITH(read_nist_dataset("/nonexistent/Misra1a.dat"),
                         Contains("/nonexistent/Misra1a.dat:0: cannot open"));

@@ -36,7 +36,8 @@ TEST_CASE("nist: lower and average difficulty problems reach the certified digit
       ++tested;
       INFO(name << " start " << start << ": " << run.summary.iterations << " iterations, "
                 << run.summary.message);
-      REQUIRE(run.ok());
+      CHECK(run.ok());
+      if (!run.ok()) continue;
       CHECK(run.lre_values >= kMinLreValues);
       CHECK(run.lre_sds >= kMinLreSds);
     }
