@@ -3,8 +3,10 @@
 //     PROBLEM START LRE_PARAMS LRE_SD
 // (minimum log relative errors against the certified values and standard
 // deviations, see io/nist_runner.hpp), or PROBLEM START REASON for a run
-// that did not converge. Details of runs below the target (LRE_PARAMS >= 6,
-// LRE_SD >= 4) go to stderr; the last line counts the runs on target.
+// that did not converge. After the table, comment lines (#) give the
+// iterations and the solver's message for every run below the target
+// (LRE_PARAMS >= 6 and LRE_SD >= 4), and the last line counts the runs on
+// target.
 //
 // Usage: nist DIR      (DIR holds Misra1a.dat, ..., Bennett5.dat)
 #include "io/nist_dataset.hpp"
@@ -16,6 +18,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -33,6 +36,7 @@ int main(int argc, char** argv) {
   const alidade::lsq::SolverOptions options = alidade::io::nist_solver_options();
   int runs = 0;
   int on_target = 0;
+  std::vector<std::string> notes;
   for (std::string_view name : alidade::models::nist_function_names()) {
     alidade::io::NistDataset dataset;
     try {
@@ -53,12 +57,13 @@ int main(int argc, char** argv) {
         fmt::print("{:<9} {} {}\n", name, start, run.failure);
       }
       if (!good) {
-        fmt::print(stderr, "# {} {}: {} iterations, v^T P v {:.10e} -> {:.10e}: {}\n", name, start,
-                   run.summary.iterations, run.summary.initial_vtpv, run.summary.final_vtpv,
-                   run.summary.message);
+        notes.push_back(fmt::format("# {} {}: {} iterations, v^T P v {:.10e} -> {:.10e}: {}", name,
+                                    start, run.summary.iterations, run.summary.initial_vtpv,
+                                    run.summary.final_vtpv, run.summary.message));
       }
     }
   }
+  for (const std::string& note : notes) fmt::print("{}\n", note);
   fmt::print("# {} of {} runs reach LRE_PARAMS >= {} and LRE_SD >= {}\n", on_target, runs,
              kTargetLreValues, kTargetLreSds);
   return 0;
