@@ -1,15 +1,21 @@
 // The `alidade` command: sub-commands over the adjustment engine.
 // Exit status: 0 success, 1 bad input, 2 not solvable / not converged.
-#include <CLI/CLI.hpp>
+#include "cli/command.hpp"
+#include "cli/commands.hpp"
+
+#include <iostream>
 
 int main(int argc, char** argv) {
   CLI::App app{"alidade: sparse least-squares adjustment for photogrammetry and geodesy"};
   app.set_version_flag("--version", "alidade 0.1.0");
-  app.require_subcommand(0, 1);
+  app.require_subcommand(1);
+  alidade::cli::Action action;
+  alidade::cli::add_all_commands(app, action);
   CLI11_PARSE(app, argc, argv);
-  if (app.get_subcommands().empty()) {
-    std::cout << app.help();
-    return 0;
+  try {
+    return action ? action() : alidade::cli::kSuccess;
+  } catch (const std::exception& error) {
+    std::cerr << "alidade: " << error.what() << "\n";
+    return alidade::cli::kNotSolved;
   }
-  return 0;
 }
