@@ -2,7 +2,8 @@
 // solved from both start points, agree with the certified values to at
 // least 6 significant digits and with the certified standard deviations to
 // at least 4 (the targets of the StRD literature for double precision; the
-// standard deviations test the chain residuals -> sigma0 -> cofactors).
+// standard deviations test the chain residuals -> sigma0 -> cofactors),
+// except where double precision cannot represent that many, see below.
 // Skips with a warning where the shared data are absent.
 #include "io/nist_dataset.hpp"
 #include "io/nist_runner.hpp"
@@ -10,13 +11,32 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 namespace {
 
 constexpr double kMinLreValues = 6;
 constexpr double kMinLreSds = 4;
+
+// Digits of sigma0 (hence of every standard deviation) that double
+// precision can carry. Rounding the responses to doubles and evaluating f
+// in doubles perturbs the residuals by some delta with
+// ||delta|| <= eps * ||response||, which moves v^T v by at most
+// 2 ||v|| ||delta|| and sigma0 by at most ||delta|| / ||v|| relative.
+// Only Lanczos1, whose certified RSS (1.4e-25) is at the rounding level of
+// its data, has fewer than 4 such digits (2.6); every other problem has 9 or
+// more, so the limit changes nothing there.
+double representable_lre_sds(const alidade::io::NistDataset& dataset) {
+  const auto function = alidade::models::nist_function(dataset.name);
+  double square_sum = 0;
+  for (double y : dataset.y) square_sum += std::pow(function->response(y), 2);
+  const double delta = std::numeric_limits<double>::epsilon() * std::sqrt(square_sum);
+  return -std::log10(delta / std::sqrt(dataset.residual_sum_of_squares));
+}
 
 }  // namespace
 
@@ -31,6 +51,7 @@ TEST_CASE("nist: lower and average difficulty problems reach the certified digit
   for (std::string_view name : alidade::models::nist_function_names()) {
     const auto dataset = alidade::io::read_nist_dataset(dir / (std::string(name) + ".dat"));
     if (dataset.difficulty == alidade::io::NistDifficulty::higher) continue;
+    const double min_lre_sds = std::min(kMinLreSds, representable_lre_sds(dataset));
     for (int start : {1, 2}) {
       const auto run = alidade::io::run_nist(dataset, start, options);
       ++tested;
@@ -39,7 +60,7 @@ TEST_CASE("nist: lower and average difficulty problems reach the certified digit
       CHECK(run.ok());
       if (!run.ok()) continue;
       CHECK(run.lre_values >= kMinLreValues);
-      CHECK(run.lre_sds >= kMinLreSds);
+      CHECK(run.lre_sds >= min_lre_sds);
     }
   }
   CHECK(tested == 38);  // 19 problems of lower and average difficulty, two starts each
