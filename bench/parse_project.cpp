@@ -1,0 +1,149 @@
+// Project-parsing benchmark: times io::parse_project on a large project.
+//
+// Without PROJECT it writes a synthetic block into a temporary directory
+// (removed afterwards): 100 strips of 100 photos with GPS and IMU, 1,000,000
+// tie points, and IMAGES `image` records (default 5,000,000) in an included
+// file, every point on 5 photos, a quarter of the records with sigma=.
+// It then parses the project RUNS times (default 5) and prints each wall
+// time and the median. With --write DIR it only writes the synthetic project
+// into DIR (DIR/block.adj and DIR/images.adj), e.g. to time `alidade check`.
+//
+// Usage: parse_project [--images N] [--runs R] [--write DIR | PROJECT.adj]
+#include "io/project_parser.hpp"
+#include "models/input_error.hpp"
+
+#include <fmt/core.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr int kStrips = 100;
+constexpr int kPhotosPerStrip = 100;
+constexpr int kPhotos = kStrips * kPhotosPerStrip;
+constexpr int kPoints = 1'000'000;
+constexpr int kPhotoStride = 2003;  // photos of a point: (k + j * stride) mod kPhotos, distinct
+
+void write_file(const std::filesystem::path& path, const fmt::memory_buffer& text) {
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file || std::fwrite(text.data(), 1, text.size(), file) != text.size()) {
+    throw std::runtime_error("cannot write " + path.string());
+  }
+  std::fclose(file);
+}
+
+std::filesystem::path write_project(const std::filesystem::path& dir, long images) {
+  std::mt19937_64 random(42);
+  std::uniform_real_distribution<double> coordinate(-110.0, 110.0);
+  fmt::memory_buffer main;
+  auto out = std::back_inserter(main);
+  fmt::format_to(out,
+                 "title \"parse_project benchmark\"\n"
+                 "frame utm 31N\n"
+                 "units length=m image=mm angle=deg\n"
+                 "camera dmc c=120.0 x0=0.0 y0=0.0\n"
+                 "mount m1 camera=dmc lever=0.1,-0.2,1.5 boresight=0:00:10,-0:00:05,0:01:00\n"
+                 "sigma image=3um gps=0.05 imu=0.005\n"
+                 "estimate mount.m1.lever mount.m1.boresight sigma.mount.m1.lever=0.1m\n"
+                 "include images.adj\n");
+  for (int s = 0; s < kStrips; ++s) fmt::format_to(out, "strip s{} t0=mean\n", s);
+  for (int p = 0; p < kPhotos; ++p) {
+    const int s = p / kPhotosPerStrip;
+    const double t = 1000.0 + p * 2.5;
+    const double x = 400000.0 + (p % kPhotosPerStrip) * 300.0;
+    const double y = 4500000.0 + s * 500.0;
+    fmt::format_to(out, "photo {} mount=m1 strip=s{} t={:.3f} eo={:.2f},{:.2f},1500,0,0,{}\n",
+                   100000 + p, s, t, x, y, s % 2 ? 180 : 0);
+    fmt::format_to(out, "gps {} {:.3f} {:.3f} 1501.500 sigma=0.05,0.05,0.10\n", 100000 + p, x, y);
+    fmt::format_to(out, "imu {} 0.01 -0.02 {} sigma=0.005deg\n", 100000 + p, s % 2 ? 180 : 0);
+  }
+  for (int k = 0; k < kPoints; ++k) fmt::format_to(out, "point p{}\n", k);
+  for (int k = 0; k < 20; ++k) {
+    fmt::format_to(out, "control c{} {:.3f} {:.3f} 250.0 sigma=0.02,0.02,0.03\n", k,
+                   400000.0 + k * 1000.0, 4500000.0 + k * 2000.0);
+  }
+  const std::filesystem::path project = dir / "block.adj";
+  write_file(project, main);
+
+  fmt::memory_buffer observations;
+  auto obs = std::back_inserter(observations);
+  for (long i = 0; i < images; ++i) {
+    const long point = i / 5 % kPoints;
+    const long photo = (point + (i % 5) * kPhotoStride) % kPhotos;
+    fmt::format_to(obs, "image {} p{} {:.6f} {:.6f}{}\n", 100000 + photo, point, coordinate(random),
+                   coordinate(random), i % 4 == 0 ? " sigma=0.003" : "");
+  }
+  write_file(dir / "images.adj", observations);
+  return project;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  long images = 5'000'000;
+  int runs = 5;
+  std::filesystem::path project;
+  std::filesystem::path write_only;
+  for (int i = 1; i < argc; ++i) {
+    const std::string argument = argv[i];
+    if (argument == "--images" && i + 1 < argc) {
+      images = std::stol(argv[++i]);
+    } else if (argument == "--runs" && i + 1 < argc) {
+      runs = std::max(1, std::stoi(argv[++i]));
+    } else if (argument == "--write" && i + 1 < argc) {
+      write_only = argv[++i];
+    } else if (!argument.starts_with("--") && project.empty()) {
+      project = argument;
+    } else {
+      fmt::print(stderr, "usage: {} [--images N] [--runs R] [--write DIR | PROJECT.adj]\n",
+                 argv[0]);
+      return 2;
+    }
+  }
+  if (images < 0 || images > static_cast<long>(kPoints) * 5) {
+    fmt::print(stderr, "--images: 0 to {} (each point on 5 photos)\n", kPoints * 5);
+    return 2;
+  }
+  if (!write_only.empty()) {
+    std::filesystem::create_directories(write_only);
+    fmt::print("wrote {}\n", write_project(write_only, images).string());
+    return 0;
+  }
+  std::filesystem::path temporary;
+  if (project.empty()) {
+    temporary = std::filesystem::temp_directory_path() /
+                fmt::format("alidade-parse-bench-{}", std::random_device{}());
+    std::filesystem::create_directories(temporary);
+    const auto start = std::chrono::steady_clock::now();
+    project = write_project(temporary, images);
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    fmt::print("wrote {} ({} image records) in {:.2f} s\n", project.string(), images, took.count());
+  }
+  std::vector<double> seconds;
+  int status = 0;
+  try {
+    for (int run = 0; run < runs; ++run) {
+      const auto start = std::chrono::steady_clock::now();
+      const alidade::models::Block block = alidade::io::parse_project(project);
+      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+      seconds.push_back(took.count());
+      fmt::print("run {}: {:.3f} s  ({} photos, {} points, {} image, {} gps, {} imu records)\n",
+                 run + 1, took.count(), block.photos.size(), block.points.size(),
+                 block.images.size(), block.gps.size(), block.imu.size());
+    }
+    std::sort(seconds.begin(), seconds.end());
+    fmt::print("median of {} runs: {:.3f} s\n", runs, seconds[seconds.size() / 2]);
+  } catch (const alidade::models::InputError& error) {
+    fmt::print(stderr, "{}\n", error.what());
+    status = 1;
+  }
+  if (!temporary.empty()) std::filesystem::remove_all(temporary);
+  return status;
+}
