@@ -1,0 +1,33 @@
+// Approximate values for the adjustment, so that a user never has to supply
+// them: Photo::eo for every photo and Point::approx for every tie point with
+// image observations and every control point with an unobserved coordinate.
+//
+// 1. A photo keeps its `eo=`; otherwise a photo with a GPS position and a
+//    full IMU attitude is oriented from them with the mount's lever arm and
+//    boresight (io/gps_imu_orientation.hpp).
+// 2. Known points: control points with all three coordinates given, and
+//    points with an approximation (`point ID X Y Z`, or control points'
+//    given approximation). Check points are never used.
+// 3. Repeated until nothing changes: every point still to be approximated is
+//    forward intersected from the oriented photos that see it
+//    (io/forward_intersection.hpp), and every photo not yet oriented is
+//    oriented by space resection from its image observations of known or
+//    intersected points (io/space_resection.hpp). So photos without GPS/IMU
+//    that are connected through tie points to oriented photos get oriented,
+//    one overlap per round.
+// 4. Every intersected point is intersected once more from all the photos
+//    that are then oriented. A control point's observed coordinates replace
+//    the intersected ones in its approximation.
+//
+// Anything that cannot be approximated is an InputError at the photo's or
+// point's record (Photo::where, Point::where) saying why; photos are reported
+// before points, whose failure usually follows from theirs.
+#pragma once
+
+#include "models/block.hpp"
+
+namespace alidade::io {
+
+void compute_approximations(models::Block& block);
+
+}  // namespace alidade::io
