@@ -4,3 +4,6 @@ add_library(alidade_io ${io_sources})
 add_library(alidade::io ALIAS alidade_io)
 target_include_directories(alidade_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(alidade_io PUBLIC alidade::models fmt::fmt nlohmann_json::nlohmann_json)
+# BAL problem files may be bzip2-compressed.
+find_package(BZip2 REQUIRED)
+target_link_libraries(alidade_io PRIVATE BZip2::BZip2)
