@@ -27,7 +27,7 @@ struct RecordKind {
 };
 
 // Every record but `include`, the most frequent first.
-constexpr std::array<RecordKind, 18> kRecords{{
+constexpr std::array<RecordKind, 19> kRecords{{
     {"image", [](Record& r, Units& u, ParseState& s) { read_image(r, u, s); }},
     {"gps", [](Record& r, Units& u, ParseState& s) { read_gps(r, u, s); }},
     {"imu", [](Record& r, Units& u, ParseState& s) { read_imu(r, u, s); }},
@@ -43,6 +43,7 @@ constexpr std::array<RecordKind, 18> kRecords{{
     {"frame", [](Record& r, Units& u, ParseState& s) { read_frame(r, u, s); }},
     {"sigma", [](Record& r, Units& u, ParseState& s) { read_sigma(r, u, s); }},
     {"estimate", [](Record& r, Units& u, ParseState& s) { read_estimate(r, u, s); }},
+    {"adjust", [](Record& r, Units&, ParseState& s) { read_adjust(r, s); }},
     {"gps_drift", [](Record& r, Units&, ParseState& s) { read_gps_drift(r, s); }},
     {"imu_drift", [](Record& r, Units&, ParseState& s) { read_imu_drift(r, s); }},
     {"datum_transfer", [](Record& r, Units&, ParseState& s) { read_datum_transfer(r, s); }},

@@ -174,17 +174,26 @@ Component parse_component(std::string_view text, Kind kind, const SourcePosition
   Component component;
   component.text = text;
   component.number = leading_number(text, text, position, component.unit);
+  if (!component.unit.empty()) {
+    const char next = component.unit.front();
+    if (next == ',')
+      fail(position, "expected one value (decimals take a point, not a comma)", text);
+    if (is_digit(next) || next == '.' || next == '+' || next == '-') {
+      fail(position, "expected a number", text);
+    }
+  }
   return component;
 }
 
-double to_si(const Component& component, std::string_view unit, Kind kind, const Units& units,
-             const SourcePosition& position) {
+// `shown` is the text that carries the unit, for messages.
+double to_si(const Component& component, std::string_view unit, std::string_view shown, Kind kind,
+             const Units& units, const SourcePosition& position) {
   if (component.dms) return component.number;
   const auto factor = unit_factor(unit, kind, units);
   if (!factor) {
     fail(position,
          std::string("unknown unit '") + std::string(unit) + "': expected " + kind_name(kind),
-         component.text);
+         shown);
   }
   const double value = component.number * *factor;
   if (!std::isfinite(value)) fail(position, "number out of range", component.text);
@@ -239,14 +248,14 @@ int parse_integer(std::string_view text, const SourcePosition& position) {
 double parse_quantity(std::string_view text, Kind kind, const Units& units,
                       const SourcePosition& position) {
   const Component component = parse_component(text, kind, position, false);
-  return to_si(component, component.unit, kind, units, position);
+  return to_si(component, component.unit, component.text, kind, units, position);
 }
 
 std::optional<double> parse_observed_quantity(std::string_view text, Kind kind, const Units& units,
                                               const SourcePosition& position) {
   const Component component = parse_component(text, kind, position, true);
   if (component.missing) return std::nullopt;
-  return to_si(component, component.unit, kind, units, position);
+  return to_si(component, component.unit, component.text, kind, units, position);
 }
 
 void parse_vector(std::string_view text, std::span<const Kind> kinds, const Units& units,
@@ -274,8 +283,9 @@ void parse_vector(std::string_view text, std::span<const Kind> kinds, const Unit
     // One value for every component, converted with each component's kind.
     for (std::size_t i = 0; i < kinds.size(); ++i) {
       const Component one = parse_component(parts[0], kinds[i], position, allow_missing);
-      values[i] = one.missing ? std::nullopt
-                              : std::optional(to_si(one, one.unit, kinds[i], units, position));
+      values[i] = one.missing
+                      ? std::nullopt
+                      : std::optional(to_si(one, one.unit, one.text, kinds[i], units, position));
     }
     return;
   }
@@ -289,15 +299,15 @@ void parse_vector(std::string_view text, std::span<const Kind> kinds, const Unit
       values[i] = std::nullopt;
       continue;
     }
-    std::string_view unit = component.unit;
-    if (unit.empty() && !component.dms) {
-      std::size_t last = i;
+    std::size_t carrier = i;  // the component whose unit applies
+    if (component.unit.empty() && !component.dms) {
       for (std::size_t j = i + 1; j < count; ++j) {
-        if (kinds[j] == kinds[i]) last = j;
+        if (kinds[j] == kinds[i]) carrier = j;
       }
-      if (!components[last].dms) unit = components[last].unit;
+      if (components[carrier].dms) carrier = i;
     }
-    values[i] = to_si(component, unit, kinds[i], units, position);
+    values[i] = to_si(component, components[carrier].unit, components[carrier].text, kinds[i],
+                      units, position);
   }
 }
 

@@ -1,0 +1,24 @@
+# libFuzzer targets (docs/fuzzing.md), built when ALIDADE_FUZZ is ON with clang.
+# The parser's sources are compiled into each target with coverage and
+# sanitizer instrumentation, so the targets need neither lsq nor models'
+# sources (the parser uses only the header-only models/block.hpp and
+# models/input_error.hpp).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "ALIDADE_FUZZ is ON but ${CMAKE_CXX_COMPILER_ID} is not clang: no fuzz targets")
+  return()
+endif()
+
+set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+
+set(project_parser_sources
+  id_index.cpp huge_pages.cpp parameter_components.cpp project_parser.cpp quantity.cpp record.cpp
+  records_estimate.cpp records_observations.cpp records_points.cpp records_sensors.cpp
+  records_settings.cpp reference_resolver.cpp source_position.cpp text_file.cpp tokenizer.cpp
+  utf8.cpp)
+list(TRANSFORM project_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/io/)
+
+add_executable(project_parser_fuzz project_parser_fuzz.cpp ${project_parser_sources})
+target_include_directories(project_parser_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(project_parser_fuzz PRIVATE Eigen3::Eigen)
+target_compile_options(project_parser_fuzz PRIVATE ${fuzz_flags})
+target_link_options(project_parser_fuzz PRIVATE ${fuzz_flags})
