@@ -2,11 +2,12 @@
 // in its own cli/<name>_command.cpp and is added here with one line.
 #include "cli/commands.hpp"
 
+#include "cli/bal_command.hpp"
+
 namespace alidade::cli {
 
 void add_all_commands(CLI::App& app, Action& action) {
-  (void)app;
-  (void)action;
+  add_bal_command(app, action);
 }
 
 }  // namespace alidade::cli

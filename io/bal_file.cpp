@@ -110,6 +110,35 @@ std::string decompress_bzip2(std::FILE* in, const std::string& file) {
   }
 }
 
+// Minimal constraints of the datum (see make_bal_problem in bal_file.hpp).
+void hold_datum(const BalProblem& bal, const std::vector<lsq::BlockId>& cameras,
+                lsq::Problem& problem) {
+  for (int c = 0; c < 6; ++c)
+    problem.set_component_state(cameras[0], c, lsq::ComponentState::fixed);
+  const auto centre_and_rotation = [&](int camera, Eigen::Matrix3d& R) {
+    const Eigen::Map<const Eigen::Vector3d> w(bal.cameras.data() + 9 * size_t(camera));
+    const Eigen::Map<const Eigen::Vector3d> t(bal.cameras.data() + 9 * size_t(camera) + 3);
+    R = models::angle_axis_matrix(w, nullptr);
+    return Eigen::Vector3d(-R.transpose() * t);
+  };
+  Eigen::Matrix3d R;
+  const Eigen::Vector3d c0 = centre_and_rotation(0, R);
+  int farthest = 0;
+  double largest_distance2 = 0;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // R_j (C_j - C_0)
+  for (int j = 1; j < bal.camera_count; ++j) {
+    const Eigen::Vector3d d = centre_and_rotation(j, R) - c0;
+    if (d.squaredNorm() <= largest_distance2) continue;
+    farthest = j;
+    largest_distance2 = d.squaredNorm();
+    direction = R * d;
+  }
+  if (farthest == 0) return;
+  int component = 0;
+  direction.cwiseAbs().maxCoeff(&component);
+  problem.set_component_state(cameras[farthest], 3 + component, lsq::ComponentState::fixed);
+}
+
 }  // namespace
 
 BalProblem parse_bal(std::string_view text, const std::string& file) {
@@ -178,6 +207,7 @@ lsq::Problem make_bal_problem(const BalProblem& bal) {
     const double data[] = {o.x, o.y};
     problem.add_observation_sigmas(model, blocks, data, sigmas, group);
   }
+  hold_datum(bal, cameras, problem);
   return problem;
 }
 

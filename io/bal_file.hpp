@@ -44,8 +44,17 @@ BalProblem read_bal_file(const std::filesystem::path& path);
 // complement); one BalCameraObservationModel observation per image point
 // with sigma 1 pixel in both coordinates, all in one group "image", in the
 // file's order. So v^T P v is the sum of squared pixel residuals, twice the
-// cost that Ceres reports. Every parameter is free (no datum is imposed: the
-// BAL reference adjusts the free network).
+// cost that Ceres reports.
+//
+// Datum: a similarity transformation of the whole scene (rotation 3,
+// translation 3, scale 1) changes no residual, so the free network has 7
+// undetermined directions. They are removed by minimal constraints, which
+// leave the minimum of v^T P v unchanged: camera 0's w and t are held fixed
+// (rotation and translation), and so is one translation component of the
+// camera j whose centre C_j = -R_j^T t_j lies farthest from C_0: scaling by
+// s about C_0 moves t_j by -(s - 1) R_j (C_j - C_0), and the component with
+// the largest |R_j (C_j - C_0)| is held (scale). With a single camera only
+// camera 0's w and t are held.
 lsq::Problem make_bal_problem(const BalProblem& bal);
 
 }  // namespace alidade::io

@@ -70,7 +70,7 @@ TEST_CASE("bal file: a tiny problem is read as written") {
   CHECK(bal.points[3] == -2);
 }
 
-TEST_CASE("bal file: the problem has reduced cameras, eliminated points, sigma 1 pixel") {
+TEST_CASE("bal file: the problem has reduced cameras, eliminated points, sigma 1 pixel, a datum") {
   const auto problem = make_bal_problem(parse_bal(kTiny, "tiny.txt"));
   REQUIRE(problem.block_count() == 4);
   CHECK(problem.block_name(0) == "camera.0");
@@ -80,7 +80,13 @@ TEST_CASE("bal file: the problem has reduced cameras, eliminated points, sigma 1
   CHECK(problem.is_eliminated(3));
   CHECK(problem.component_name(1, 6) == "camera.1.f");
   CHECK(problem.observation_count() == 4);
-  CHECK(problem.unknown_count() == 24);
+  // Datum: camera 0's w and t, and camera 1's t_z (its centre lies 10 along
+  // z from camera 0's) are held: 24 - 7 unknowns.
+  CHECK(problem.unknown_count() == 17);
+  for (int c = 0; c < 6; ++c) CHECK(problem.state(0, c) == alidade::lsq::ComponentState::fixed);
+  CHECK(problem.state(0, 6) == alidade::lsq::ComponentState::free);
+  CHECK(problem.state(1, 5) == alidade::lsq::ComponentState::fixed);
+  CHECK(problem.state(1, 3) == alidade::lsq::ComponentState::free);
   CHECK(alidade::lsq::weighted_square_sum(problem) == Approx(2.5).epsilon(1e-14));
 }
 

@@ -1,0 +1,67 @@
+// The `bal` sub-command (see bal_command.hpp).
+#include "cli/bal_command.hpp"
+
+#include "io/bal_file.hpp"
+#include "lsq/adjustment.hpp"
+#include "models/input_error.hpp"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+namespace alidade::cli {
+namespace {
+
+struct BalArguments {
+  std::string file;
+  int threads = 0;
+  int iterations = 50;
+};
+
+int run_bal(const BalArguments& arguments) {
+  io::BalProblem bal;
+  try {
+    bal = io::read_bal_file(arguments.file);
+  } catch (const models::InputError& error) {
+    fmt::print(stderr, "alidade bal: {}\n", error.what());
+    return kBadInput;
+  }
+  lsq::Problem problem = io::make_bal_problem(bal);
+  lsq::SolverOptions options;
+  options.threads = arguments.threads;
+  options.max_iterations = arguments.iterations;
+  options.on_iteration = [](const lsq::IterationInfo& info) {
+    fmt::print(stderr, "{:3d}  cost {:.6e}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s{}\n",
+               info.iteration, info.vtpv / 2, info.max_correction_ratio, info.lambda, info.seconds,
+               info.accepted ? "" : "  (rejected)");
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const lsq::SolverSummary summary = lsq::Adjustment(problem, options).solve();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print("initial cost: {:.10e}\nfinal cost: {:.10e}\niterations: {}\ntime: {:.3f} s\n",
+             summary.initial_vtpv / 2, summary.final_vtpv / 2, summary.iterations, seconds);
+  if (!summary.converged()) {
+    fmt::print(stderr, "alidade bal: {}\n", summary.message);
+    return kNotSolved;
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+void add_bal_command(CLI::App& app, Action& action) {
+  auto arguments = std::make_shared<BalArguments>();
+  CLI::App* command =
+      app.add_subcommand("bal", "adjust a Bundle Adjustment in the Large problem (BAL format)");
+  command->add_option("problem", arguments->file, "PROBLEM.txt or PROBLEM.txt.bz2")->required();
+  command->add_option("--threads", arguments->threads, "threads of the assembly (0: all)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--iterations", arguments->iterations, "maximum number of iterations")
+      ->check(CLI::PositiveNumber);
+  command->callback([&action, arguments] { action = [arguments] { return run_bal(*arguments); }; });
+}
+
+}  // namespace alidade::cli

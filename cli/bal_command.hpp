@@ -1,0 +1,20 @@
+// `alidade bal PROBLEM.txt[.bz2] [--threads N] [--iterations N]`: adjusts a
+// Bundle Adjustment in the Large problem (io/bal_file.hpp) and prints one
+// line per iteration on stderr, then on stdout
+//     initial cost: X
+//     final cost: Y
+//     iterations: K
+//     time: S s
+// with cost = v^T P v / 2 (half the sum of squared pixel residuals, as Ceres
+// reports it) and S the wall time of the adjustment (reading excluded).
+// Exit status per cli/command.hpp: 1 for a malformed file, 2 when the
+// adjustment does not converge or is not solvable.
+#pragma once
+
+#include "cli/command.hpp"
+
+namespace alidade::cli {
+
+void add_bal_command(CLI::App& app, Action& action);
+
+}  // namespace alidade::cli
