@@ -106,8 +106,9 @@ std::vector<std::optional<ExteriorOrientation>> eo_from_gps_imu(const models::Bl
     const auto& gps = block.gps[gps_of_photo[p]];
     const Eigen::Vector3d opk =
         attitude_rad(block, mount, block.imu[imu_of_photo[p]], gps.position_m);
-    const Eigen::Vector3d x0 =
-        position_m(block, mount, gps, opk, antenna_velocity_m_s(block, p, gps_of_photo));
+    const Eigen::Vector3d velocity_m_s =
+        mount.sync_s == 0 ? Eigen::Vector3d::Zero() : antenna_velocity_m_s(block, p, gps_of_photo);
+    const Eigen::Vector3d x0 = position_m(block, mount, gps, opk, velocity_m_s);
     eo[p] = ExteriorOrientation{x0.x(), x0.y(), x0.z(), opk.x(), opk.y(), opk.z()};
   }
   return eo;

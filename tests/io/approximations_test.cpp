@@ -3,6 +3,7 @@
 // frames local, utm and geocentric (synthetic_block.hpp).
 #include "io/approximations.hpp"
 
+#include "models/problem_builder.hpp"
 #include "synthetic_block.hpp"
 
 #include <catch2/catch.hpp>
@@ -62,6 +63,29 @@ TEST_CASE("approximations: GPS/IMU with the true lever arm and boresight give th
   const double point_m = largest_point_error_m(s);
   INFO("point error " << std::scientific << point_m << " m");
   CHECK(point_m < 1e-8);
+  // Every photo and tie point the adjustment needs has its approximation.
+  CHECK_NOTHROW(models::build_problem(s.block));
+}
+
+TEST_CASE("approximations: the synchronisation term v dt is taken out of the GPS position",
+          "[approximations]") {
+  SyntheticBlock s = make_block({});
+  auto& mount = s.block.mounts[0];
+  mount.sync_s = 0.002;  // 2 ms at 70 m/s: 14 cm
+  const Eigen::Vector3d velocity_m_s(70, 1, 0);
+  for (size_t p = 0; p < s.block.photos.size(); ++p) {
+    s.block.photos[p].velocity_m_s = velocity_m_s;
+    s.block.gps[p] =
+        predicted_gps(s.block.frame, mount, static_cast<int>(p), s.true_eo[p], velocity_m_s);
+    s.block.imu[p] = predicted_imu(s.block.frame, mount, static_cast<int>(p), s.true_eo[p],
+                                   s.block.gps[p].position_m);
+  }
+  compute_approximations(s.block);
+  // Rounding, as without synchronisation; ignoring v dt would leave 14 cm.
+  const EoError e = largest_eo_error(s);
+  INFO("eo error " << std::scientific << e.position_m << " m, " << e.angle_rad << " rad");
+  CHECK(e.position_m < 1e-8);
+  CHECK(e.angle_rad < 1e-13);
 }
 
 TEST_CASE("approximations: space resection from control points orients photos without GPS/IMU",

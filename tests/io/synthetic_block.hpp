@@ -147,14 +147,19 @@ inline Eigen::Vector2d measured_point(const models::Camera& camera, const Eigen:
   return xy;
 }
 
-inline models::GpsObservation predicted_gps(const models::Frame& frame, const models::Mount& mount,
-                                            int photo, const ExteriorOrientation& eo) {
+// The antenna position the GPS model predicts for photo p with the mount's
+// lever arm and synchronisation dt (antenna velocity `velocity_m_s`).
+inline models::GpsObservation predicted_gps(
+    const models::Frame& frame, const models::Mount& mount, int photo,
+    const ExteriorOrientation& eo, const Eigen::Vector3d& velocity_m_s = Eigen::Vector3d::Zero()) {
   const models::GpsObservationModel model(frame);
   const double zero[7] = {0, 0, 0, 0, 0, 0, 0};
-  const double* blocks[6] = {eo.data(), mount.lever_m_camera.data(), zero, zero, zero, zero};
+  const double* blocks[6] = {eo.data(),    mount.lever_m_camera.data(), zero, zero, zero,
+                             &mount.sync_s};
   Eigen::Vector3d observed(eo[0], eo[1], eo[2]);
   for (int i = 0; i < 2; ++i) {
-    const double data[7] = {observed.x(), observed.y(), observed.z(), 0, 0, 0, 0};
+    const double data[7] = {observed.x(),     observed.y(),     observed.z(),    0,
+                            velocity_m_s.x(), velocity_m_s.y(), velocity_m_s.z()};
     Eigen::Vector3d residual;
     model.evaluate(data, blocks, residual.data(), nullptr);
     observed += residual;
