@@ -60,7 +60,7 @@ class Approximator {
       if (intersected + resected == 0) break;
     }
     report_photo_failures();
-    reintersect();
+    if (resected_any_) reintersect();
     report_point_failures();
     store();
   }
@@ -79,12 +79,11 @@ class Approximator {
         point_m_[q] = point.approx;
       else if (fully_given(point))
         point_m_[q] = point.given;
-      else if (needs_approximation(point, static_cast<int>(images_of_point_[q].size())))
-        pending_points_.push_back(static_cast<int>(q));
-      if (point.kind == PointKind::control && !point.approx && !fully_given(point) &&
-          images_of_point_[q].empty())
+      else if (point.kind == PointKind::control && images_of_point_[q].empty())
         point_failure_[q] =
             "control point has unobserved coordinates and no image points to intersect them from";
+      else if (needs_approximation(point, static_cast<int>(images_of_point_[q].size())))
+        pending_points_.push_back(static_cast<int>(q));
     }
   }
 
@@ -113,6 +112,7 @@ class Approximator {
       const Resection r = resect_photo(collinearity_, images_of_photo_[p], point_m_);
       if (r.eo) {
         eo_[p] = r.eo;
+        resected_any_ = true;
         ++done;
       } else {
         photo_failure_[p] =
@@ -163,6 +163,7 @@ class Approximator {
   std::vector<std::optional<Eigen::Vector3d>> point_m_;  // known or intersected
   std::vector<int> pending_points_, intersected_;
   std::vector<std::string> photo_failure_, point_failure_;
+  bool resected_any_ = false;
 };
 
 }  // namespace

@@ -4,10 +4,12 @@
 //
 // 1. A photo keeps its `eo=`; otherwise a photo with a GPS position and a
 //    full IMU attitude is oriented from them with the mount's lever arm and
-//    boresight (io/gps_imu_orientation.hpp).
-// 2. Known points: control points with all three coordinates given, and
-//    points with an approximation (`point ID X Y Z`, or control points'
-//    given approximation). Check points are never used.
+//    boresight (io/gps_imu_orientation.hpp). Photos with neither (a GPS
+//    position alone, or an IMU attitude without heading, included) are left
+//    to space resection.
+// 2. Known points: points with an approximation (Point::approx, e.g.
+//    `point ID X Y Z`) and control points with all three coordinates given.
+//    Check points and their image observations are never used.
 // 3. Repeated until nothing changes: every point still to be approximated is
 //    forward intersected from the oriented photos that see it
 //    (io/forward_intersection.hpp), and every photo not yet oriented is
@@ -15,9 +17,9 @@
 //    intersected points (io/space_resection.hpp). So photos without GPS/IMU
 //    that are connected through tie points to oriented photos get oriented,
 //    one overlap per round.
-// 4. Every intersected point is intersected once more from all the photos
-//    that are then oriented. A control point's observed coordinates replace
-//    the intersected ones in its approximation.
+// 4. When photos were resected, every intersected point is intersected once
+//    more from all the photos that are then oriented. A control point's observed coordinates
+//    replace the intersected ones in its approximation.
 //
 // Anything that cannot be approximated is an InputError at the photo's or
 // point's record (Photo::where, Point::where) saying why; photos are reported

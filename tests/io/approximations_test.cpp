@@ -212,3 +212,24 @@ TEST_CASE("approximations: a tie point seen in one photo is an InputError naming
     CHECK(what.find("1 oriented photo") != std::string::npos);
   }
 }
+
+TEST_CASE("approximations: a height-only control point without image points is an InputError",
+          "[approximations]") {
+  SyntheticBlock s = make_block({});
+  models::Point height_only;
+  height_only.id = "h1";
+  height_only.kind = PointKind::control;
+  height_only.observed = {false, false, true};
+  height_only.given = {0, 0, 200};
+  height_only.where = {kFile, 999};
+  s.block.points.push_back(height_only);
+  try {
+    compute_approximations(s.block);
+    FAIL("no InputError");
+  } catch (const models::InputError& e) {
+    const std::string what = e.what();
+    CAPTURE(what);
+    CHECK(what.rfind("block.adj:999: ", 0) == 0);
+    CHECK(what.find("no image points") != std::string::npos);
+  }
+}
