@@ -95,6 +95,7 @@ TEST_CASE("approximations: space resection from control points orients photos wi
   BlockSpec spec;
   spec.frame = kind;
   spec.tilt_rad = 0.03;  // 1.7 deg: the level start is not the solution
+  spec.strips = 2;       // kappa 0 and pi
   SyntheticBlock s = make_block(spec);
   s.block.gps.clear();
   s.block.imu.clear();
