@@ -203,6 +203,17 @@ TEST_CASE("simulator: without noise every observation is the model's prediction 
   }
 }
 
+TEST_CASE("simulator: an Ebner camera's observations are the model's prediction too",
+          "[simulator]") {
+  SimulationSpec spec = rich_spec(FrameKind::utm);
+  spec.add_noise = false;
+  spec.camera.calibration = CalibrationModel::ebner;
+  spec.camera.ebner = {2e-5, -1e-5, 1e-3, -2e-3, 5e-4, 8e-4, 1e-2, -1e-2, 2e-2, 1e-2, -5e-2, 4e-2};
+  const SimulatedBlock sim = simulate(spec);
+  // As above: 2e-13 m of rounding; the 12 terms reach tens of um at the corners.
+  CHECK(residuals_at_truth(sim).max_abs.at(ObservationKind::image) < 1e-12);
+}
+
 TEST_CASE("simulator: with noise the residuals at the truth have the stated sigma", "[simulator]") {
   for (FrameKind kind : {FrameKind::geocentric, FrameKind::utm}) {
     const SimulatedBlock sim = simulate(rich_spec(kind));
