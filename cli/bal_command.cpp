@@ -18,6 +18,7 @@ struct BalArguments {
   std::string file;
   int threads = 0;
   int iterations = 50;
+  double correction_tolerance = lsq::SolverOptions{}.correction_tolerance;
 };
 
 int run_bal(const BalArguments& arguments) {
@@ -32,6 +33,7 @@ int run_bal(const BalArguments& arguments) {
   lsq::SolverOptions options;
   options.threads = arguments.threads;
   options.max_iterations = arguments.iterations;
+  options.correction_tolerance = arguments.correction_tolerance;
   options.on_iteration = [](const lsq::IterationInfo& info) {
     fmt::print(stderr, "{:3d}  cost {:.6e}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s{}\n",
                info.iteration, info.vtpv / 2, info.max_correction_ratio, info.lambda, info.seconds,
@@ -61,6 +63,11 @@ void add_bal_command(CLI::App& app, Action& action) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--iterations", arguments->iterations, "maximum number of iterations")
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--correction-tolerance", arguments->correction_tolerance,
+                   "convergence: every |correction| below this times its sigma")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command->callback([&action, arguments] { action = [arguments] { return run_bal(*arguments); }; });
 }
 

@@ -1,6 +1,7 @@
-// `alidade bal PROBLEM.txt[.bz2] [--threads N] [--iterations N]`: adjusts a
-// Bundle Adjustment in the Large problem (io/bal_file.hpp) and prints one
-// line per iteration on stderr, then on stdout
+// `alidade bal PROBLEM.txt[.bz2] [--threads N] [--iterations N] [--correction-tolerance T]`:
+// adjusts a Bundle Adjustment in the Large problem (io/bal_file.hpp) with the
+// engine's default solver options (lsq/solver.hpp) except those given, and
+// prints one line per iteration on stderr, then on stdout
 //     initial cost: X
 //     final cost: Y
 //     iterations: K
