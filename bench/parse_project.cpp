@@ -3,12 +3,15 @@
 // Without PROJECT it writes a synthetic block into a temporary directory
 // (removed afterwards): 100 strips of 100 photos with GPS and IMU, 1,000,000
 // tie points, and IMAGES `image` records (default 5,000,000) in an included
-// file, every point on 5 photos, a quarter of the records with sigma=.
+// file, every point on 5 photos, a quarter of the records with sigma=. The
+// include stands after the declarations; with --forward it stands first, so
+// that every image record names a photo and a point declared later (the
+// parser's slower path).
 // It then parses the project RUNS times (default 5) and prints each wall
 // time and the median. With --write DIR it only writes the synthetic project
 // into DIR (DIR/block.adj and DIR/images.adj), e.g. to time `alidade check`.
 //
-// Usage: parse_project [--images N] [--runs R] [--write DIR | PROJECT.adj]
+// Usage: parse_project [--images N] [--runs R] [--forward] [--write DIR | PROJECT.adj]
 #include "io/project_parser.hpp"
 #include "models/input_error.hpp"
 
@@ -18,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -39,7 +43,7 @@ void write_file(const std::filesystem::path& path, const fmt::memory_buffer& tex
   std::fclose(file);
 }
 
-std::filesystem::path write_project(const std::filesystem::path& dir, long images) {
+std::filesystem::path write_project(const std::filesystem::path& dir, long images, bool forward) {
   std::mt19937_64 random(42);
   std::uniform_real_distribution<double> coordinate(-110.0, 110.0);
   fmt::memory_buffer main;
@@ -51,8 +55,8 @@ std::filesystem::path write_project(const std::filesystem::path& dir, long image
                  "camera dmc c=120.0 x0=0.0 y0=0.0\n"
                  "mount m1 camera=dmc lever=0.1,-0.2,1.5 boresight=0:00:10,-0:00:05,0:01:00\n"
                  "sigma image=3um gps=0.05 imu=0.005\n"
-                 "estimate mount.m1.lever mount.m1.boresight sigma.mount.m1.lever=0.1m\n"
-                 "include images.adj\n");
+                 "estimate mount.m1.lever mount.m1.boresight sigma.mount.m1.lever=0.1m\n");
+  if (forward) fmt::format_to(out, "include images.adj\n");
   for (int s = 0; s < kStrips; ++s) fmt::format_to(out, "strip s{} t0=mean\n", s);
   for (int p = 0; p < kPhotos; ++p) {
     const int s = p / kPhotosPerStrip;
@@ -69,6 +73,7 @@ std::filesystem::path write_project(const std::filesystem::path& dir, long image
     fmt::format_to(out, "control c{} {:.3f} {:.3f} 250.0 sigma=0.02,0.02,0.03\n", k,
                    400000.0 + k * 1000.0, 4500000.0 + k * 2000.0);
   }
+  if (!forward) fmt::format_to(out, "include images.adj\n");
   const std::filesystem::path project = dir / "block.adj";
   write_file(project, main);
 
@@ -89,6 +94,7 @@ std::filesystem::path write_project(const std::filesystem::path& dir, long image
 int main(int argc, char** argv) {
   long images = 5'000'000;
   int runs = 5;
+  bool forward = false;
   std::filesystem::path project;
   std::filesystem::path write_only;
   for (int i = 1; i < argc; ++i) {
@@ -97,12 +103,15 @@ int main(int argc, char** argv) {
       images = std::stol(argv[++i]);
     } else if (argument == "--runs" && i + 1 < argc) {
       runs = std::max(1, std::stoi(argv[++i]));
+    } else if (argument == "--forward") {
+      forward = true;
     } else if (argument == "--write" && i + 1 < argc) {
       write_only = argv[++i];
     } else if (!argument.starts_with("--") && project.empty()) {
       project = argument;
     } else {
-      fmt::print(stderr, "usage: {} [--images N] [--runs R] [--write DIR | PROJECT.adj]\n",
+      fmt::print(stderr,
+                 "usage: {} [--images N] [--runs R] [--forward] [--write DIR | PROJECT.adj]\n",
                  argv[0]);
       return 2;
     }
@@ -113,7 +122,7 @@ int main(int argc, char** argv) {
   }
   if (!write_only.empty()) {
     std::filesystem::create_directories(write_only);
-    fmt::print("wrote {}\n", write_project(write_only, images).string());
+    fmt::print("wrote {}\n", write_project(write_only, images, forward).string());
     return 0;
   }
   std::filesystem::path temporary;
@@ -122,24 +131,31 @@ int main(int argc, char** argv) {
                 fmt::format("alidade-parse-bench-{}", std::random_device{}());
     std::filesystem::create_directories(temporary);
     const auto start = std::chrono::steady_clock::now();
-    project = write_project(temporary, images);
+    project = write_project(temporary, images, forward);
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     fmt::print("wrote {} ({} image records) in {:.2f} s\n", project.string(), images, took.count());
   }
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpu_seconds;
   int status = 0;
   try {
     for (int run = 0; run < runs; ++run) {
       const auto start = std::chrono::steady_clock::now();
+      const std::clock_t cpu_start = std::clock();
       const alidade::models::Block block = alidade::io::parse_project(project);
+      const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
       const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
       seconds.push_back(took.count());
-      fmt::print("run {}: {:.3f} s  ({} photos, {} points, {} image, {} gps, {} imu records)\n",
-                 run + 1, took.count(), block.photos.size(), block.points.size(),
-                 block.images.size(), block.gps.size(), block.imu.size());
+      cpu_seconds.push_back(cpu);
+      fmt::print(
+          "run {}: {:.3f} s wall, {:.3f} s CPU  ({} photos, {} points, {} image, {} gps, {} imu "
+          "records)\n",
+          run + 1, took.count(), cpu, block.photos.size(), block.points.size(), block.images.size(),
+          block.gps.size(), block.imu.size());
     }
     std::sort(seconds.begin(), seconds.end());
-    fmt::print("median of {} runs: {:.3f} s\n", runs, seconds[seconds.size() / 2]);
+    std::sort(cpu_seconds.begin(), cpu_seconds.end());
+    fmt::print("median of {} runs: {:.3f} s wall, {:.3f} s CPU\n", runs,
+               seconds[seconds.size() / 2], cpu_seconds[cpu_seconds.size() / 2]);
   } catch (const alidade::models::InputError& error) {
     fmt::print(stderr, "{}\n", error.what());
     status = 1;

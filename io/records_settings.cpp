@@ -28,9 +28,6 @@ void claim_once(const Record& record, ParseState& state) {
 template <std::size_t N>
 unsigned parse_flags(const Token& token, const std::array<std::string_view, N>& allowed,
                      const Record& record) {
-  std::string expected;
-  for (std::string_view word : allowed)
-    expected += (expected.empty() ? "" : ",") + std::string(word);
   unsigned flags = 0;
   std::string_view rest = token.value;
   while (true) {
@@ -38,9 +35,15 @@ unsigned parse_flags(const Token& token, const std::array<std::string_view, N>& 
     const std::string_view word = rest.substr(0, comma);
     std::size_t i = 0;
     while (i < N && allowed[i] != word) ++i;
-    if (i == N)
-      record.fail("expected " + std::string(token.key) + "= a list of " + expected, token.text);
-    if (flags & (1u << i)) record.fail("'" + std::string(word) + "' listed twice", token.text);
+    if (i == N) {
+      std::string message = "expected ";
+      message.append(token.key).append("= a list of ");
+      for (std::size_t k = 0; k < N; ++k) message.append(k ? "," : "").append(allowed[k]);
+      record.fail(message, token.text);
+    }
+    if (flags & (1u << i)) {
+      record.fail(std::string("'").append(word).append("' listed twice"), token.text);
+    }
     flags |= 1u << i;
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);

@@ -52,7 +52,8 @@ void resolve_images(ParseState& state) {
   auto& images = state.block.images;
   for (const auto& forward : state.forward_images) {
     models::ImageObservation& image = images[forward.image];
-    if (image.photo < 0) image.photo = lookup(state.photos, forward.photo, "photo", image.where);
+    if (image.photo < 0) image.photo = state.photo_index(forward.photo);
+    if (image.photo < 0) fail_at(image.where, "undeclared photo", forward.photo);
     if (image.point < 0) image.point = lookup(state.points, forward.point, "point", image.where);
   }
   // Point measured twice on one photo: bucket the images by photo (stable),

@@ -15,10 +15,11 @@ set(project_parser_sources
   records_estimate.cpp records_observations.cpp records_points.cpp records_sensors.cpp
   records_settings.cpp reference_resolver.cpp source_position.cpp text_file.cpp tokenizer.cpp
   utf8.cpp)
-list(TRANSFORM project_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/io/)
+get_filename_component(alidade_root ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+list(TRANSFORM project_parser_sources PREPEND ${alidade_root}/io/)
 
 add_executable(project_parser_fuzz project_parser_fuzz.cpp ${project_parser_sources})
-target_include_directories(project_parser_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(project_parser_fuzz PRIVATE ${alidade_root})
 target_link_libraries(project_parser_fuzz PRIVATE Eigen3::Eigen)
 target_compile_options(project_parser_fuzz PRIVATE ${fuzz_flags})
 target_link_options(project_parser_fuzz PRIVATE ${fuzz_flags})
