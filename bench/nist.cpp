@@ -28,16 +28,24 @@ constexpr double kTargetLreSds = 4;
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    fmt::print(stderr, "usage: {} DIR   (the folder of the NIST StRD .dat files)\n", argv[0]);
+  if (argc < 2) {
+    fmt::print(stderr,
+               "usage: {} DIR [PROBLEM...]   (the folder of the NIST StRD .dat files; all "
+               "problems unless some are named)\n",
+               argv[0]);
     return 2;
+  }
+  std::vector<std::string_view> names(argv + 2, argv + argc);
+  if (names.empty()) {
+    const auto all = alidade::models::nist_function_names();
+    names.assign(all.begin(), all.end());
   }
   const std::filesystem::path dir = argv[1];
   const alidade::lsq::SolverOptions options = alidade::io::nist_solver_options();
   int runs = 0;
   int on_target = 0;
   std::vector<std::string> notes;
-  for (std::string_view name : alidade::models::nist_function_names()) {
+  for (std::string_view name : names) {
     alidade::io::NistDataset dataset;
     try {
       dataset = alidade::io::read_nist_dataset(dir / (std::string(name) + ".dat"));

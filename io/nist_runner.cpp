@@ -55,9 +55,10 @@ double min_log_relative_error(std::span<const double> estimates,
 
 lsq::SolverOptions nist_solver_options() {
   lsq::SolverOptions options;
-  // The hard start points need a few hundred Levenberg-Marquardt steps
-  // (MGH09 from start 1 takes ~200).
-  options.max_iterations = 500;
+  // The hard start points need hundreds to thousands of Levenberg-Marquardt
+  // steps along their curved valleys (MGH09 from start 1 ~200, Bennett5 and
+  // MGH10 thousands); each costs microseconds.
+  options.max_iterations = 20000;
   // LRE >= 6 asks for |x - c| <= 1e-6 |c|, and for the parameters whose
   // standard deviation is comparable to their value (Nelson b2, Roszman1 b2)
   // that is ~1e-6 of a standard deviation: the engine's default 1e-4 stops

@@ -70,6 +70,54 @@ BlockSparseMatrix shifted_diagonal(const BlockSparseMatrix& S, double relative_s
   return shifted;
 }
 
+std::string join(const std::vector<std::string>& names, size_t limit);
+
+struct Deficiency {
+  bool found = false;
+  std::vector<std::string> names;
+  std::string message;
+};
+
+// Rank check of the undamped system: undetermined points, then the null
+// space of the reduced matrix. A matrix that failed to factor is factored
+// again with a tiny diagonal shift, which still exposes its null space.
+Deficiency find_deficiency(const Problem& problem, const NormalEquations& ne, LinearSolver& solver,
+                           bool factored, double rank_tolerance) {
+  Deficiency out;
+  if (!ne.undetermined_points().empty()) {
+    out.found = true;
+    for (int p : ne.undetermined_points())
+      out.names.push_back(problem.block_name(ne.point_block(p)));
+    out.message = "undetermined points (seen in too few photos, or rays nearly parallel): " +
+                  join(out.names, 20);
+    return out;
+  }
+  const BlockSparseMatrix& S = ne.reduced_matrix();
+  if (!factored && !solver.factorize(shifted_diagonal(S, 0.01 * rank_tolerance))) {
+    out.found = true;
+    out.message = "the normal equations are not positive definite";
+    return out;
+  }
+  const auto basis = null_space(S, solver, rank_tolerance);
+  if (basis.empty()) {
+    if (!factored) {
+      out.found = true;
+      out.message = "the normal equations are not positive definite";
+    }
+    return out;
+  }
+  out.found = true;
+  for (const auto& direction : basis)
+    for (auto& name : involved_names(problem, ne, direction))
+      if (std::find(out.names.begin(), out.names.end(), name) == out.names.end())
+        out.names.push_back(name);
+  out.message = "the normal equations are singular: " + std::to_string(basis.size()) +
+                " undetermined direction(s) (no datum, or a parameter no observation "
+                "determines); involved: " +
+                join(out.names, 24);
+  return out;
+}
+
 std::string join(const std::vector<std::string>& names, size_t limit) {
   std::string text;
   for (size_t k = 0; k < names.size() && k < limit; ++k) text += (k ? ", " : "") + names[k];
@@ -177,6 +225,16 @@ SolverSummary Adjustment::solve() {
                       ") than unknowns (" + std::to_string(summary.unknowns) + ")");
 
   double lambda = 0;
+  // Undamped checks in a row that found a null space, and the last finding.
+  // Such a state may be an accident of the path (two columns that damped
+  // steps will separate, an exponent driven to underflow): Levenberg-Marquardt
+  // steps continue from it, and a deficiency still present at the third check
+  // or at convergence is reported.
+  constexpr int kDeficientChecksToReport = 3;
+  int consecutive_deficient = 0;
+  Deficiency last_deficiency;
+  double lambda_growth = 2.0;
+  bool rounding_check = false;  // this undamped step follows a rounding-level damped one
   Eigen::VectorXd trial(x.size());
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
     const auto t0 = Clock::now();
@@ -185,13 +243,6 @@ SolverSummary Adjustment::solve() {
     info.lambda = lambda;
     if (!ne.assemble(problem_, lambda))
       return finish(Termination::invalid_state, "an observation model became undefined");
-    if (lambda == 0 && !ne.undetermined_points().empty()) {
-      for (int p : ne.undetermined_points())
-        summary.undetermined_parameters.push_back(problem_.block_name(ne.point_block(p)));
-      return finish(Termination::rank_deficient,
-                    "undetermined points (seen in too few photos, or rays nearly parallel): " +
-                        join(summary.undetermined_parameters, 20));
-    }
     bool factored = solver.factorize(ne.reduced_matrix());
     if (lambda == 0) {
       if (auto unobserved = unobserved_components(problem_, ne); !unobserved.empty()) {
@@ -199,34 +250,46 @@ SolverSummary Adjustment::solve() {
         return finish(Termination::rank_deficient,
                       "parameters no observation or prior determines: " + join(unobserved, 24));
       }
-      // A singular matrix may fail to factor; a tiny diagonal shift then
-      // gives a factor that still exposes the null space.
-      const BlockSparseMatrix& S = ne.reduced_matrix();
-      if (!factored && !solver.factorize(shifted_diagonal(S, 0.01 * options_.rank_tolerance)))
-        return finish(Termination::rank_deficient,
-                      "the normal equations are not positive definite");
-      const auto basis = null_space(S, solver, options_.rank_tolerance);
-      if (!basis.empty()) {
-        std::vector<std::string> names;
-        for (const auto& direction : basis)
-          for (auto& name : involved_names(problem_, ne, direction))
-            if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-        summary.undetermined_parameters = names;
-        return finish(Termination::rank_deficient,
-                      "the normal equations are singular: " + std::to_string(basis.size()) +
-                          " undetermined direction(s) (no datum, or a parameter no observation "
-                          "determines); involved: " +
-                          join(names, 24));
+      Deficiency deficiency =
+          find_deficiency(problem_, ne, solver, factored, options_.rank_tolerance);
+      if (deficiency.found) {
+        last_deficiency = deficiency;
+        if (++consecutive_deficient >= kDeficientChecksToReport || !options_.levenberg_marquardt) {
+          summary.undetermined_parameters = deficiency.names;
+          return finish(Termination::rank_deficient, deficiency.message);
+        }
+        lambda = options_.initial_lambda;
+        continue;
       }
-      if (!factored)
-        return finish(Termination::rank_deficient,
-                      "the normal equations are not positive definite");
+      consecutive_deficient = 0;
     }
+    Eigen::VectorXd dx;
+    double predicted_decrease = 0;
     if (factored) {
       Eigen::VectorXd dx_reduced = ne.reduced_rhs();
       solver.solve(dx_reduced);
-      const Eigen::VectorXd dx = ne.back_substitute(problem_, lambda, dx_reduced);
-      info.max_correction_ratio = (dx.array().abs() * ne.diagonal().array().sqrt()).maxCoeff();
+      double dx_dot_b = 0;
+      dx = ne.back_substitute(problem_, lambda, dx_reduced, &dx_dot_b);
+      factored = dx.allFinite();
+      // Decrease of v^T P v the linearised model predicts for the damped step:
+      // dx^T b + lambda dx^T D dx (N dx = b - lambda D dx).
+      double damping_term = 0;
+      for (Eigen::Index i = 0; i < dx.size(); ++i)
+        damping_term += NormalEquations::damping_weight(ne.diagonal()[i]) * dx[i] * dx[i];
+      predicted_decrease = dx_dot_b + lambda * damping_term;
+    }
+    bool small_step = false, at_rounding = false;
+    if (factored) {
+      // Corrections against their a posteriori (conditional) sigmas
+      // sigma0^ / sqrt(N_ii); a correction at the rounding level of its
+      // parameter always counts as small.
+      const double sigma0_now =
+          std::max(summary.redundancy > 0 ? std::sqrt(cost / summary.redundancy) : 1.0, 1e-300);
+      const Eigen::ArrayXd ratio = dx.array().abs() * ne.diagonal().array().sqrt() / sigma0_now;
+      const Eigen::ArrayXd rounding = dx.array().abs() - 1e-12 * x.array().abs();
+      info.max_correction_ratio = (rounding > 0).select(ratio, 0.0).maxCoeff();
+      small_step = info.max_correction_ratio < options_.correction_tolerance;
+      at_rounding = (rounding <= 0).all();
       trial = x + dx;
       info.vtpv = weighted_square_sum(problem_, trial.data());
     } else {
@@ -234,10 +297,10 @@ SolverSummary Adjustment::solve() {
     }
     const double change = cost - info.vtpv;
     const bool settled = std::abs(change) <= options_.cost_tolerance * cost;
-    const bool small_step = info.max_correction_ratio < options_.correction_tolerance;
-    // A change within rounding of v^T P v (relative 1e-12) is no increase.
-    const bool no_increase = change >= -1e-12 * cost;
-    info.accepted = std::isfinite(info.vtpv) && (no_increase || (settled && small_step));
+    // A step is accepted when it decreases v^T P v; a small step whose
+    // increase is within rounding (relative 1e-12) counts as no increase.
+    info.accepted =
+        std::isfinite(info.vtpv) && (change > 0 || (small_step && change >= -1e-12 * cost));
     if (info.accepted) {
       x = trial;
       cost = info.vtpv;
@@ -248,14 +311,37 @@ SolverSummary Adjustment::solve() {
     summary.log.push_back(info);
     if (options_.on_iteration) options_.on_iteration(info);
 
-    if (info.accepted) {
-      if (lambda == 0 && small_step && settled) return finish(Termination::converged, "converged");
-      // Damping is relaxed after success and dropped once it no longer matters.
-      lambda = lambda / 10 < 1e-7 ? 0.0 : lambda / 10;
+    // After a damped step at the rounding level, an undamped step that does
+    // not decrease v^T P v shows the iteration has reached the rounding floor.
+    const bool at_floor = rounding_check && !info.accepted && settled;
+    rounding_check = false;
+    if (factored && lambda == 0 && (at_rounding || at_floor || (small_step && settled))) {
+      if (consecutive_deficient > 0) {
+        summary.undetermined_parameters = last_deficiency.names;
+        return finish(Termination::rank_deficient, last_deficiency.message);
+      }
+      return finish(Termination::converged, "converged");
+    }
+    // Damping follows the gain ratio rho = actual / predicted decrease
+    // (Nielsen): relaxed by up to 3 after a good step, raised by a growing
+    // factor after a bad one, and dropped once it no longer matters.
+    if (factored && lambda > 0 && at_rounding) {
+      // A damped step at the rounding level may only be short because of the
+      // damping: the undamped step decides.
+      lambda = 0.0;
+      rounding_check = true;
+    } else if (info.accepted) {
+      if (lambda > 0) {
+        const double rho = predicted_decrease > 0 ? change / predicted_decrease : 0.0;
+        lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+        if (lambda < 1e-7) lambda = 0.0;
+      }
+      lambda_growth = 2.0;
     } else {
       if (!options_.levenberg_marquardt)
         return finish(Termination::no_convergence, "v^T P v increased (Levenberg-Marquardt off)");
-      lambda = lambda == 0 ? options_.initial_lambda : lambda * 10;
+      lambda = lambda == 0 ? options_.initial_lambda : lambda * lambda_growth;
+      lambda_growth *= 2.0;
       if (lambda > 1e16)
         return finish(Termination::no_convergence,
                       "no step reduces v^T P v, even with strong damping");

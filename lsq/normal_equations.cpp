@@ -9,6 +9,12 @@
 #include <cmath>
 
 namespace alidade::lsq {
+// Marquardt damping adds lambda * max(N_ii, floor): the floor keeps a
+// parameter whose column has vanished (an exponent driven to underflow, say)
+// from escaping the damping, as in Ceres' LM diagonal.
+double NormalEquations::damping_weight(double diagonal) {
+  return std::max(diagonal, 1e-6);
+}
 
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using RowMajorMap = Eigen::Map<RowMajorMatrix>;
@@ -227,9 +233,10 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
     }
     out.min_equilibrated_pivot = min_pivot;
   }
+  out.undamped_diagonal = out.C.diagonal();
   for (int c = 0; c < 3; ++c) {
     if (problem.state(point, c) == ComponentState::fixed) continue;
-    out.C(c, c) *= 1.0 + lambda;
+    out.C(c, c) += lambda * damping_weight(out.C(c, c));
   }
   Eigen::LLT<Eigen::Matrix3d> llt(out.C);
   if (llt.info() != Eigen::Success || out.min_equilibrated_pivot < rank_tolerance)
@@ -317,7 +324,7 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
       for (int c = 0; c < 3; ++c)
         diagonal_[offset + c] = problem.state(points_[p], c) == ComponentState::fixed
                                     ? 1.0
-                                    : system.C(c, c) / (1.0 + lambda);
+                                    : system.undamped_diagonal[c];
     }
 
     // Sum the per-thread buffers into the shared matrix.
@@ -361,7 +368,7 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
         case ComponentState::free:
           break;
       }
-      if (problem.state(b, c) != ComponentState::fixed) D(c, c) += lambda * d;
+      if (problem.state(b, c) != ComponentState::fixed) D(c, c) += lambda * damping_weight(d);
       diagonal_[problem.offset(b) + c] = d;
     }
   }
@@ -369,29 +376,35 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
 }
 
 Eigen::VectorXd NormalEquations::back_substitute(const Problem& problem, double lambda,
-                                                 const Eigen::VectorXd& dx_reduced) const {
+                                                 const Eigen::VectorXd& dx_reduced,
+                                                 double* dx_dot_b) const {
   Eigen::VectorXd dx = Eigen::VectorXd::Zero(problem.parameter_count());
   for (int r = 0; r < S_.block_count(); ++r) {
     const BlockId b = reduced_blocks_[r];
     dx.segment(problem.offset(b), problem.block_size(b)) =
         dx_reduced.segment(S_.block_start(r), problem.block_size(b));
   }
-#pragma omp parallel num_threads(threads_)
+  // dx^T b = dx_r^T s + sum_p [(E_p^T dx_r)^T C_p^-1 b_p + dx_p^T b_p], with s the reduced rhs.
+  double product = dx_reduced.dot(rhs_);
+#pragma omp parallel num_threads(threads_) reduction(+ : product)
   {
     Scratch s(max_residual_, max_block_, max_blocks_per_obs_);
     PointSystem system;
 #pragma omp for schedule(dynamic, 64)
     for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
       linearize_point(problem, p, lambda, s, system, nullptr, nullptr, nullptr);
-      Eigen::Vector3d rhs = system.b;
+      Eigen::Vector3d coupling = Eigen::Vector3d::Zero();  // E_p^T dx_r
       for (size_t a = 0; a < system.reduced.size(); ++a) {
         const int ra = system.reduced[a];
-        rhs.noalias() -=
+        coupling.noalias() +=
             system.E[a].transpose() * dx_reduced.segment(S_.block_start(ra), system.E[a].rows());
       }
-      dx.segment<3>(problem.offset(points_[p])) = system.C_inverse * rhs;
+      const Eigen::Vector3d dx_p = system.C_inverse * (system.b - coupling);
+      dx.segment<3>(problem.offset(points_[p])) = dx_p;
+      product += coupling.dot(system.C_inverse * system.b) + dx_p.dot(system.b);
     }
   }
+  if (dx_dot_b) *dx_dot_b = product;
   return dx;
 }
 

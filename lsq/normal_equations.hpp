@@ -9,7 +9,7 @@
 //     [ E^T  C ] [dx_p] = [b_p],       C = A_p^T A_p (3x3 per point),  b = -A^T e,
 //
 // plus priors (1/sigma^2 on the diagonal) and, with damping lambda, lambda
-// times the undamped diagonal. Eliminating the points point by point,
+// times the undamped diagonal (floored at 1e-6). Eliminating the points point by point,
 //
 //     S = B - sum_p E_p C_p^-1 E_p^T,     s = b_r - sum_p E_p C_p^-1 b_p,
 //     dx_p = C_p^-1 (b_p - E_p^T dx_r),
@@ -40,7 +40,8 @@ struct PointSystem {
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   std::vector<int> reduced;                                 // reduced block indices touched, unique
   std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>> E;  // coupling E_k = A_k^T A_p per entry
-  double min_equilibrated_pivot = 1.0;                      // of the undamped C
+  Eigen::Vector3d undamped_diagonal = Eigen::Vector3d::Zero();
+  double min_equilibrated_pivot = 1.0;  // of the undamped C
 };
 
 class NormalEquations {
@@ -68,14 +69,19 @@ class NormalEquations {
   const std::vector<int>& undetermined_points() const { return undetermined_points_; }
 
   // Full correction (laid out like Problem::all_values(), 0 at fixed
-  // components) from the reduced solution, by back-substitution of the points.
+  // components) from the reduced solution, by back-substitution of the
+  // points; `dx_dot_b`, when given, receives dx^T b with b = -A^T e the full
+  // right-hand side (for the predicted decrease of v^T P v).
   Eigen::VectorXd back_substitute(const Problem& problem, double lambda,
-                                  const Eigen::VectorXd& dx_reduced) const;
+                                  const Eigen::VectorXd& dx_reduced,
+                                  double* dx_dot_b = nullptr) const;
+  // The damping weight of a diagonal element: lambda * damping_weight(N_ii) is added.
+  static double damping_weight(double diagonal);
 
   // The normal-equation pieces of eliminated point p (lambda = 0 for the covariance).
   PointSystem point_system(const Problem& problem, int p, double lambda) const;
 
-  double rank_tolerance = 1e-11;
+  double rank_tolerance = 1e-13;
 
  private:
   struct Scratch;

@@ -45,7 +45,7 @@ struct SolverOptions {
   LinearSolverType linear_solver = LinearSolverType::automatic;
   int dense_unknown_limit = 2000;   // automatic picks dense below this many unknowns
   int threads = 0;                  // 0: all hardware threads
-  double rank_tolerance = 1e-11;    // pivot of the equilibrated system below this: deficient
+  double rank_tolerance = 1e-13;    // equilibrated eigenvalue below this: undetermined
   bool levenberg_marquardt = true;  // fallback when a Gauss-Newton step increases v^T P v
   double initial_lambda = 1e-4;     // first damping factor of the fallback
   std::function<void(const IterationInfo&)> on_iteration;  // progress, e.g. a line on stderr

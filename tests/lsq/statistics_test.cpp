@@ -1,0 +1,133 @@
+// Reliability from the sparse cofactor blocks equals a dense reference
+// computation Q_vv = Q_ll - A Q_xx A^T with Q_xx a dense inverse, and the
+// redundancy numbers add up to the redundancy.
+#include "lsq/statistics.hpp"
+#include "lsq/adjustment.hpp"
+#include "pinhole_bundle.hpp"
+
+#include <Eigen/Cholesky>
+#include <catch2/catch.hpp>
+
+using namespace alidade;
+
+namespace {
+
+struct DenseReference {
+  Eigen::MatrixXd A;    // unwhitened Jacobian, observations x parameters
+  Eigen::MatrixXd Qll;  // a priori cofactors (block diagonal)
+  Eigen::VectorXd v;    // residuals
+  Eigen::MatrixXd Qxx;
+};
+
+DenseReference dense_reference(const lsq::Problem& problem) {
+  const auto n = problem.parameter_count();
+  const auto rows = problem.observation_component_count() - 0;
+  DenseReference ref;
+  ref.A = Eigen::MatrixXd::Zero(rows, n);
+  ref.Qll = Eigen::MatrixXd::Zero(rows, rows);
+  ref.v = Eigen::VectorXd::Zero(rows);
+  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, n);
+  Eigen::Index row = 0;
+  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
+    const auto blocks = problem.observation_blocks(i);
+    const int m = problem.residual_size(i);
+    std::vector<std::vector<double>> storage(blocks.size());
+    std::vector<double*> jac(blocks.size());
+    for (size_t k = 0; k < blocks.size(); ++k) {
+      storage[k].resize(m * problem.block_size(blocks[k]));
+      jac[k] = storage[k].data();
+    }
+    Eigen::VectorXd r(m);
+    REQUIRE(problem.evaluate(i, r.data(), jac.data()));
+    for (size_t k = 0; k < blocks.size(); ++k)
+      for (int a = 0; a < m; ++a)
+        for (int c = 0; c < problem.block_size(blocks[k]); ++c)
+          ref.A(row + a, problem.offset(blocks[k]) + c) +=
+              storage[k][a * problem.block_size(blocks[k]) + c];
+    ref.Qll.block(row, row, m, m) = problem.covariance(i);
+    ref.v.segment(row, m) = r;
+    row += m;
+  }
+  const Eigen::MatrixXd Aobs = ref.A.topRows(row);
+  const Eigen::MatrixXd P = ref.Qll.topLeftCorner(row, row).inverse();
+  N = Aobs.transpose() * P * Aobs;
+  for (lsq::BlockId b = 0; b < problem.block_count(); ++b)
+    for (int c = 0; c < problem.block_size(b); ++c)
+      if (problem.state(b, c) == lsq::ComponentState::weighted) {
+        const double s = problem.prior_sigma(b, c);
+        N(problem.offset(b) + c, problem.offset(b) + c) += 1.0 / (s * s);
+      }
+  ref.Qxx = N.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+  ref.A.conservativeResize(row, n);
+  ref.Qll.conservativeResize(row, row);
+  ref.v.conservativeResize(row);
+  return ref;
+}
+
+}  // namespace
+
+TEST_CASE("reliability equals the dense reference", "[lsq][statistics]") {
+  auto bundle = testing::make_pinhole_bundle({});
+  lsq::Adjustment adjustment(bundle.problem, {});
+  const auto summary = adjustment.solve();
+  REQUIRE(summary.converged());
+  const lsq::TestSettings settings;
+  const auto reliability =
+      lsq::compute_reliability(bundle.problem, adjustment.covariance(), summary.sigma0, settings);
+  const auto ref = dense_reference(bundle.problem);
+  const Eigen::MatrixXd Qvv = ref.Qll - ref.A * ref.Qxx * ref.A.transpose();
+  const Eigen::MatrixXd P = ref.Qll.inverse();
+  const Eigen::MatrixXd QvvP = Qvv * P;
+  const Eigen::MatrixXd PQvvP = P * Qvv * P;
+  const Eigen::VectorXd Pv = P * ref.v;
+  const double delta0 = settings.delta0();
+  // Both sides are double-precision eliminations of a system with condition
+  // ~1e6; 1e-9 absolute on O(1) quantities (r, w, delta0-scaled) holds with margin.
+  for (Eigen::Index k = 0; k < ref.v.size(); ++k) {
+    CHECK(reliability.redundancy[k] == Approx(QvvP(k, k)).margin(1e-9));
+    CHECK(reliability.w[k] == Approx(Pv[k] / std::sqrt(PQvvP(k, k))).margin(1e-9));
+    const double sigma = std::sqrt(ref.Qll(k, k));
+    CHECK(reliability.mdb[k] / sigma ==
+          Approx(delta0 / std::sqrt(PQvvP(k, k)) / sigma).margin(1e-9));
+    CHECK(reliability.external[k] ==
+          Approx(delta0 * std::sqrt(P(k, k) / PQvvP(k, k) - 1)).margin(1e-9));
+    CHECK(reliability.gross_error[k] / sigma == Approx(-Pv[k] / PQvvP(k, k) / sigma).margin(1e-9));
+  }
+  // The redundancy numbers of observations and priors add up to the redundancy.
+  CHECK(reliability.total_redundancy() ==
+        Approx(static_cast<double>(summary.redundancy)).margin(1e-6));
+}
+
+TEST_CASE("group statistics split v^T P v and the redundancy", "[lsq][statistics]") {
+  auto bundle = testing::make_pinhole_bundle({});
+  lsq::Adjustment adjustment(bundle.problem, {});
+  const auto summary = adjustment.solve();
+  REQUIRE(summary.converged());
+  const auto reliability =
+      lsq::compute_reliability(bundle.problem, adjustment.covariance(), summary.sigma0, {});
+  const auto groups = lsq::group_statistics(bundle.problem, reliability);
+  REQUIRE(groups.size() == 1);
+  const double prior_share = reliability.total_redundancy() - groups[0].redundancy;
+  CHECK(prior_share >= 0.0);
+  CHECK(groups[0].vtpv <= summary.final_vtpv * (1 + 1e-12));
+  CHECK(groups[0].estimated_factor == Approx(groups[0].vtpv / groups[0].redundancy));
+}
+
+TEST_CASE("global test and F-test", "[lsq][statistics]") {
+  const auto test = lsq::global_test(100.0, 100.0, 0.05);
+  CHECK(test.passed);
+  CHECK(test.statistic == Approx(1.0));
+  CHECK(test.lower == Approx(74.2219 / 100).epsilon(1e-4));
+  CHECK(test.upper == Approx(129.561 / 100).epsilon(1e-4));
+  CHECK_FALSE(lsq::global_test(150.0, 100.0, 0.05).passed);
+
+  // One parameter of 3 sigma with 20 degrees of freedom: t = 3 > t(0.975, 20) = 2.086.
+  Eigen::MatrixXd H(1, 2);
+  H << 1, 0;
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2) * 4.0;
+  const auto t =
+      lsq::f_test(H, Eigen::VectorXd::Zero(1), Eigen::Vector2d(6.0, 0.0), Q, 1.0, 20, 0.05);
+  CHECK(t.statistic == Approx(9.0));
+  CHECK(t.critical == Approx(2.08596 * 2.08596).epsilon(1e-4));
+  CHECK(t.rejected);
+}
