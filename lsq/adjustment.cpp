@@ -139,27 +139,37 @@ std::string SolverOptions::validate() const {
 }
 
 double weighted_square_sum(const Problem& problem, const double* values) {
-  double sum = 0;
-  bool defined = true;
+  // Partial sums over fixed chunks of observations, added in chunk order:
+  // the result does not depend on the thread count or the scheduling.
+  constexpr std::int64_t kChunk = 1024;
   const auto n = problem.observation_count();
-#pragma omp parallel reduction(+ : sum) reduction(&& : defined)
+  const std::int64_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<double> partial(chunks, 0.0);
+  bool defined = true;
+#pragma omp parallel reduction(&& : defined)
   {
     std::vector<double> r(16), e(16);
-#pragma omp for schedule(dynamic, 256)
-    for (ObservationId i = 0; i < n; ++i) {
-      const auto& record = problem.observation(i);
-      if (!record.active) continue;
-      const int m = problem.residual_size(i);
-      if (static_cast<int>(r.size()) < m) r.resize(m), e.resize(m);
-      if (!problem.evaluate(i, values, r.data(), nullptr)) {
-        defined = false;
-        continue;
+#pragma omp for schedule(dynamic, 4)
+    for (std::int64_t chunk = 0; chunk < chunks; ++chunk) {
+      double chunk_sum = 0;
+      for (ObservationId i = chunk * kChunk; i < std::min(n, (chunk + 1) * kChunk); ++i) {
+        const auto& record = problem.observation(i);
+        if (!record.active) continue;
+        const int m = problem.residual_size(i);
+        if (static_cast<int>(r.size()) < m) r.resize(m), e.resize(m);
+        if (!problem.evaluate(i, values, r.data(), nullptr)) {
+          defined = false;
+          continue;
+        }
+        Eigen::Map<Eigen::VectorXd> ev(e.data(), m);
+        ev.noalias() = problem.whitening(i) * Eigen::Map<const Eigen::VectorXd>(r.data(), m);
+        chunk_sum += ev.squaredNorm() / problem.variance_factor(record.group);
       }
-      Eigen::Map<Eigen::VectorXd> ev(e.data(), m);
-      ev.noalias() = problem.whitening(i) * Eigen::Map<const Eigen::VectorXd>(r.data(), m);
-      sum += ev.squaredNorm() / problem.variance_factor(record.group);
+      partial[chunk] = chunk_sum;
     }
   }
+  double sum = 0;
+  for (double p : partial) sum += p;
   if (!defined || !std::isfinite(sum)) return std::numeric_limits<double>::infinity();
   for (BlockId b = 0; b < problem.block_count(); ++b)
     for (int c = 0; c < problem.block_size(b); ++c)
@@ -231,6 +241,8 @@ SolverSummary Adjustment::solve() {
   // steps continue from it, and a deficiency still present at the third check
   // or at convergence is reported.
   constexpr int kDeficientChecksToReport = 3;
+  constexpr int kDampedStepsBetweenChecks = 3;
+  int damped_since_deficiency = 0;
   int consecutive_deficient = 0;
   Deficiency last_deficiency;
   double lambda_growth = 2.0;
@@ -280,16 +292,15 @@ SolverSummary Adjustment::solve() {
     }
     bool small_step = false, at_rounding = false;
     if (factored) {
-      // Corrections against their a posteriori (conditional) sigmas
-      // sigma0^ / sqrt(N_ii); a correction at the rounding level of its
-      // parameter always counts as small.
+      // The correction against the a posteriori sigmas: sqrt(dx^T N dx) / sigma0^
+      // bounds |dx_i| / sigma_i for every unknown (Cauchy-Schwarz with Q = N^-1),
+      // also along directions where the parameters are strongly correlated.
+      // A correction at the rounding level of every parameter always counts as small.
       const double sigma0_now =
           std::max(summary.redundancy > 0 ? std::sqrt(cost / summary.redundancy) : 1.0, 1e-300);
-      const Eigen::ArrayXd ratio = dx.array().abs() * ne.diagonal().array().sqrt() / sigma0_now;
-      const Eigen::ArrayXd rounding = dx.array().abs() - 1e-12 * x.array().abs();
-      info.max_correction_ratio = (rounding > 0).select(ratio, 0.0).maxCoeff();
+      info.max_correction_ratio = std::sqrt(std::max(predicted_decrease, 0.0)) / sigma0_now;
       small_step = info.max_correction_ratio < options_.correction_tolerance;
-      at_rounding = (rounding <= 0).all();
+      at_rounding = ((dx.array().abs() - 1e-12 * x.array().abs()) <= 0).all();
       trial = x + dx;
       info.vtpv = weighted_square_sum(problem_, trial.data());
     } else {
@@ -331,10 +342,17 @@ SolverSummary Adjustment::solve() {
       lambda = 0.0;
       rounding_check = true;
     } else if (info.accepted) {
-      if (lambda > 0) {
-        const double rho = predicted_decrease > 0 ? change / predicted_decrease : 0.0;
+      // A step accepted as a rounding-level change (rho <= 0) leaves it as it is.
+      const double rho = predicted_decrease > 0 ? change / predicted_decrease : 0.0;
+      if (lambda > 0 && rho > 0) {
         lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
         if (lambda < 1e-7) lambda = 0.0;
+      }
+      // After a deficiency, a few damped steps move the state before the
+      // next undamped check.
+      if (consecutive_deficient > 0 && ++damped_since_deficiency >= kDampedStepsBetweenChecks) {
+        lambda = 0.0;
+        damped_since_deficiency = 0;
       }
       lambda_growth = 2.0;
     } else {

@@ -288,7 +288,7 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
     Scratch s(max_residual_, max_block_, max_blocks_per_obs_);
     PointSystem system;
 
-#pragma omp for schedule(dynamic, 64) nowait
+#pragma omp for schedule(static) nowait
     for (std::int64_t k = 0; k < static_cast<std::int64_t>(direct_obs_.size()); ++k) {
       const bool good = linearize_observation(
           problem, direct_obs_[k], s,
@@ -313,7 +313,7 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
       if (!good) ok = false;
     }
 
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(static)
     for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
       if (!linearize_point(problem, p, lambda, s, system, S_values, rhs, diag)) {
         ok = false;
@@ -390,7 +390,7 @@ Eigen::VectorXd NormalEquations::back_substitute(const Problem& problem, double 
   {
     Scratch s(max_residual_, max_block_, max_blocks_per_obs_);
     PointSystem system;
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(static)
     for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
       linearize_point(problem, p, lambda, s, system, nullptr, nullptr, nullptr);
       Eigen::Vector3d coupling = Eigen::Vector3d::Zero();  // E_p^T dx_r

@@ -7,9 +7,11 @@
 // v^T P v does not grow; otherwise damping N + lambda diag(N) is switched on
 // (Levenberg-Marquardt) and raised until a step is accepted.
 //
-// Convergence: every correction is below `correction_tolerance` times its
-// (conditional) standard deviation 1/sqrt(N_ii), and the relative change of
-// v^T P v is below `cost_tolerance`. Non-convergence is reported, never hidden.
+// Convergence (on an undamped step): sqrt(dx^T N dx) / sigma0^ is below
+// `correction_tolerance`, which bounds every correction by that fraction of
+// its a posteriori standard deviation, and the relative change of v^T P v is
+// below `cost_tolerance`; or every correction is at the rounding level of
+// its parameter. Non-convergence is reported, never hidden.
 // A rank-deficient system stops with the names of the undetermined parameters.
 #pragma once
 
@@ -32,7 +34,7 @@ struct IterationInfo {
   int iteration = 0;                // 1-based
   double vtpv = 0;                  // v^T P v after the step (or of the rejected trial)
   double sigma0 = 0;                // sqrt(vtpv / redundancy)
-  double max_correction_ratio = 0;  // max |dx_i| * sqrt(N_ii)
+  double max_correction_ratio = 0;  // sqrt(dx^T N dx) / sigma0^: bounds every |dx_i| / sigma_i
   double lambda = 0;                // Levenberg-Marquardt damping used (0: Gauss-Newton)
   bool accepted = false;
   double seconds = 0;  // wall time of this iteration

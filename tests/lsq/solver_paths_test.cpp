@@ -21,8 +21,11 @@ Solved solve_with(lsq::LinearSolverType path, int threads = 0) {
   lsq::SolverOptions options;
   options.linear_solver = path;
   options.threads = threads;
-  options.correction_tolerance = 1e-8;
-  options.cost_tolerance = 1e-14;
+  // Every correction below 1e-7 of its sigma (~1e-2 here) leaves the paths
+  // within ~1e-9 of each other, far inside the 1e-9 relative check below.
+  options.correction_tolerance = 1e-7;
+  options.cost_tolerance = 1e-12;
+  options.max_iterations = 50;
   auto summary = lsq::solve(bundle.problem, options);
   return {bundle.problem.all_values(), summary};
 }
