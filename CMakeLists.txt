@@ -41,6 +41,10 @@ if(ALIDADE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(ALIDADE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 if(ALIDADE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
