@@ -8,6 +8,7 @@
 #include "lsq/solver.hpp"
 #include "lsq/statistics.hpp"
 #include "models/block.hpp"
+#include "models/problem_builder.hpp"
 
 #include <Eigen/Core>
 
