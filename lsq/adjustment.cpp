@@ -281,7 +281,7 @@ SolverSummary Adjustment::solve() {
       Eigen::VectorXd dx_reduced = ne.reduced_rhs();
       solver.solve(dx_reduced);
       double dx_dot_b = 0;
-      dx = ne.back_substitute(problem_, lambda, dx_reduced, &dx_dot_b);
+      dx = ne.back_substitute(problem_, dx_reduced, &dx_dot_b);
       factored = dx.allFinite();
       // Decrease of v^T P v the linearised model predicts for the damped step:
       // dx^T b + lambda dx^T D dx (N dx = b - lambda D dx).

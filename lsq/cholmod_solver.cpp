@@ -13,8 +13,16 @@
 #include <stdexcept>
 #include <string>
 
+// OpenBLAS, when it is the BLAS under CHOLMOD, lets the thread count be set;
+// declared weak so that another BLAS links too.
+extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
+
 namespace alidade::lsq {
 namespace {
+
+// Below this size the reduced system factors in milliseconds and BLAS
+// threads only compete with the assembly threads for the cores.
+constexpr int kSingleThreadedBlasBelow = 4000;
 
 cholmod_sparse header_of(const BlockSparseMatrix& S) {
   cholmod_sparse A{};
@@ -60,6 +68,8 @@ class CholmodInverse final : public SelectedInverse {
 class CholmodSolver final : public LinearSolver {
  public:
   CholmodSolver(const BlockSparseMatrix& S, const std::vector<bool>& order_last) {
+    if (S.scalar_size() < kSingleThreadedBlasBelow && openblas_set_num_threads != nullptr)
+      openblas_set_num_threads(1);
     cholmod_start(&common_);
     common_.supernodal = CHOLMOD_SUPERNODAL;
     common_.final_ll = 1;

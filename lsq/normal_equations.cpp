@@ -106,6 +106,7 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
   S_ = BlockSparseMatrix(std::move(sizes), std::move(upper));
   rhs_ = Eigen::VectorXd::Zero(S_.scalar_size());
   diagonal_ = Eigen::VectorXd::Ones(problem.parameter_count());
+  point_cache_.resize(points_.size());
 }
 
 std::vector<bool> NormalEquations::global_blocks() const {
@@ -157,8 +158,8 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
                                       double* reduced_diag) const {
   out.C.setZero();
   out.b.setZero();
-  out.reduced.clear();
-  out.E.clear();
+  out.reduced.clear();  // E keeps its matrices: they are reset when reused
+  std::size_t used = 0;
   const BlockId point = points_[p];
   bool ok = true;
   for (auto k = point_obs_begin_[p]; k < point_obs_begin_[p + 1] && ok; ++k) {
@@ -170,7 +171,7 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
           for (int a = 0; a < nk; ++a)
             if (blocks[a] == point) slot_p = a;
           RowMajorMap Ap(s.weighted_jacobian(slot_p), m, 3);
-          out.C.noalias() += Ap.transpose() * Ap;
+          out.C.noalias() += Ap.transpose().lazyProduct(Ap);
           out.b.noalias() -= Ap.transpose() * e;
           for (int a = 0; a < nk; ++a) {
             const int ra = reduced_index_[blocks[a]];
@@ -179,10 +180,11 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
             auto it = std::find(out.reduced.begin(), out.reduced.end(), ra);
             if (it == out.reduced.end()) {
               out.reduced.push_back(ra);
-              out.E.emplace_back(Eigen::MatrixXd::Zero(Aa.cols(), 3));
+              if (out.E.size() <= used) out.E.emplace_back();
+              out.E[used++].setZero(Aa.cols(), 3);
               it = out.reduced.end() - 1;
             }
-            out.E[it - out.reduced.begin()].noalias() += Aa.transpose() * Ap;
+            out.E[it - out.reduced.begin()].noalias() += Aa.transpose().lazyProduct(Ap);
             if (S_values == nullptr) continue;
             Eigen::Map<Eigen::VectorXd>(rhs + S_.block_start(ra), Aa.cols()).noalias() -=
                 Aa.transpose() * e;
@@ -192,12 +194,13 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
               const int rc = reduced_index_[blocks[c]];
               if (rc < ra) continue;
               RowMajorMap Ac(s.weighted_jacobian(c), m, problem.block_size(blocks[c]));
-              S_.block(S_values, ra, rc).noalias() += Aa.transpose() * Ac;
+              S_.block(S_values, ra, rc).noalias() += Aa.transpose().lazyProduct(Ac);
             }
           }
         });
   }
   if (!ok) return false;
+  out.E.resize(used);
 
   // Priors and fixed components of the point itself.
   const auto x = problem.values(point);
@@ -248,13 +251,13 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
   // Schur complement contributions.
   const int nr = static_cast<int>(out.reduced.size());
   for (int a = 0; a < nr; ++a) {
-    const Eigen::Matrix<double, Eigen::Dynamic, 3> F = out.E[a] * out.C_inverse;
+    const Eigen::Matrix<double, Eigen::Dynamic, 3> F = out.E[a].lazyProduct(out.C_inverse);
     const int ra = out.reduced[a];
     Eigen::Map<Eigen::VectorXd>(rhs + S_.block_start(ra), F.rows()).noalias() -= F * out.b;
     for (int c = 0; c < nr; ++c) {
       const int rc = out.reduced[c];
       if (rc < ra) continue;
-      S_.block(S_values, ra, rc).noalias() -= F * out.E[c].transpose();
+      S_.block(S_values, ra, rc).noalias() -= F.lazyProduct(out.E[c].transpose());
     }
   }
   return true;
@@ -286,7 +289,6 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
       diag = diag_buffers[t - 1].data();
     }
     Scratch s(max_residual_, max_block_, max_blocks_per_obs_);
-    PointSystem system;
 
 #pragma omp for schedule(static) nowait
     for (std::int64_t k = 0; k < static_cast<std::int64_t>(direct_obs_.size()); ++k) {
@@ -306,7 +308,7 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
                 const int rc = reduced_index_[blocks[c]];
                 if (rc < ra) continue;
                 RowMajorMap Ac(s.weighted_jacobian(c), m, problem.block_size(blocks[c]));
-                S_.block(S_values, ra, rc).noalias() += Aa.transpose() * Ac;
+                S_.block(S_values, ra, rc).noalias() += Aa.transpose().lazyProduct(Ac);
               }
             }
           });
@@ -315,6 +317,7 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
 
 #pragma omp for schedule(static)
     for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
+      PointSystem& system = point_cache_[p];
       if (!linearize_point(problem, p, lambda, s, system, S_values, rhs, diag)) {
         ok = false;
         continue;
@@ -375,7 +378,7 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
   return ok;
 }
 
-Eigen::VectorXd NormalEquations::back_substitute(const Problem& problem, double lambda,
+Eigen::VectorXd NormalEquations::back_substitute(const Problem& problem,
                                                  const Eigen::VectorXd& dx_reduced,
                                                  double* dx_dot_b) const {
   Eigen::VectorXd dx = Eigen::VectorXd::Zero(problem.parameter_count());
@@ -386,13 +389,10 @@ Eigen::VectorXd NormalEquations::back_substitute(const Problem& problem, double 
   }
   // dx^T b = dx_r^T s + sum_p [(E_p^T dx_r)^T C_p^-1 b_p + dx_p^T b_p], with s the reduced rhs.
   double product = dx_reduced.dot(rhs_);
-#pragma omp parallel num_threads(threads_) reduction(+ : product)
-  {
-    Scratch s(max_residual_, max_block_, max_blocks_per_obs_);
-    PointSystem system;
-#pragma omp for schedule(static)
-    for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
-      linearize_point(problem, p, lambda, s, system, nullptr, nullptr, nullptr);
+#pragma omp parallel for num_threads(threads_) reduction(+ : product) schedule(static)
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
+    {
+      const PointSystem& system = point_cache_[p];
       Eigen::Vector3d coupling = Eigen::Vector3d::Zero();  // E_p^T dx_r
       for (size_t a = 0; a < system.reduced.size(); ++a) {
         const int ra = system.reduced[a];

@@ -17,9 +17,9 @@
 // S is accumulated into a block-sparse matrix whose pattern is computed
 // once, in parallel over chunks of points with one buffer per thread.
 // Fixed components take an identity row and column (their correction is 0).
-// Per-point quantities are recomputed when needed (back-substitution,
-// covariance) instead of stored, so memory grows with the reduced system
-// plus the observations, not with their Jacobians.
+// Each point's C^-1, b and couplings E from the last assembly are kept for
+// the back-substitution (a few dozen doubles per point, growing linearly
+// with the observations); the covariance recomputes them.
 #pragma once
 
 #include "lsq/block_sparse_matrix.hpp"
@@ -70,10 +70,10 @@ class NormalEquations {
 
   // Full correction (laid out like Problem::all_values(), 0 at fixed
   // components) from the reduced solution, by back-substitution of the
-  // points; `dx_dot_b`, when given, receives dx^T b with b = -A^T e the full
-  // right-hand side (for the predicted decrease of v^T P v).
-  Eigen::VectorXd back_substitute(const Problem& problem, double lambda,
-                                  const Eigen::VectorXd& dx_reduced,
+  // points with the point systems kept by the last assemble(); `dx_dot_b`,
+  // when given, receives dx^T b with b = -A^T e the full right-hand side
+  // (for the predicted decrease of v^T P v).
+  Eigen::VectorXd back_substitute(const Problem& problem, const Eigen::VectorXd& dx_reduced,
                                   double* dx_dot_b = nullptr) const;
   // The damping weight of a diagonal element: lambda * damping_weight(N_ii) is added.
   static double damping_weight(double diagonal);
@@ -104,6 +104,7 @@ class NormalEquations {
   Eigen::VectorXd rhs_;
   Eigen::VectorXd diagonal_;
   std::vector<int> undetermined_points_;
+  std::vector<PointSystem> point_cache_;  // per point, from the last assemble()
   int max_residual_ = 1;
   int max_block_ = 1;
   int max_blocks_per_obs_ = 1;
