@@ -2,12 +2,18 @@
 // in its own cli/<name>_command.cpp and is added here with one line.
 #include "cli/commands.hpp"
 
+#include "cli/adjust_command.hpp"
 #include "cli/bal_command.hpp"
+#include "cli/check_command.hpp"
+#include "cli/simulate_command.hpp"
 
 namespace alidade::cli {
 
 void add_all_commands(CLI::App& app, Action& action) {
+  add_adjust_command(app, action);
   add_bal_command(app, action);
+  add_check_command(app, action);
+  add_simulate_command(app, action);
 }
 
 }  // namespace alidade::cli

@@ -1,0 +1,85 @@
+// The `adjust` sub-command (see adjust_command.hpp).
+#include "cli/adjust_command.hpp"
+
+#include "io/adjust_block.hpp"
+#include "io/atomic_file.hpp"
+#include "io/project_parser.hpp"
+#include "io/residuals_csv.hpp"
+#include "io/result_json.hpp"
+#include "models/input_error.hpp"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace alidade::cli {
+namespace {
+
+struct AdjustArguments {
+  std::string project;
+  std::string out;
+  int threads = 0;
+};
+
+void print_iteration(const lsq::IterationInfo& info) {
+  fmt::print(stderr, "{:3d}  sigma0 {:.4f}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s{}\n",
+             info.iteration, info.sigma0, info.max_correction_ratio, info.lambda, info.seconds,
+             info.accepted ? "" : "  (rejected)");
+}
+
+void write_outputs(const io::AdjustmentResult& result, const std::filesystem::path& directory) {
+  std::filesystem::create_directories(directory);
+  io::write_file_atomically(directory / "result.json",
+                            [&](std::ostream& out) { io::write_result_json(result, out); });
+  io::write_file_atomically(directory / "residuals.csv",
+                            [&](std::ostream& out) { io::write_residuals_csv(result, out); });
+}
+
+int run_adjust(const AdjustArguments& arguments) {
+  const std::filesystem::path directory = arguments.out.empty()
+                                              ? std::filesystem::path(arguments.project + ".out")
+                                              : std::filesystem::path(arguments.out);
+  io::AdjustmentResult result;
+  try {
+    io::AdjustOptions options;
+    options.project = arguments.project;
+    options.threads = arguments.threads;
+    options.on_iteration = print_iteration;
+    result = io::adjust_block(io::parse_project(arguments.project), options);
+  } catch (const models::InputError& error) {
+    fmt::print(stderr, "alidade adjust: {}\n", error.what());
+    return kBadInput;
+  }
+  try {
+    write_outputs(result, directory);
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "alidade adjust: {}\n", error.what());
+    return kNotSolved;
+  }
+  fmt::print("sigma0 {:.4f}, redundancy {}, {} iterations; written to {}\n", result.summary.sigma0,
+             result.summary.redundancy, result.summary.iterations, directory.string());
+  if (!result.summary.converged()) {
+    fmt::print(stderr, "alidade adjust: not solved: {}\n", result.summary.message);
+    return kNotSolved;
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+void add_adjust_command(CLI::App& app, Action& action) {
+  auto arguments = std::make_shared<AdjustArguments>();
+  CLI::App* command = app.add_subcommand(
+      "adjust", "adjust a project; writes result.json, residuals.csv and report.txt");
+  command->add_option("project", arguments->project, "PROJECT.adj")->required();
+  command->add_option("--out", arguments->out, "output directory (default: PROJECT.out)");
+  command->add_option("--threads", arguments->threads, "threads of the assembly (0: all)")
+      ->check(CLI::NonNegativeNumber);
+  command->callback(
+      [&action, arguments] { action = [arguments] { return run_adjust(*arguments); }; });
+}
+
+}  // namespace alidade::cli

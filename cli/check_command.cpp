@@ -1,0 +1,51 @@
+// The `check` sub-command (see check_command.hpp).
+#include "cli/check_command.hpp"
+
+#include "io/approximations.hpp"
+#include "io/project_parser.hpp"
+#include "models/input_error.hpp"
+#include "models/problem_builder.hpp"
+
+#include <fmt/core.h>
+
+#include <memory>
+#include <string>
+
+namespace alidade::cli {
+namespace {
+
+int run_check(const std::string& project) {
+  try {
+    models::Block block = io::parse_project(project);
+    io::compute_approximations(block);
+    const models::BlockProblem built = models::build_problem(block);
+    const lsq::Problem& problem = built.problem;
+    const auto components = problem.observation_component_count();
+    const auto unknowns = problem.unknown_count();
+    fmt::print("{}: {} photos, {} points, {} image, {} gps, {} imu observations\n", project,
+               block.photos.size(), block.points.size(), block.images.size(), block.gps.size(),
+               block.imu.size());
+    fmt::print("observation components {}, unknowns {}, redundancy {}\n", components, unknowns,
+               components - unknowns);
+    if (components < unknowns) {
+      fmt::print(stderr, "alidade check: {}: fewer observations than unknowns\n", project);
+      return kBadInput;
+    }
+  } catch (const models::InputError& error) {
+    fmt::print(stderr, "alidade check: {}\n", error.what());
+    return kBadInput;
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, Action& action) {
+  auto project = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand(
+      "check", "parse and validate a project (approximations and problem), without adjusting");
+  command->add_option("project", *project, "PROJECT.adj")->required();
+  command->callback([&action, project] { action = [project] { return run_check(*project); }; });
+}
+
+}  // namespace alidade::cli

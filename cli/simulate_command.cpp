@@ -1,0 +1,69 @@
+// The `simulate` sub-command (see simulate_command.hpp).
+#include "cli/simulate_command.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/project_writer.hpp"
+#include "io/simulation_spec.hpp"
+#include "io/truth_json.hpp"
+#include "models/input_error.hpp"
+#include "models/simulator.hpp"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace alidade::cli {
+namespace {
+
+struct SimulateArguments {
+  std::string spec;
+  std::string out;
+};
+
+int run_simulate(const SimulateArguments& arguments) {
+  io::SimulationRequest request;
+  models::SimulatedBlock simulated;
+  try {
+    request = io::read_simulation_spec(arguments.spec);
+    simulated = models::simulate(request.spec);
+  } catch (const models::InputError& error) {
+    fmt::print(stderr, "alidade simulate: {}\n", error.what());
+    return kBadInput;
+  }
+  io::apply_request(request, simulated.block);
+  const std::filesystem::path directory(arguments.out);
+  try {
+    std::filesystem::create_directories(directory);
+    io::write_file_atomically(directory / "project.adj", [&](std::ostream& out) {
+      out << "# simulated by `alidade simulate " << arguments.spec << "`\n";
+      io::write_project(simulated.block, out);
+    });
+    io::write_file_atomically(directory / "truth.json", [&](std::ostream& out) {
+      out << io::truth_json(simulated, request.spec.seed).dump(2) << '\n';
+    });
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "alidade simulate: {}\n", error.what());
+    return kBadInput;
+  }
+  fmt::print("{} photos, {} points, {} image observations; written to {}\n",
+             simulated.block.photos.size(), simulated.block.points.size(),
+             simulated.block.images.size(), directory.string());
+  return kSuccess;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, Action& action) {
+  auto arguments = std::make_shared<SimulateArguments>();
+  CLI::App* command = app.add_subcommand(
+      "simulate", "simulate a block from a spec file; writes project.adj and truth.json");
+  command->add_option("spec", arguments->spec, "SPEC file of key = value lines")->required();
+  command->add_option("--out", arguments->out, "output directory")->required();
+  command->callback(
+      [&action, arguments] { action = [arguments] { return run_simulate(*arguments); }; });
+}
+
+}  // namespace alidade::cli

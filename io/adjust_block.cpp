@@ -1,0 +1,340 @@
+// The adjustment pipeline (see adjust_block.hpp).
+#include "io/adjust_block.hpp"
+
+#include "io/approximations.hpp"
+#include "io/direct_georeferencing.hpp"
+#include "lsq/adjustment.hpp"
+#include "lsq/covariance.hpp"
+#include "lsq/statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+namespace alidade::io {
+namespace {
+
+constexpr int kMaxVceRounds = 10;
+constexpr double kVceRelativeChange = 0.01;
+constexpr int kMaxRejections = 1000;
+constexpr double kCorrelationThreshold = 0.9;
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+lsq::SolverOptions solver_options(const models::Block& block, const AdjustOptions& options) {
+  lsq::SolverOptions solver;
+  solver.max_iterations = block.adjust.iterations;
+  solver.cost_tolerance = block.adjust.tolerance;
+  solver.threads = options.threads;
+  solver.on_iteration = options.on_iteration;
+  return solver;
+}
+
+lsq::TestSettings test_settings(const models::Block& block) {
+  lsq::TestSettings settings;
+  settings.alpha = block.adjust.alpha;
+  settings.alpha0 = block.adjust.alpha;
+  settings.beta = block.adjust.beta;
+  return settings;
+}
+
+// The solve of one round appended to the running summary: iterations add
+// up, the log is concatenated, everything else is the latest solve's.
+void append_solve(lsq::SolverSummary& total, const lsq::SolverSummary& solve, bool first) {
+  const int iterations = first ? 0 : total.iterations;
+  auto log = first ? std::vector<lsq::IterationInfo>{} : total.log;
+  const double initial_vtpv = first ? solve.initial_vtpv : total.initial_vtpv;
+  const double seconds = first ? 0 : total.seconds;
+  total = solve;
+  total.iterations += iterations;
+  log.insert(log.end(), solve.log.begin(), solve.log.end());
+  total.log = std::move(log);
+  total.initial_vtpv = initial_vtpv;
+  total.seconds += seconds;
+}
+
+struct Quality {
+  lsq::Covariance covariance;
+  lsq::Reliability reliability;
+  std::vector<lsq::GroupStatistics> groups;
+};
+
+Quality assess(const lsq::Adjustment& adjustment, const lsq::Problem& problem, double sigma0,
+               const lsq::TestSettings& settings) {
+  lsq::Covariance covariance = adjustment.covariance();
+  lsq::Reliability reliability = compute_reliability(problem, covariance, sigma0, settings);
+  auto groups = group_statistics(problem, reliability);
+  return {std::move(covariance), std::move(reliability), std::move(groups)};
+}
+
+// Per lsq block: whether it is a photo or point block (not auxiliary).
+std::vector<bool> photo_or_point_blocks(const models::BlockProblem& built) {
+  std::vector<bool> marked(built.problem.block_count(), false);
+  for (const lsq::BlockId b : built.photo)
+    if (b >= 0) marked[b] = true;
+  for (const lsq::BlockId b : built.point)
+    if (b >= 0) marked[b] = true;
+  return marked;
+}
+
+void describe_source(const models::Block& block, const models::ObservationSource& source,
+                     std::string& photo, std::string& point) {
+  using models::ObservationKind;
+  switch (source.kind) {
+    case ObservationKind::image:
+      photo = block.photos[block.images[source.index].photo].id;
+      point = block.points[block.images[source.index].point].id;
+      break;
+    case ObservationKind::gps:
+      photo = block.photos[block.gps[source.index].photo].id;
+      break;
+    case ObservationKind::imu:
+      photo = block.photos[block.imu[source.index].photo].id;
+      break;
+    case ObservationKind::control:
+      point = block.points[source.index].id;
+      break;
+  }
+}
+
+// Largest |w| over the components of the active observations.
+std::optional<std::pair<lsq::ObservationId, double>> largest_w(const lsq::Problem& problem,
+                                                               const lsq::Reliability& r) {
+  std::optional<std::pair<lsq::ObservationId, double>> best;
+  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
+    if (!problem.observation(i).active) continue;
+    for (int c = 0; c < problem.residual_size(i); ++c) {
+      const double w = r.w[r.first[i] + c];
+      if (std::isfinite(w) && (!best || std::abs(w) > std::abs(best->second))) best = {{i, w}};
+    }
+  }
+  return best;
+}
+
+void fill_parameters(const models::BlockProblem& built, const lsq::Covariance& covariance,
+                     double sigma0, AdjustmentResult& result) {
+  const lsq::Problem& problem = built.problem;
+  std::vector<lsq::BlockId> auxiliary;
+  const std::vector<bool> photo_or_point = photo_or_point_blocks(built);
+  for (lsq::BlockId b = 0; b < problem.block_count(); ++b) {
+    if (!built.reported[b]) continue;
+    const bool is_auxiliary = !photo_or_point[b];
+    const Eigen::MatrixXd q = covariance.cofactor(b, b);
+    const auto values = problem.values(b);
+    for (int c = 0; c < problem.block_size(b); ++c) {
+      ParameterResult parameter;
+      parameter.name = problem.component_name(b, c);
+      parameter.value = values[c];
+      parameter.auxiliary = is_auxiliary;
+      const auto state = problem.state(b, c);
+      parameter.state = state == lsq::ComponentState::free       ? "free"
+                        : state == lsq::ComponentState::weighted ? "weighted"
+                                                                 : "fixed";
+      if (state != lsq::ComponentState::fixed) {
+        parameter.sigma = sigma0 * std::sqrt(std::max(q(c, c), 0.0));
+        if (is_auxiliary && parameter.sigma > 0)
+          parameter.t_value = parameter.value / parameter.sigma;
+      }
+      result.parameters.push_back(std::move(parameter));
+    }
+    if (is_auxiliary && !problem.is_block_fixed(b)) auxiliary.push_back(b);
+  }
+
+  // Auxiliary cofactor matrix over the non-fixed components, and correlations.
+  struct Component {
+    lsq::BlockId block;
+    int component;
+  };
+  std::vector<Component> components;
+  for (const lsq::BlockId b : auxiliary)
+    for (int c = 0; c < problem.block_size(b); ++c)
+      if (problem.state(b, c) != lsq::ComponentState::fixed) {
+        components.push_back({b, c});
+        result.auxiliary_names.push_back(problem.component_name(b, c));
+      }
+  const auto n = static_cast<Eigen::Index>(components.size());
+  result.auxiliary_cofactors = Eigen::MatrixXd::Constant(n, n, kNaN);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i; j < n; ++j) {
+      const auto& a = components[i];
+      const auto& b = components[j];
+      if (!covariance.has_cofactor(a.block, b.block)) continue;
+      const double q = covariance.cofactor(a.block, b.block)(a.component, b.component);
+      result.auxiliary_cofactors(i, j) = result.auxiliary_cofactors(j, i) = q;
+    }
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i + 1; j < n; ++j) {
+      const double q = result.auxiliary_cofactors(i, j);
+      const double qi = result.auxiliary_cofactors(i, i), qj = result.auxiliary_cofactors(j, j);
+      if (!std::isfinite(q) || qi <= 0 || qj <= 0) continue;
+      const double rho = q / std::sqrt(qi * qj);
+      if (std::abs(rho) >= kCorrelationThreshold)
+        result.correlations.push_back({result.auxiliary_names[i], result.auxiliary_names[j], rho});
+    }
+}
+
+void fill_observations(const models::BlockProblem& built, const models::Block& block,
+                       const lsq::Reliability& r, AdjustmentResult& result) {
+  const lsq::Problem& problem = built.problem;
+  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
+    const auto& record = problem.observation(i);
+    ObservationResult observation;
+    observation.kind = built.source[i].kind;
+    observation.index = built.source[i].index;
+    describe_source(block, built.source[i], observation.photo, observation.point);
+    const auto covariance = problem.covariance(i);
+    const double factor = problem.variance_factor(record.group);
+    for (int c = 0; c < problem.residual_size(i); ++c) {
+      const auto k = r.first[i] + c;
+      observation.residual.push_back(r.residual[k]);
+      observation.sigma.push_back(std::sqrt(covariance(c, c) * factor));
+      observation.redundancy.push_back(r.redundancy[k]);
+      observation.w.push_back(r.w[k]);
+      observation.tau.push_back(r.tau[k]);
+      observation.gross_error.push_back(r.gross_error[k]);
+      observation.mdb.push_back(r.mdb[k]);
+      observation.external.push_back(r.external[k]);
+    }
+    observation.block_test = r.block_test[i];
+    observation.rejected = !record.active;
+    result.observations.push_back(std::move(observation));
+  }
+}
+
+void fill_groups(const lsq::Problem& problem, const std::vector<lsq::GroupStatistics>& statistics,
+                 const AdjustmentResult& adjusted, std::vector<GroupResult>& groups) {
+  std::vector<std::vector<double>> sum_squares(statistics.size());
+  std::vector<std::vector<std::int64_t>> counts(statistics.size());
+  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
+    const auto& record = problem.observation(i);
+    if (!record.active) continue;
+    const auto& residual = adjusted.observations[i].residual;
+    auto& sums = sum_squares[record.group];
+    auto& count = counts[record.group];
+    if (sums.size() < residual.size()) {
+      sums.resize(residual.size(), 0.0);
+      count.resize(residual.size(), 0);
+    }
+    for (size_t c = 0; c < residual.size(); ++c) {
+      sums[c] += residual[c] * residual[c];
+      ++count[c];
+    }
+  }
+  for (size_t g = 0; g < statistics.size(); ++g) {
+    GroupResult group;
+    group.name = statistics[g].name;
+    group.count = statistics[g].count;
+    group.redundancy = statistics[g].redundancy;
+    group.variance_factor = statistics[g].variance_factor;
+    group.estimated_factor = statistics[g].estimated_factor;
+    for (size_t c = 0; c < sum_squares[g].size(); ++c)
+      group.rms.push_back(counts[g][c] > 0 ? std::sqrt(sum_squares[g][c] / counts[g][c]) : 0.0);
+    groups.push_back(std::move(group));
+  }
+}
+
+void fill_checkpoints(const models::BlockProblem& built, AdjustmentResult& result) {
+  models::store_estimates(built, result.block);
+  for (const PointDifference& difference : intersect_check_points(result.block)) {
+    CheckpointResult checkpoint;
+    checkpoint.point = result.block.points[difference.point].id;
+    checkpoint.rays = difference.rays;
+    checkpoint.failure = difference.failure;
+    checkpoint.difference =
+        difference.difference_m ? *difference.difference_m : Eigen::Vector3d::Constant(kNaN);
+    result.checkpoints.push_back(std::move(checkpoint));
+  }
+}
+
+void fill_counts(const models::Block& block, AdjustmentResult& result) {
+  result.title = block.title;
+  result.frame = block.frame;
+  result.photos = static_cast<std::int64_t>(block.photos.size());
+  for (const auto& point : block.points) {
+    if (point.kind == models::PointKind::tie) ++result.points;
+    if (point.kind == models::PointKind::control) ++result.control_points;
+    if (point.kind == models::PointKind::check) ++result.check_points;
+  }
+  result.image_observations = static_cast<std::int64_t>(block.images.size());
+  result.gps_observations = static_cast<std::int64_t>(block.gps.size());
+  result.imu_observations = static_cast<std::int64_t>(block.imu.size());
+}
+
+}  // namespace
+
+AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options) {
+  AdjustmentResult result;
+  result.project = options.project;
+  compute_approximations(block);
+  models::BlockProblem built = models::build_problem(block);
+  fill_counts(block, result);
+  result.settings = test_settings(block);
+  result.block = std::move(block);
+  const models::Block& given = result.block;
+
+  lsq::Problem& problem = built.problem;
+  lsq::Adjustment adjustment(problem, solver_options(given, options));
+  append_solve(result.summary, adjustment.solve(), true);
+
+  std::optional<Quality> quality;
+  const auto assess_or_fail = [&]() -> bool {
+    if (!result.summary.converged()) return false;
+    try {
+      quality.emplace(assess(adjustment, problem, result.summary.sigma0, result.settings));
+      return true;
+    } catch (const std::runtime_error& error) {
+      result.summary.termination = lsq::Termination::rank_deficient;
+      result.summary.message = std::string("cofactors not available: ") + error.what();
+      return false;
+    }
+  };
+  if (!assess_or_fail()) return result;
+
+  if (given.adjust.vce) {
+    for (int round = 0; round < kMaxVceRounds; ++round) {
+      double largest_change = 0;
+      for (const auto& group : quality->groups) {
+        if (group.redundancy <= 0 || group.count == 0) continue;
+        const lsq::GroupId g = static_cast<lsq::GroupId>(&group - quality->groups.data());
+        largest_change =
+            std::max(largest_change, std::abs(group.estimated_factor / group.variance_factor - 1));
+        problem.set_variance_factor(g, group.estimated_factor);
+      }
+      if (largest_change < kVceRelativeChange) break;
+      append_solve(result.summary, adjustment.solve(), false);
+      if (!assess_or_fail()) return result;
+    }
+  }
+
+  if (given.adjust.snooping) {
+    const double critical = result.settings.w_critical();
+    for (int round = 1; round <= kMaxRejections; ++round) {
+      const auto worst = largest_w(problem, quality->reliability);
+      if (!worst || std::abs(worst->second) <= critical) break;
+      Rejection rejection;
+      rejection.round = round;
+      rejection.kind = built.source[worst->first].kind;
+      rejection.index = built.source[worst->first].index;
+      describe_source(given, built.source[worst->first], rejection.photo, rejection.point);
+      rejection.w = worst->second;
+      rejection.critical = critical;
+      result.rejections.push_back(std::move(rejection));
+      problem.set_active(worst->first, false);
+      append_solve(result.summary, adjustment.solve(), false);
+      if (!assess_or_fail()) return result;
+    }
+  }
+
+  const double sigma0 = result.summary.sigma0;
+  result.global_test =
+      lsq::global_test(result.summary.final_vtpv, static_cast<double>(result.summary.redundancy),
+                       result.settings.alpha);
+  fill_parameters(built, quality->covariance, sigma0, result);
+  fill_observations(built, given, quality->reliability, result);
+  fill_groups(problem, quality->groups, result, result.groups);
+  fill_checkpoints(built, result);
+  return result;
+}
+
+}  // namespace alidade::io

@@ -1,0 +1,48 @@
+// residuals.csv (see residuals_csv.hpp).
+#include "io/residuals_csv.hpp"
+
+#include "io/result_json.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <string>
+
+namespace alidade::io {
+namespace {
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string component_name(models::ObservationKind kind, size_t c) {
+  static const std::array<const char*, 2> image{"x", "y"};
+  static const std::array<const char*, 3> xyz{"X", "Y", "Z"};
+  static const std::array<const char*, 3> rph{"roll", "pitch", "heading"};
+  switch (kind) {
+    case models::ObservationKind::image:
+      return c < image.size() ? image[c] : std::to_string(c);
+    case models::ObservationKind::imu:
+      return c < rph.size() ? rph[c] : std::to_string(c);
+    default:
+      return c < xyz.size() ? xyz[c] : std::to_string(c);
+  }
+}
+
+}  // namespace
+
+void write_residuals_csv(const AdjustmentResult& result, std::ostream& out) {
+  out << "kind,photo,point,component,residual,sigma,redundancy,w,mdb,rejected\n";
+  for (const auto& observation : result.observations)
+    for (size_t c = 0; c < observation.residual.size(); ++c)
+      out << fmt::format("{},{},{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.9g},{}\n",
+                         observation_kind_name(observation.kind), csv_field(observation.photo),
+                         csv_field(observation.point), component_name(observation.kind, c),
+                         observation.residual[c], observation.sigma[c], observation.redundancy[c],
+                         observation.w[c], observation.mdb[c], observation.rejected ? 1 : 0);
+}
+
+}  // namespace alidade::io

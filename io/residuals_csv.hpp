@@ -1,0 +1,18 @@
+// residuals.csv: one line per observation component of an AdjustmentResult,
+// header `kind,photo,point,component,residual,sigma,redundancy,w,mdb,rejected`.
+// component is x,y (image), X,Y,Z (gps, control; frame axes) or
+// roll,pitch,heading (imu); residual (v = computed - observed), sigma (a
+// priori, with the group's variance factor) and mdb in SI units (m, rad);
+// rejected is 0 or 1. IDs are written as they are (they hold no blanks; a
+// comma or quote makes the field double quoted).
+#pragma once
+
+#include "io/adjustment_result.hpp"
+
+#include <ostream>
+
+namespace alidade::io {
+
+void write_residuals_csv(const AdjustmentResult& result, std::ostream& out);
+
+}  // namespace alidade::io

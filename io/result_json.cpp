@@ -1,0 +1,151 @@
+// result.json (see result_json.hpp).
+#include "io/result_json.hpp"
+
+namespace alidade::io {
+namespace {
+
+using nlohmann::json;
+
+std::string termination_name(lsq::Termination termination) {
+  switch (termination) {
+    case lsq::Termination::converged:
+      return "converged";
+    case lsq::Termination::no_convergence:
+      return "no_convergence";
+    case lsq::Termination::rank_deficient:
+      return "rank_deficient";
+    case lsq::Termination::invalid_state:
+      return "invalid_state";
+    case lsq::Termination::invalid_options:
+      return "invalid_options";
+  }
+  return "unknown";
+}
+
+json groups_json(const AdjustmentResult& result) {
+  json groups = json::array();
+  for (const auto& group : result.groups)
+    groups.push_back({{"name", group.name},
+                      {"count", group.count},
+                      {"redundancy", group.redundancy},
+                      {"variance_factor", group.variance_factor},
+                      {"estimated_factor", group.estimated_factor},
+                      {"rms", group.rms}});
+  return groups;
+}
+
+json parameters_json(const AdjustmentResult& result) {
+  json parameters = json::array();
+  for (const auto& parameter : result.parameters)
+    parameters.push_back({{"name", parameter.name},
+                          {"value", parameter.value},
+                          {"sigma", parameter.sigma},
+                          {"state", parameter.state},
+                          {"auxiliary", parameter.auxiliary},
+                          {"t_value", parameter.t_value}});
+  return parameters;
+}
+
+json observations_json(const AdjustmentResult& result) {
+  json observations = json::array();
+  for (const auto& observation : result.observations)
+    observations.push_back({{"kind", observation_kind_name(observation.kind)},
+                            {"photo", observation.photo},
+                            {"point", observation.point},
+                            {"residual", observation.residual},
+                            {"sigma", observation.sigma},
+                            {"redundancy", observation.redundancy},
+                            {"w", observation.w},
+                            {"tau", observation.tau},
+                            {"mdb", observation.mdb},
+                            {"block_test", observation.block_test},
+                            {"rejected", observation.rejected}});
+  return observations;
+}
+
+json checkpoints_json(const AdjustmentResult& result) {
+  json checkpoints = json::array();
+  for (const auto& checkpoint : result.checkpoints) {
+    json entry = {
+        {"point", checkpoint.point},
+        {"difference",
+         {checkpoint.difference.x(), checkpoint.difference.y(), checkpoint.difference.z()}},
+        {"rays", checkpoint.rays}};
+    if (!checkpoint.failure.empty()) entry["failure"] = checkpoint.failure;
+    checkpoints.push_back(std::move(entry));
+  }
+  return checkpoints;
+}
+
+json rejections_json(const AdjustmentResult& result) {
+  json rejections = json::array();
+  for (const auto& rejection : result.rejections)
+    rejections.push_back({{"round", rejection.round},
+                          {"kind", observation_kind_name(rejection.kind)},
+                          {"photo", rejection.photo},
+                          {"point", rejection.point},
+                          {"w", rejection.w},
+                          {"critical", rejection.critical}});
+  return rejections;
+}
+
+json cofactors_json(const AdjustmentResult& result) {
+  json matrix = json::array();
+  for (Eigen::Index i = 0; i < result.auxiliary_cofactors.rows(); ++i) {
+    json row = json::array();
+    for (Eigen::Index j = 0; j < result.auxiliary_cofactors.cols(); ++j)
+      row.push_back(result.auxiliary_cofactors(i, j));
+    matrix.push_back(std::move(row));
+  }
+  return {{"names", result.auxiliary_names}, {"matrix", std::move(matrix)}};
+}
+
+}  // namespace
+
+std::string observation_kind_name(models::ObservationKind kind) {
+  switch (kind) {
+    case models::ObservationKind::image:
+      return "image";
+    case models::ObservationKind::gps:
+      return "gps";
+    case models::ObservationKind::imu:
+      return "imu";
+    case models::ObservationKind::control:
+      return "control";
+  }
+  return "unknown";
+}
+
+json result_json(const AdjustmentResult& result) {
+  json correlations = json::array();
+  for (const auto& correlation : result.correlations)
+    correlations.push_back({{"a", correlation.a}, {"b", correlation.b}, {"rho", correlation.rho}});
+  const auto& test = result.global_test;
+  return {{"format", "alidade-result/1"},
+          {"project", result.project},
+          {"title", result.title},
+          {"converged", result.summary.converged()},
+          {"termination", termination_name(result.summary.termination)},
+          {"message", result.summary.message},
+          {"iterations", result.summary.iterations},
+          {"sigma0", result.summary.sigma0},
+          {"redundancy", result.summary.redundancy},
+          {"global_test",
+           {{"statistic", test.statistic},
+            {"lower", test.lower},
+            {"upper", test.upper},
+            {"passed", test.passed}}},
+          {"groups", groups_json(result)},
+          {"parameters", parameters_json(result)},
+          {"correlations", std::move(correlations)},
+          {"observations", observations_json(result)},
+          {"checkpoints", checkpoints_json(result)},
+          {"rejections", rejections_json(result)},
+          {"auxiliary_cofactors", cofactors_json(result)}};
+}
+
+void write_result_json(const AdjustmentResult& result, std::ostream& out) {
+  out << result_json(result).dump(2) << '\n';
+}
+
+}  // namespace alidade::io

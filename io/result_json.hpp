@@ -1,0 +1,29 @@
+// result.json (FORMAT.md section 3) from an AdjustmentResult, every value in
+// SI units. Required keys: format ("alidade-result/1"), converged,
+// iterations, sigma0, redundancy, global_test, groups, parameters,
+// correlations, observations (kind, photo, point, residual, redundancy, w,
+// mdb, rejected), checkpoints. Extra keys: project, title, termination and
+// message (why the adjustment stopped), groups' estimated_factor and rms,
+// parameters' t_value and auxiliary, observations' sigma, tau and
+// block_test, checkpoints' rays and failure, rejections, and
+// auxiliary_cofactors {names, matrix} (null where a cofactor is not
+// available). Non-finite numbers are written as null.
+#pragma once
+
+#include "io/adjustment_result.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+#include <string>
+
+namespace alidade::io {
+
+std::string observation_kind_name(models::ObservationKind kind);
+
+nlohmann::json result_json(const AdjustmentResult& result);
+
+// Writes result_json(result), indented.
+void write_result_json(const AdjustmentResult& result, std::ostream& out);
+
+}  // namespace alidade::io

@@ -1,0 +1,145 @@
+// Tests of io/adjust_block, io/result_json, io/residuals_csv and
+// io/project_writer on a small simulated block: the result converges, its
+// JSON has the keys of FORMAT.md section 3 with consistent values, the
+// residual file has one line per component, and a written project parses
+// back to a block that adjusts to the same sigma0.
+#include "io/result_json.hpp"
+#include "io/adjust_block.hpp"
+#include "io/project_parser.hpp"
+#include "io/project_writer.hpp"
+#include "io/residuals_csv.hpp"
+#include "models/simulator.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+using namespace alidade;
+
+namespace {
+
+models::SimulatedBlock small_block() {
+  models::SimulationSpec spec;
+  spec.flights.front().strips = 2;
+  spec.flights.front().photos_per_strip = 5;
+  spec.boresight_rad = {2e-4, -1e-4, 3e-4};
+  spec.check_points = 3;
+  models::SimulatedBlock simulated = models::simulate(spec);
+  simulated.block.estimates.push_back({"mount.m1.boresight", std::nullopt, {}});
+  return simulated;
+}
+
+io::AdjustOptions options() {
+  io::AdjustOptions o;
+  o.project = "small.adj";
+  o.threads = 1;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("result.json of an adjusted block has the FORMAT keys and values", "[io][result_json]") {
+  const models::SimulatedBlock simulated = small_block();
+  int iterations_seen = 0;
+  io::AdjustOptions o = options();
+  o.on_iteration = [&](const lsq::IterationInfo&) { ++iterations_seen; };
+  const io::AdjustmentResult result = io::adjust_block(simulated.block, o);
+  REQUIRE(result.summary.converged());
+  CHECK(iterations_seen == result.summary.iterations);
+
+  const nlohmann::json json = io::result_json(result);
+  for (const char* key :
+       {"format", "converged", "iterations", "sigma0", "redundancy", "global_test", "groups",
+        "parameters", "correlations", "observations", "checkpoints"})
+    CHECK(json.contains(key));
+  CHECK(json["format"] == "alidade-result/1");
+  CHECK(json["converged"] == true);
+  CHECK(json["redundancy"].get<std::int64_t>() > 0);
+  const double sigma0 = json["sigma0"].get<double>();
+  CHECK(sigma0 > 0.7);
+  CHECK(sigma0 < 1.3);
+  for (const char* key : {"statistic", "lower", "upper", "passed"})
+    CHECK(json["global_test"].contains(key));
+  CHECK(json["global_test"]["statistic"].get<double>() == Approx(sigma0 * sigma0));
+
+  // The boresight is free, estimated within 4 sigma of its truth.
+  int boresight_components = 0;
+  for (const auto& parameter : json["parameters"]) {
+    const std::string name = parameter["name"];
+    if (name.rfind("mount.m1.boresight.", 0) != 0) continue;
+    ++boresight_components;
+    CHECK(parameter["state"] == "free");
+    const double sigma = parameter["sigma"];
+    REQUIRE(sigma > 0);
+    const std::string axis_name = name.substr(name.rfind('.') + 1);
+    const int axis = axis_name == "omega" ? 0 : axis_name == "phi" ? 1 : 2;
+    CHECK(std::abs(parameter["value"].get<double>() - simulated.truth.boresight_rad[axis]) <
+          4 * sigma);
+  }
+  CHECK(boresight_components == 3);
+
+  // Sum of the redundancy numbers of all components is the redundancy.
+  double redundancy = 0;
+  std::size_t components = 0;
+  for (const auto& observation : json["observations"]) {
+    for (const char* key :
+         {"kind", "photo", "point", "residual", "redundancy", "w", "mdb", "rejected"})
+      REQUIRE(observation.contains(key));
+    CHECK(observation["residual"].size() == observation["w"].size());
+    for (const auto& r : observation["redundancy"]) redundancy += r.get<double>();
+    components += observation["residual"].size();
+  }
+  CHECK(redundancy == Approx(json["redundancy"].get<double>()).epsilon(1e-6));
+
+  std::int64_t group_count = 0;
+  for (const auto& group : json["groups"]) {
+    for (const char* key : {"name", "count", "redundancy", "variance_factor"})
+      CHECK(group.contains(key));
+    group_count += group["count"].get<std::int64_t>();
+  }
+  CHECK(group_count == static_cast<std::int64_t>(components));
+
+  REQUIRE(json["checkpoints"].size() == 3);
+  for (const auto& checkpoint : json["checkpoints"]) {
+    REQUIRE(checkpoint["difference"].size() == 3);
+    for (const auto& d : checkpoint["difference"]) CHECK(std::abs(d.get<double>()) < 0.5);
+  }
+
+  std::ostringstream csv;
+  io::write_residuals_csv(result, csv);
+  const std::string text = csv.str();
+  CHECK(text.rfind("kind,photo,point,component,residual,sigma,redundancy,w,mdb,rejected\n", 0) ==
+        0);
+  CHECK(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) == components + 1);
+}
+
+TEST_CASE("a written project parses back and adjusts to the same sigma0", "[io][project_writer]") {
+  const models::SimulatedBlock simulated = small_block();
+  std::ostringstream project;
+  io::write_project(simulated.block, project);
+  const models::Block parsed = io::parse_project_text(project.str(), "written.adj");
+  REQUIRE(parsed.photos.size() == simulated.block.photos.size());
+  REQUIRE(parsed.images.size() == simulated.block.images.size());
+  CHECK(parsed.images.back().xy_m == simulated.block.images.back().xy_m);
+  CHECK(parsed.gps.front().position_m == simulated.block.gps.front().position_m);
+  const io::AdjustmentResult direct = io::adjust_block(simulated.block, options());
+  const io::AdjustmentResult read_back = io::adjust_block(parsed, options());
+  REQUIRE(read_back.summary.converged());
+  CHECK(read_back.summary.sigma0 == Approx(direct.summary.sigma0).epsilon(1e-9));
+  CHECK(read_back.summary.redundancy == direct.summary.redundancy);
+}
+
+TEST_CASE("data snooping rejects a gross image error", "[io][adjust_block]") {
+  models::SimulatedBlock simulated = small_block();
+  simulated.block.adjust.snooping = true;
+  simulated.block.images[7].xy_m.x() += 100e-6;  // 20 sigma
+  const io::AdjustmentResult result = io::adjust_block(simulated.block, options());
+  REQUIRE(result.summary.converged());
+  REQUIRE_FALSE(result.rejections.empty());
+  CHECK(result.rejections.front().kind == models::ObservationKind::image);
+  CHECK(result.rejections.front().index == 7);
+  CHECK(std::abs(result.rejections.front().w) > result.settings.w_critical());
+}
