@@ -1,0 +1,207 @@
+// Report sections about the adjustment as a whole: failure banner, summary,
+// iterations, global test, variance components, residual RMS, convergence.
+#include "io/report_sections.hpp"
+
+#include "io/angle_format.hpp"
+
+#include <fmt/format.h>
+
+#include <string_view>
+
+namespace alidade::io::report {
+
+namespace {
+
+const char* frame_name(const models::Frame& frame) {
+  switch (frame.kind) {
+    case models::FrameKind::geocentric:
+      return "geocentric (ECEF X Y Z)";
+    case models::FrameKind::utm:
+      return "utm (E N h)";
+    case models::FrameKind::local:
+      return "local (E N U)";
+  }
+  return "?";
+}
+
+// The observation kind whose units a group's residuals are in.
+models::ObservationKind group_kind(std::string_view group) {
+  if (group.starts_with("image")) return models::ObservationKind::image;
+  if (group.starts_with("gps")) return models::ObservationKind::gps;
+  if (group.starts_with("imu")) return models::ObservationKind::imu;
+  return models::ObservationKind::control;
+}
+
+}  // namespace
+
+void heading(std::ostream& out, const std::string& title) {
+  out << '\n' << title << '\n' << std::string(title.size(), '=') << '\n';
+}
+
+void write_line(std::ostream& out, const std::string& text) {
+  out << text.substr(0, text.find_last_not_of(' ') + 1) << '\n';
+}
+
+const char* kind_name(models::ObservationKind kind) {
+  switch (kind) {
+    case models::ObservationKind::image:
+      return "image";
+    case models::ObservationKind::gps:
+      return "gps";
+    case models::ObservationKind::imu:
+      return "imu";
+    case models::ObservationKind::control:
+      return "control";
+  }
+  return "?";
+}
+
+const char* component_label(models::ObservationKind kind, int component) {
+  static const char* const kImage[] = {"x", "y"};
+  static const char* const kXyz[] = {"X", "Y", "Z"};
+  static const char* const kRph[] = {"roll", "pitch", "heading"};
+  if (component < 0) return "?";
+  if (kind == models::ObservationKind::image) return component < 2 ? kImage[component] : "?";
+  if (component > 2) return "?";
+  return kind == models::ObservationKind::imu ? kRph[component] : kXyz[component];
+}
+
+double natural_value(models::ObservationKind kind, double si) {
+  switch (kind) {
+    case models::ObservationKind::image:
+      return si * 1e6;
+    case models::ObservationKind::imu:
+      return arcsec_from_rad(si);
+    default:
+      return si;
+  }
+}
+
+const char* natural_unit(models::ObservationKind kind) {
+  switch (kind) {
+    case models::ObservationKind::image:
+      return "um";
+    case models::ObservationKind::imu:
+      return "arcsec";
+    default:
+      return "m";
+  }
+}
+
+const char* termination_name(lsq::Termination termination) {
+  switch (termination) {
+    case lsq::Termination::converged:
+      return "converged";
+    case lsq::Termination::no_convergence:
+      return "no convergence";
+    case lsq::Termination::rank_deficient:
+      return "rank deficient";
+    case lsq::Termination::invalid_state:
+      return "invalid state";
+    case lsq::Termination::invalid_options:
+      return "invalid options";
+  }
+  return "?";
+}
+
+void write_failure_banner(const AdjustmentResult& r, std::ostream& out) {
+  if (r.summary.converged()) return;
+  const std::string rule(78, '*');
+  out << rule << '\n'
+      << fmt::format("*** ADJUSTMENT FAILED: {}\n", termination_name(r.summary.termination))
+      << fmt::format("*** {}\n", r.summary.message.empty() ? "(no message)" : r.summary.message);
+  if (!r.summary.undetermined_parameters.empty()) {
+    out << "*** undetermined parameters:";
+    for (const auto& name : r.summary.undetermined_parameters) out << ' ' << name;
+    out << '\n';
+  }
+  out << "*** The values and statistics below are those of the last state, not estimates.\n"
+      << rule << '\n';
+}
+
+void write_summary(const AdjustmentResult& r, std::ostream& out) {
+  heading(out, "Project summary");
+  out << fmt::format("{:<28}{}\n", "title", r.title)
+      << fmt::format("{:<28}{}\n", "project", r.project);
+  std::string frame = frame_name(r.frame);
+  if (r.frame.kind == models::FrameKind::utm)
+    frame += fmt::format(", zone {}{}", r.frame.utm_zone, r.frame.northern ? "N" : "S");
+  out << fmt::format("{:<28}{}\n", "frame", frame);
+  const auto row = [&](const char* label, std::int64_t n) {
+    out << fmt::format("{:<28}{:>12}\n", label, n);
+  };
+  row("photos", r.photos);
+  row("points", r.points);
+  row("control points", r.control_points);
+  row("check points", r.check_points);
+  row("image observations", r.image_observations);
+  row("GPS observations", r.gps_observations);
+  row("IMU observations", r.imu_observations);
+  row("observation components", r.summary.observations);
+  row("unknowns", r.summary.unknowns);
+  row("redundancy", r.summary.redundancy);
+}
+
+void write_iterations(const AdjustmentResult& r, std::ostream& out) {
+  heading(out, "Iterations");
+  out << fmt::format("{:>4} {:>16} {:>10} {:>14} {:>10} {:>9}  {}\n", "it", "v^T P v", "sigma0",
+                     "corr./sigma", "lambda", "seconds", "step");
+  for (const auto& it : r.summary.log)
+    out << fmt::format("{:>4} {:>16.6g} {:>10.4f} {:>14.3e} {:>10.2e} {:>9.3f}  {}\n", it.iteration,
+                       it.vtpv, it.sigma0, it.max_correction_ratio, it.lambda, it.seconds,
+                       it.accepted ? "accepted" : "rejected");
+  out << fmt::format("initial v^T P v {:.6g}, final {:.6g}, {} iterations, {:.3f} s\n",
+                     r.summary.initial_vtpv, r.summary.final_vtpv, r.summary.iterations,
+                     r.summary.seconds);
+}
+
+void write_global_test(const AdjustmentResult& r, std::ostream& out) {
+  heading(out, "Sigma0 and global test");
+  const auto& g = r.global_test;
+  out << fmt::format("{:<28}{:.4f}\n", "sigma0 a posteriori", r.summary.sigma0)
+      << fmt::format("{:<28}{:.4f}\n", "sigma0^2 (test statistic)", g.statistic)
+      << fmt::format("{:<28}[{:.4f}, {:.4f}]\n", "accepted bounds", g.lower, g.upper)
+      << fmt::format("{:<28}{:.0f}\n", "degrees of freedom", g.degrees_of_freedom)
+      << fmt::format("{:<28}{}\n", "result", g.passed ? "passed" : "FAILED");
+  out << fmt::format(
+      "Tested: H0 sigma0 = 1 (the a priori weights fit the residuals), v^T P v / r ~ chi^2(r) / "
+      "r;\n"
+      "  accepted when {:.4f} <= sigma0^2 <= {:.4f}, two-sided, alpha = {}.\n",
+      g.lower, g.upper, r.settings.alpha);
+}
+
+void write_variance_components(const AdjustmentResult& r, std::ostream& out) {
+  if (r.groups.empty()) return;
+  heading(out, "Variance components");
+  out << fmt::format("{:<20} {:>10} {:>12} {:>8} {:>12} {:>12}\n", "group", "count", "redundancy",
+                     "share", "factor", "estimated");
+  for (const auto& g : r.groups) {
+    const double share = g.count > 0 ? g.redundancy / static_cast<double>(g.count) : 0.0;
+    out << fmt::format("{:<20} {:>10} {:>12.2f} {:>8.3f} {:>12.4f} {:>12.4f}\n", g.name, g.count,
+                       g.redundancy, share, g.variance_factor, g.estimated_factor);
+  }
+  out << "share = redundancy / count; factor: variance factor in use; estimated: Foerstner "
+         "estimate.\n";
+}
+
+void write_residual_rms(const AdjustmentResult& r, std::ostream& out) {
+  if (r.groups.empty()) return;
+  heading(out, "RMS of residuals");
+  for (const auto& g : r.groups) {
+    const auto kind = group_kind(g.name);
+    const int decimals = natural_unit(kind) == std::string_view("m") ? 3 : 2;
+    std::string line = fmt::format("{:<20}", g.name);
+    for (std::size_t c = 0; c < g.rms.size(); ++c)
+      line += fmt::format(" {:>8} {:>9.{}f} {:<6}", component_label(kind, static_cast<int>(c)),
+                          natural_value(kind, g.rms[c]), decimals, natural_unit(kind));
+    write_line(out, line);
+  }
+}
+
+void write_convergence(const AdjustmentResult& r, std::ostream& out) {
+  heading(out, "Convergence");
+  out << fmt::format("{}: {}\n", termination_name(r.summary.termination),
+                     r.summary.message.empty() ? "-" : r.summary.message);
+}
+
+}  // namespace alidade::io::report
