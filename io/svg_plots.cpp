@@ -110,8 +110,8 @@ std::string attitude_residuals(const AdjustmentResult& r) {
   static const char* const kNames[] = {"roll", "pitch", "heading"};
   const double panel_h = (kHeightPx - 60 - 3 * 60) / 3.0;
   for (int axis = 0; axis < 3; ++axis) {
-    svg::Panel panel{80, 50 + axis * (panel_h + 60), kWidthPx - 110, panel_h,
-                     0,  std::max(total, 2.0),       -max_abs * 1.1, max_abs * 1.1};
+    svg::Panel panel{100, 50 + axis * (panel_h + 60), kWidthPx - 130, panel_h,
+                     0,   std::max(total, 2.0),       -max_abs * 1.1, max_abs * 1.1};
     doc.axes(panel, axis == 2 ? "photo (strips in order, time within a strip)" : "",
              std::string(kNames[axis]) + " (arc-sec)");
     double x = 0;
@@ -156,7 +156,7 @@ std::string block_layout(const AdjustmentResult& r) {
   svg::Document doc(kWidthPx, kHeightPx,
                     fmt::format("Block layout: {} photos, {} of {} tie rays", block.photos.size(),
                                 shown, rays.size()));
-  const svg::Panel panel = fit({90, 50, kWidthPx - 120, kHeightPx - 110}, all);
+  const svg::Panel panel = fit({100, 50, kWidthPx - 130, kHeightPx - 110}, all);
   const char* unit = plan.tangent ? "tangent plane" : "frame";
   doc.axes(panel, fmt::format("E (m, {})", unit), fmt::format("N (m, {})", unit));
   for (std::size_t i = 0; i < rays.size(); i += std::max<std::size_t>(stride, 1)) {
@@ -181,7 +181,7 @@ std::string block_layout(const AdjustmentResult& r) {
       doc.circle(x, y, 4, R"(class="check" fill="none" stroke="green" stroke-width="1.5")");
   }
   doc.text(panel.left, kHeightPx - 12,
-           "x: projection centre   blue: tie ray   red: control point   green ring: check point",
+           "x projection centre, blue line tie ray, red dot control point, green ring check point",
            R"(font-size="11")");
   return doc.str();
 }
@@ -222,10 +222,17 @@ std::string checkpoint_differences(const AdjustmentResult& r) {
     doc.text(kWidthPx / 2, kHeightPx / 2, "no intersected check points", R"(text-anchor="middle")");
     return doc.str();
   }
-  // Planimetry: vectors scaled so the longest is a tenth of the panel's data width.
-  const svg::Panel plan_panel = fit({90, 50, kWidthPx - 120, 400}, positions);
+  // Planimetry: vectors scaled so the longest is a tenth of the points' extent,
+  // the panel fitted around points and vector ends.
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(HUGE_VAL), hi = -lo;
+  for (const auto& p : positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double extent = positions.empty() ? 1.0 : std::max(1.0, (hi - lo).maxCoeff());
+  const double scale = max_plan > 0 ? 0.1 * extent / max_plan : 1.0;
+  std::vector<Eigen::Vector2d> drawn = positions;
+  for (const auto& item : items)
+    if (item.xy) drawn.push_back(*item.xy + scale * item.d.head<2>());
+  const svg::Panel plan_panel = fit({100, 50, kWidthPx - 130, 400}, drawn);
   doc.axes(plan_panel, "X (m)", "Y (m)");
-  const double scale = max_plan > 0 ? 0.1 * (plan_panel.x1 - plan_panel.x0) / max_plan : 1.0;
   for (const auto& item : items) {
     if (!item.xy) continue;
     const double x = plan_panel.px(item.xy->x()), y = plan_panel.py(item.xy->y());
@@ -244,8 +251,8 @@ std::string checkpoint_differences(const AdjustmentResult& r) {
   // Heights: one bar per check point.
   const double n = static_cast<double>(items.size());
   const double h_range = std::max(max_h, 1e-3) * 1.15;
-  const svg::Panel bars{90, 530, kWidthPx - 120, 170, 0, n, -h_range, h_range};
-  doc.axes(bars, "check point", "dH (m)");
+  const svg::Panel bars{100, 530, kWidthPx - 130, 170, 0, n, -h_range, h_range};
+  doc.axes(bars, "check point", "dH (m)", false);
   const double bar_w = bars.width / n * 0.6;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const double centre = bars.px(static_cast<double>(i) + 0.5);
@@ -253,7 +260,8 @@ std::string checkpoint_differences(const AdjustmentResult& r) {
     doc.rect(centre - bar_w / 2, std::min(y0, y1), bar_w, std::fabs(y1 - y0),
              R"(class="bar" fill="#1f77b4")");
     if (items.size() <= 40)
-      doc.text(centre, bars.top - 4, items[i].id, R"(font-size="9" text-anchor="middle")");
+      doc.text(centre, bars.top + bars.height + 16, items[i].id,
+               R"(font-size="10" text-anchor="middle")");
   }
   return doc.str();
 }

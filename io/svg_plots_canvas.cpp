@@ -50,6 +50,11 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
   return ticks;
 }
 
+std::string tick_label(double value, double step) {
+  const int decimals = step > 0 ? std::max(0, static_cast<int>(-std::floor(std::log10(step)))) : 0;
+  return fmt::format("{:.{}f}", value, decimals);
+}
+
 double Panel::px(double x) const {
   return left + (x - x0) / (x1 - x0) * width;
 }
@@ -112,25 +117,30 @@ void Document::path(const std::string& d, const std::string& attributes) {
   body_ += '\n';
 }
 
-void Document::axes(const Panel& p, const std::string& x_label, const std::string& y_label) {
+void Document::axes(const Panel& p, const std::string& x_label, const std::string& y_label,
+                    bool x_ticks) {
   rect(p.left, p.top, p.width, p.height, R"(fill="none" stroke="black")");
   const std::string tick = R"(stroke="black")";
   const std::string label = R"(font-size="11")";
-  for (const double t : nice_ticks(p.x0, p.x1, 6)) {
+  const auto xs = x_ticks ? nice_ticks(p.x0, p.x1, 6) : std::vector<double>{};
+  for (const double t : xs) {
     const double x = p.px(t);
     line(x, p.top + p.height, x, p.top + p.height + 5, tick);
-    text(x, p.top + p.height + 18, fmt::format("{:g}", t), label + R"( text-anchor="middle")");
+    text(x, p.top + p.height + 18, tick_label(t, xs.size() > 1 ? xs[1] - xs[0] : 1),
+         label + R"( text-anchor="middle")");
   }
-  for (const double t : nice_ticks(p.y0, p.y1, 5)) {
+  const auto ys = nice_ticks(p.y0, p.y1, 5);
+  for (const double t : ys) {
     const double y = p.py(t);
     line(p.left - 5, y, p.left, y, tick);
-    text(p.left - 8, y + 4, fmt::format("{:g}", t), label + R"( text-anchor="end")");
+    text(p.left - 8, y + 4, tick_label(t, ys.size() > 1 ? ys[1] - ys[0] : 1),
+         label + R"( text-anchor="end")");
   }
   if (p.y0 < 0 && p.y1 > 0)
     line(p.left, p.py(0), p.left + p.width, p.py(0), R"(stroke="gray" stroke-dasharray="4,3")");
   text(p.left + p.width / 2, p.top + p.height + 36, x_label,
        R"(font-size="12" text-anchor="middle")");
-  const double yx = p.left - 52, yy = p.top + p.height / 2;
+  const double yx = p.left - 72, yy = p.top + p.height / 2;
   text(yx, yy, y_label,
        fmt::format(
            R"svg(font-size="12" text-anchor="middle" transform="rotate(-90 {:.1f} {:.1f})")svg", yx,

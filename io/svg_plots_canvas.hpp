@@ -12,6 +12,9 @@ namespace alidade::io::svg {
 // Escapes & < > " for text and attribute values.
 std::string escape(const std::string& text);
 
+// A tick label with as many decimals as the tick step needs (no exponent).
+std::string tick_label(double value, double step);
+
 // Tick positions covering [lo, hi] at a 1, 2 or 5 times 10^k step, about `count` of them.
 std::vector<double> nice_ticks(double lo, double hi, int count);
 
@@ -36,8 +39,10 @@ class Document {
   void circle(double x, double y, double r, const std::string& attributes);
   void rect(double x, double y, double w, double h, const std::string& attributes);
   void path(const std::string& d, const std::string& attributes);
-  // Frame, ticks with labels, axis labels and a zero line when 0 is inside the y range.
-  void axes(const Panel& panel, const std::string& x_label, const std::string& y_label);
+  // Frame, ticks with labels (x ticks only when `x_ticks`), axis labels and a
+  // zero line when 0 is inside the y range.
+  void axes(const Panel& panel, const std::string& x_label, const std::string& y_label,
+            bool x_ticks = true);
 
   std::string str() const;
 
