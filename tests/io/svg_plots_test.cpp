@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -133,4 +134,29 @@ TEST_CASE("plots of an empty result say what is missing") {
   CHECK(count(read(dir / "attitude_residuals.svg"), "no IMU observations") == 1);
   CHECK(count(read(dir / "checkpoint_differences.svg"), "no intersected check points") == 1);
   CHECK(tag_error(read(dir / "block_layout.svg")) == "");
+}
+
+TEST_CASE("block layout of a geocentric block is drawn on the tangent plane") {
+  const auto dir = fresh_dir("geocentric");
+  auto result = alidade::test::hand_built_result();
+  result.block.frame.kind = alidade::models::FrameKind::geocentric;
+  // Coordinates of ECEF size (m); the plan is the tangent plane at the centroid.
+  const Eigen::Vector3d shift(4.8e6, 0.08e6, 4.16e6);
+  for (auto& photo : result.block.photos)
+    for (int k = 0; k < 3; ++k) (*photo.eo)[k] += shift[k];
+  for (auto& point : result.block.points) {
+    if (point.approx) *point.approx += shift;
+    point.given += shift;
+  }
+  write_plots(result, dir);
+  const auto svg = read(dir / "block_layout.svg");
+  CHECK(tag_error(svg) == "");
+  CHECK(count(svg, "class=\"centre\"") == 6);
+  CHECK(count(svg, "E (m, tangent plane)") == 1);
+  CHECK(count(svg, "nan") == 0);
+}
+
+TEST_CASE("write_plots throws when the folder does not exist") {
+  const auto dir = fresh_dir("missing") / "not_there";
+  CHECK_THROWS_AS(write_plots(alidade::test::hand_built_result(), dir), std::runtime_error);
 }
