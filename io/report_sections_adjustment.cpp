@@ -168,6 +168,8 @@ void write_global_test(const AdjustmentResult& r, std::ostream& out) {
       "r;\n"
       "  accepted when {:.4f} <= sigma0^2 <= {:.4f}, two-sided, alpha = {}.\n",
       g.lower, g.upper, r.settings.alpha);
+  if (!r.summary.converged())
+    out << "Not conclusive: the adjustment did not converge (see the top of this report).\n";
 }
 
 void write_variance_components(const AdjustmentResult& r, std::ostream& out) {

@@ -101,6 +101,7 @@ TEST_CASE("report of a non-converged adjustment says why at the top") {
   REQUIRE(banner != std::string::npos);
   CHECK(banner < text.find("Project summary"));
   CHECK(has(text, "20 iterations without convergence"));
+  CHECK(has(text, "Not conclusive: the adjustment did not converge"));
 }
 
 TEST_CASE("report of a rank-deficient adjustment names the undetermined parameters") {
