@@ -283,8 +283,8 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
     try {
       quality.emplace(assess(adjustment, problem, result.summary.sigma0, result.settings));
       return true;
-    } catch (const std::runtime_error& error) {
-      result.summary.termination = lsq::Termination::rank_deficient;
+    } catch (const std::exception& error) {
+      result.summary.termination = lsq::Termination::invalid_state;
       result.summary.message = std::string("cofactors not available: ") + error.what();
       return false;
     }

@@ -19,7 +19,10 @@
 //     cofactor matrix, observation results, group RMS, check points.
 // A solve that does not converge (or is rank deficient) still returns a
 // result: summary.termination and summary.message say why, and the
-// statistics that need a solution are left empty.
+// statistics that need a solution are left empty. So does a state whose
+// cofactors are not available (termination invalid_state), e.g. a
+// rejected image observation, whose photo and point then share no active
+// observation for lsq::Covariance.
 #pragma once
 
 #include "io/adjustment_result.hpp"

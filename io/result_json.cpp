@@ -4,7 +4,7 @@
 namespace alidade::io {
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 std::string termination_name(lsq::Termination termination) {
   switch (termination) {

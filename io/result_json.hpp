@@ -21,7 +21,7 @@ namespace alidade::io {
 
 std::string observation_kind_name(models::ObservationKind kind);
 
-nlohmann::json result_json(const AdjustmentResult& result);
+nlohmann::ordered_json result_json(const AdjustmentResult& result);
 
 // Writes result_json(result), indented.
 void write_result_json(const AdjustmentResult& result, std::ostream& out);

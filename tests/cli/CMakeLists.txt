@@ -16,3 +16,40 @@ endif()
 add_test(NAME "cli: bal rejects a malformed file"
          COMMAND $<TARGET_FILE:alidade> bal "${CMAKE_CURRENT_SOURCE_DIR}/malformed_bal.txt")
 set_tests_properties("cli: bal rejects a malformed file" PROPERTIES WILL_FAIL TRUE)
+
+# adjust: the calibration example converges (exit status 0) and reports its sigma0 and redundancy.
+set(calibration_example "${PROJECT_SOURCE_DIR}/examples/calibration/calibration.adj")
+add_test(NAME "cli: adjust the calibration example"
+         COMMAND $<TARGET_FILE:alidade> adjust "${calibration_example}"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/calibration.out" --threads 2)
+set_tests_properties("cli: adjust the calibration example" PROPERTIES
+  PASS_REGULAR_EXPRESSION "sigma0 1\\.0[0-9]+, redundancy 2933, [0-9]+ iterations; written to")
+
+# check: the calibration example validates, with the redundancy of the adjustment.
+add_test(NAME "cli: check the calibration example"
+         COMMAND $<TARGET_FILE:alidade> check "${calibration_example}")
+set_tests_properties("cli: check the calibration example" PROPERTIES
+  PASS_REGULAR_EXPRESSION "53 photos, 340 points.*redundancy 2933")
+
+# simulate: the calibration spec gives the example's block.
+add_test(NAME "cli: simulate the calibration spec"
+         COMMAND $<TARGET_FILE:alidade> simulate
+                 "${PROJECT_SOURCE_DIR}/examples/calibration/calibration.spec"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/calibration.sim")
+set_tests_properties("cli: simulate the calibration spec" PROPERTIES
+  PASS_REGULAR_EXPRESSION "53 photos, 340 points, 2032 image observations")
+
+# adjust: a malformed project is bad input.
+set(malformed_project "${PROJECT_SOURCE_DIR}/tests/io/malformed/02_bad_number.adj")
+add_test(NAME "cli: adjust rejects a malformed project"
+         COMMAND $<TARGET_FILE:alidade> adjust "${malformed_project}"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/malformed.out")
+set_tests_properties("cli: adjust rejects a malformed project" PROPERTIES WILL_FAIL TRUE)
+
+# adjust: a malformed project exits with status 1, names file:line, and creates no output directory.
+add_test(NAME "cli: adjust writes nothing for a malformed project"
+         COMMAND sh -c "rm -rf \"$1\"; \"$0\" adjust \"$2\" --out \"$1\" 2>&1; test $? -eq 1 && test ! -e \"$1\" && echo no-output"
+                 $<TARGET_FILE:alidade> "${CMAKE_CURRENT_BINARY_DIR}/malformed-absent.out"
+                 "${malformed_project}")
+set_tests_properties("cli: adjust writes nothing for a malformed project" PROPERTIES
+  PASS_REGULAR_EXPRESSION "02_bad_number\\.adj:2: .*no-output")

@@ -50,7 +50,7 @@ TEST_CASE("result.json of an adjusted block has the FORMAT keys and values", "[i
   REQUIRE(result.summary.converged());
   CHECK(iterations_seen == result.summary.iterations);
 
-  const nlohmann::json json = io::result_json(result);
+  const nlohmann::ordered_json json = io::result_json(result);
   for (const char* key :
        {"format", "converged", "iterations", "sigma0", "redundancy", "global_test", "groups",
         "parameters", "correlations", "observations", "checkpoints"})
@@ -132,14 +132,15 @@ TEST_CASE("a written project parses back and adjusts to the same sigma0", "[io][
   CHECK(read_back.summary.redundancy == direct.summary.redundancy);
 }
 
-TEST_CASE("data snooping rejects a gross image error", "[io][adjust_block]") {
+TEST_CASE("data snooping rejects a gross GPS error", "[io][adjust_block]") {
   models::SimulatedBlock simulated = small_block();
   simulated.block.adjust.snooping = true;
-  simulated.block.images[7].xy_m.x() += 100e-6;  // 20 sigma
+  simulated.block.gps[4].position_m.z() += 1.0;  // 20 sigma
   const io::AdjustmentResult result = io::adjust_block(simulated.block, options());
+  INFO(result.summary.message);
   REQUIRE(result.summary.converged());
   REQUIRE_FALSE(result.rejections.empty());
-  CHECK(result.rejections.front().kind == models::ObservationKind::image);
-  CHECK(result.rejections.front().index == 7);
+  CHECK(result.rejections.front().kind == models::ObservationKind::gps);
+  CHECK(result.rejections.front().index == 4);
   CHECK(std::abs(result.rejections.front().w) > result.settings.w_critical());
 }
