@@ -4,8 +4,10 @@
 #include "io/adjust_block.hpp"
 #include "io/atomic_file.hpp"
 #include "io/project_parser.hpp"
+#include "io/report_text.hpp"
 #include "io/residuals_csv.hpp"
 #include "io/result_json.hpp"
+#include "io/svg_plots.hpp"
 #include "models/input_error.hpp"
 
 #include <fmt/core.h>
@@ -36,6 +38,9 @@ void write_outputs(const io::AdjustmentResult& result, const std::filesystem::pa
                             [&](std::ostream& out) { io::write_result_json(result, out); });
   io::write_file_atomically(directory / "residuals.csv",
                             [&](std::ostream& out) { io::write_residuals_csv(result, out); });
+  io::write_file_atomically(directory / "report.txt",
+                            [&](std::ostream& out) { io::write_report(result, out); });
+  io::write_plots(result, directory);
 }
 
 int run_adjust(const AdjustArguments& arguments) {
@@ -73,7 +78,7 @@ int run_adjust(const AdjustArguments& arguments) {
 void add_adjust_command(CLI::App& app, Action& action) {
   auto arguments = std::make_shared<AdjustArguments>();
   CLI::App* command = app.add_subcommand(
-      "adjust", "adjust a project; writes result.json, residuals.csv and report.txt");
+      "adjust", "adjust a project; writes result.json, residuals.csv, report.txt and SVG plots");
   command->add_option("project", arguments->project, "PROJECT.adj")->required();
   command->add_option("--out", arguments->out, "output directory (default: PROJECT.out)");
   command->add_option("--threads", arguments->threads, "threads of the assembly (0: all)")

@@ -1,8 +1,9 @@
 // `alidade adjust PROJECT.adj [--out DIR] [--threads N]` (FORMAT.md section 2):
 // parses the project, adjusts it (io/adjust_block.hpp) with one line per
 // iteration on stderr (iteration, sigma0, largest correction / sigma,
-// damping, seconds), and writes DIR/result.json, DIR/residuals.csv and
-// DIR/report.txt atomically; DIR defaults to PROJECT's name + ".out" and is
+// damping, seconds), and writes DIR/result.json, DIR/residuals.csv,
+// DIR/report.txt (io/report_text.hpp) and the SVG plots (io/svg_plots.hpp)
+// atomically; DIR defaults to PROJECT's name + ".out" and is
 // created only after the project parsed and could be built.
 // Exit status (cli/command.hpp): 0 converged and written; 1 bad input
 // (`file:line: ...` on stderr, nothing written); 2 not solved or not
