@@ -243,7 +243,6 @@ SolverSummary Adjustment::solve() {
   constexpr int kDeficientChecksToReport = 3;
   constexpr int kDampedStepsBetweenChecks = 3;
   int damped_since_deficiency = 0;
-  double cost_at_deficiency = 0;
   int consecutive_deficient = 0;
   Deficiency last_deficiency;
   double lambda_growth = 2.0;
@@ -267,12 +266,7 @@ SolverSummary Adjustment::solve() {
           find_deficiency(problem_, ne, solver, factored, options_.rank_tolerance);
       if (deficiency.found) {
         last_deficiency = deficiency;
-        // While damped steps still decrease v^T P v markedly, the path may yet
-        // leave the deficient region: only stagnating checks count.
-        const bool progress =
-            consecutive_deficient > 0 && cost_at_deficiency - cost > 1e-6 * cost_at_deficiency;
-        consecutive_deficient = progress ? 1 : consecutive_deficient + 1;
-        cost_at_deficiency = cost;
+        ++consecutive_deficient;
         if (consecutive_deficient >= kDeficientChecksToReport || !options_.levenberg_marquardt) {
           summary.undetermined_parameters = deficiency.names;
           return finish(Termination::rank_deficient, deficiency.message);

@@ -153,6 +153,30 @@ bool NormalEquations::linearize_observation(const Problem& problem, ObservationI
   return true;
 }
 
+// One observation's direct terms: A_a^T A_c into S for every pair of its
+// reduced blocks (a <= c; a block listed twice gets both orders), -A_a^T e
+// into the right-hand side and the column norms into the undamped diagonal.
+void NormalEquations::add_to_reduced(const Problem& problem, std::span<const BlockId> blocks, int m,
+                                     const Eigen::Map<Eigen::VectorXd>& e, Scratch& s,
+                                     double* S_values, double* rhs, double* reduced_diag) const {
+  const int nk = static_cast<int>(blocks.size());
+  for (int a = 0; a < nk; ++a) {
+    const int ra = reduced_index_[blocks[a]];
+    if (ra < 0) continue;
+    RowMajorMap Aa(s.weighted_jacobian(a), m, problem.block_size(blocks[a]));
+    Eigen::Map<Eigen::VectorXd>(rhs + S_.block_start(ra), Aa.cols()).noalias() -=
+        Aa.transpose() * e;
+    Eigen::Map<Eigen::VectorXd>(reduced_diag + S_.block_start(ra), Aa.cols()) +=
+        Aa.colwise().squaredNorm().transpose();
+    for (int c = 0; c < nk; ++c) {
+      const int rc = reduced_index_[blocks[c]];
+      if (rc < ra) continue;
+      RowMajorMap Ac(s.weighted_jacobian(c), m, problem.block_size(blocks[c]));
+      S_.block(S_values, ra, rc).noalias() += Aa.transpose().lazyProduct(Ac);
+    }
+  }
+}
+
 bool NormalEquations::linearize_point(const Problem& problem, int p, double lambda, Scratch& s,
                                       PointSystem& out, double* S_values, double* rhs,
                                       double* reduced_diag) const {
@@ -185,18 +209,9 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
               it = out.reduced.end() - 1;
             }
             out.E[it - out.reduced.begin()].noalias() += Aa.transpose().lazyProduct(Ap);
-            if (S_values == nullptr) continue;
-            Eigen::Map<Eigen::VectorXd>(rhs + S_.block_start(ra), Aa.cols()).noalias() -=
-                Aa.transpose() * e;
-            Eigen::Map<Eigen::VectorXd>(reduced_diag + S_.block_start(ra), Aa.cols()) +=
-                Aa.colwise().squaredNorm().transpose();
-            for (int c = 0; c < nk; ++c) {
-              const int rc = reduced_index_[blocks[c]];
-              if (rc < ra) continue;
-              RowMajorMap Ac(s.weighted_jacobian(c), m, problem.block_size(blocks[c]));
-              S_.block(S_values, ra, rc).noalias() += Aa.transpose().lazyProduct(Ac);
-            }
           }
+          if (S_values != nullptr)
+            add_to_reduced(problem, blocks, m, e, s, S_values, rhs, reduced_diag);
         });
   }
   if (!ok) return false;
@@ -295,22 +310,7 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
       const bool good = linearize_observation(
           problem, direct_obs_[k], s,
           [&](std::span<const BlockId> blocks, int m, const Eigen::Map<Eigen::VectorXd>& e) {
-            const int nk = static_cast<int>(blocks.size());
-            for (int a = 0; a < nk; ++a) {
-              const int ra = reduced_index_[blocks[a]];
-              if (ra < 0) continue;
-              RowMajorMap Aa(s.weighted_jacobian(a), m, problem.block_size(blocks[a]));
-              Eigen::Map<Eigen::VectorXd>(rhs + S_.block_start(ra), Aa.cols()).noalias() -=
-                  Aa.transpose() * e;
-              Eigen::Map<Eigen::VectorXd>(diag + S_.block_start(ra), Aa.cols()) +=
-                  Aa.colwise().squaredNorm().transpose();
-              for (int c = 0; c < nk; ++c) {
-                const int rc = reduced_index_[blocks[c]];
-                if (rc < ra) continue;
-                RowMajorMap Ac(s.weighted_jacobian(c), m, problem.block_size(blocks[c]));
-                S_.block(S_values, ra, rc).noalias() += Aa.transpose().lazyProduct(Ac);
-              }
-            }
+            add_to_reduced(problem, blocks, m, e, s, S_values, rhs, diag);
           });
       if (!good) ok = false;
     }

@@ -88,6 +88,9 @@ class NormalEquations {
   template <class DirectFn>
   bool linearize_observation(const Problem& problem, ObservationId i, Scratch& s,
                              DirectFn&& direct) const;
+  void add_to_reduced(const Problem& problem, std::span<const BlockId> blocks, int m,
+                      const Eigen::Map<Eigen::VectorXd>& e, Scratch& s, double* S_values,
+                      double* rhs, double* reduced_diag) const;
   bool linearize_point(const Problem& problem, int p, double lambda, Scratch& s, PointSystem& out,
                        double* S_values, double* rhs, double* diag) const;
   void add_priors_and_damping(const Problem& problem, double lambda);
