@@ -60,9 +60,27 @@ struct Quality {
   std::vector<lsq::GroupStatistics> groups;
 };
 
+// Rejected observations are tested as predictions, which needs the cofactors
+// of every pair of blocks they touch; throws std::runtime_error naming the
+// first observation for which lsq::Covariance has none (a rejected image
+// observation whose photo and point share no other observation).
+void require_prediction_cofactors(const lsq::Problem& problem, const lsq::Covariance& covariance) {
+  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
+    if (problem.observation(i).active) continue;
+    const auto blocks = problem.observation_blocks(i);
+    for (const lsq::BlockId a : blocks)
+      for (const lsq::BlockId b : blocks)
+        if (!covariance.has_cofactor(a, b))
+          throw std::runtime_error("the rejected observation of " + problem.block_name(a) +
+                                   " and " + problem.block_name(b) +
+                                   " cannot be tested as a prediction (no cofactor block)");
+  }
+}
+
 Quality assess(const lsq::Adjustment& adjustment, const lsq::Problem& problem, double sigma0,
                const lsq::TestSettings& settings) {
   lsq::Covariance covariance = adjustment.covariance();
+  require_prediction_cofactors(problem, covariance);
   lsq::Reliability reliability = compute_reliability(problem, covariance, sigma0, settings);
   auto groups = group_statistics(problem, reliability);
   return {std::move(covariance), std::move(reliability), std::move(groups)};
