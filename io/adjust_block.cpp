@@ -192,6 +192,49 @@ void fill_parameters(const models::BlockProblem& built, const lsq::Covariance& c
     }
 }
 
+// F-test per auxiliary block with free or weighted components: H0 "the
+// block keeps its given value" (`given` holds the values before the solve).
+void fill_block_tests(const lsq::Problem& problem, const Eigen::VectorXd& given, double sigma0,
+                      AdjustmentResult& result) {
+  std::vector<lsq::BlockId> blocks;
+  std::vector<std::vector<Eigen::Index>> rows;  // into auxiliary_names
+  std::vector<std::vector<int>> components;
+  for (lsq::BlockId b = 0; b < problem.block_count(); ++b) {
+    std::vector<Eigen::Index> in_matrix;
+    std::vector<int> in_block;
+    for (int c = 0; c < problem.block_size(b); ++c) {
+      const auto it = std::find(result.auxiliary_names.begin(), result.auxiliary_names.end(),
+                                problem.component_name(b, c));
+      if (it == result.auxiliary_names.end()) continue;
+      in_matrix.push_back(it - result.auxiliary_names.begin());
+      in_block.push_back(c);
+    }
+    if (in_matrix.empty()) continue;
+    blocks.push_back(b);
+    rows.push_back(std::move(in_matrix));
+    components.push_back(std::move(in_block));
+  }
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    const auto h = static_cast<Eigen::Index>(rows[k].size());
+    Eigen::MatrixXd q(h, h);
+    Eigen::VectorXd x(h), w(h);
+    TestResult test;
+    for (Eigen::Index i = 0; i < h; ++i) {
+      for (Eigen::Index j = 0; j < h; ++j)
+        q(i, j) = result.auxiliary_cofactors(rows[k][i], rows[k][j]);
+      const int c = components[k][i];
+      x(i) = problem.values(blocks[k])[c];
+      w(i) = given(problem.offset(blocks[k]) + c);
+      test.parameters.push_back(problem.component_name(blocks[k], c));
+    }
+    if (!q.allFinite()) continue;
+    test.hypothesis = problem.block_name(blocks[k]) + " keeps its given value";
+    test.test = lsq::f_test(Eigen::MatrixXd::Identity(h, h), w, x, q, sigma0,
+                            static_cast<double>(result.summary.redundancy), result.settings.alpha);
+    result.tests.push_back(std::move(test));
+  }
+}
+
 void fill_observations(const models::BlockProblem& built, const models::Block& block,
                        const lsq::Reliability& r, AdjustmentResult& result) {
   const lsq::Problem& problem = built.problem;
@@ -292,6 +335,7 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
   const models::Block& given = result.block;
 
   lsq::Problem& problem = built.problem;
+  const Eigen::VectorXd given_values = problem.all_values();
   lsq::Adjustment adjustment(problem, solver_options(given, options));
   append_solve(result.summary, adjustment.solve(), true);
 
@@ -349,6 +393,7 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
       lsq::global_test(result.summary.final_vtpv, static_cast<double>(result.summary.redundancy),
                        result.settings.alpha);
   fill_parameters(built, quality->covariance, sigma0, result);
+  fill_block_tests(problem, given_values, sigma0, result);
   fill_observations(built, given, quality->reliability, result);
   fill_groups(problem, quality->groups, result, result.groups);
   fill_checkpoints(built, result);

@@ -16,7 +16,8 @@
 //  5. covariance, reliability, group statistics, global test (alpha from
 //     Block::adjust), parameters with a posteriori sigmas and t-values,
 //     correlations |rho| >= 0.9 among auxiliary parameters, the auxiliary
-//     cofactor matrix, observation results, group RMS, check points.
+//     cofactor matrix, an F-test per auxiliary block of H0 "the block keeps
+//     its given value", observation results, group RMS, check points.
 // A solve that does not converge (or is rank deficient) still returns a
 // result: summary.termination and summary.message say why, and the
 // statistics that need a solution are left empty. So does a state whose

@@ -89,6 +89,18 @@ json rejections_json(const AdjustmentResult& result) {
   return rejections;
 }
 
+json tests_json(const AdjustmentResult& result) {
+  json tests = json::array();
+  for (const auto& test : result.tests)
+    tests.push_back({{"hypothesis", test.hypothesis},
+                     {"parameters", test.parameters},
+                     {"statistic", test.test.statistic},
+                     {"critical", test.test.critical},
+                     {"p_value", test.test.p_value},
+                     {"rejected", test.test.rejected}});
+  return tests;
+}
+
 json cofactors_json(const AdjustmentResult& result) {
   json matrix = json::array();
   for (Eigen::Index i = 0; i < result.auxiliary_cofactors.rows(); ++i) {
@@ -141,6 +153,7 @@ json result_json(const AdjustmentResult& result) {
           {"observations", observations_json(result)},
           {"checkpoints", checkpoints_json(result)},
           {"rejections", rejections_json(result)},
+          {"tests", tests_json(result)},
           {"auxiliary_cofactors", cofactors_json(result)}};
 }
 

@@ -5,7 +5,9 @@
 // mdb, rejected), checkpoints. Extra keys: project, title, termination and
 // message (why the adjustment stopped), groups' estimated_factor and rms,
 // parameters' t_value and auxiliary, observations' sigma, tau and
-// block_test, checkpoints' rays and failure, rejections, and
+// block_test, checkpoints' rays and failure, rejections, tests (F-tests of
+// auxiliary blocks: hypothesis, parameters, statistic, critical, p_value,
+// rejected), and
 // auxiliary_cofactors {names, matrix} (null where a cofactor is not
 // available). Non-finite numbers are written as null.
 #pragma once
