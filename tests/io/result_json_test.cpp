@@ -81,6 +81,11 @@ TEST_CASE("result.json of an adjusted block has the FORMAT keys and values", "[i
   }
   CHECK(boresight_components == 3);
 
+  // The one free auxiliary block, the boresight, is significant (truth 20-60 arcsec off zero).
+  REQUIRE(json["tests"].size() == 1);
+  CHECK(json["tests"][0]["parameters"].size() == 3);
+  CHECK(json["tests"][0]["rejected"] == true);
+
   // Sum of the redundancy numbers of all components is the redundancy.
   double redundancy = 0;
   std::size_t components = 0;
