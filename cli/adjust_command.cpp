@@ -44,9 +44,9 @@ void write_outputs(const io::AdjustmentResult& result, const std::filesystem::pa
 }
 
 int run_adjust(const AdjustArguments& arguments) {
-  const std::filesystem::path directory = arguments.out.empty()
-                                              ? std::filesystem::path(arguments.project + ".out")
-                                              : std::filesystem::path(arguments.out);
+  const std::filesystem::path directory =
+      arguments.out.empty() ? std::filesystem::path(arguments.project).replace_extension(".out")
+                            : std::filesystem::path(arguments.out);
   io::AdjustmentResult result;
   try {
     io::AdjustOptions options;

@@ -3,8 +3,9 @@
 // iteration on stderr (iteration, sigma0, largest correction / sigma,
 // damping, seconds), and writes DIR/result.json, DIR/residuals.csv,
 // DIR/report.txt (io/report_text.hpp) and the SVG plots (io/svg_plots.hpp)
-// atomically; DIR defaults to PROJECT's name + ".out" and is
-// created only after the project parsed and could be built.
+// atomically; DIR defaults to PROJECT.out (the project file with its
+// extension replaced by .out) and is created only after the project parsed
+// and could be built.
 // Exit status (cli/command.hpp): 0 converged and written; 1 bad input
 // (`file:line: ...` on stderr, nothing written); 2 not solved or not
 // converged (the outputs are still written and say why).
