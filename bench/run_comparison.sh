@@ -12,7 +12,7 @@
 # Defaults: BUILD_DIR = build-bal, DATA_DIR = ../shared/data/bal, RUNS = 3, THREADS = 2.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build-bal}
+build=${1:-$root/build}
 data=${2:-$root/../shared/data/bal}
 runs=${RUNS:-3}
 threads=${THREADS:-2}
