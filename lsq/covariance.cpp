@@ -4,6 +4,7 @@
 #include "lsq/adjustment.hpp"
 #include "lsq/linearized_system.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -54,7 +55,18 @@ std::unique_ptr<Covariance::Impl> make_impl(const Problem& problem, LinearizedSy
   impl->Q_pr.resize(np);
 #pragma omp parallel for schedule(dynamic, 64)
   for (int p = 0; p < np; ++p) {
-    const PointSystem ps = ne.point_system(problem, p, 0.0);
+    PointSystem ps = ne.point_system(problem, p, 0.0);
+    // Reduced blocks seen only through rejected (inactive) observations of
+    // the point have no coupling (E = 0) but still a cofactor with it, which
+    // the test of the rejected observation as a prediction needs.
+    for (ObservationId i : ne.point_observations(p))
+      for (BlockId b : problem.observation_blocks(i)) {
+        const int r = ne.reduced_index(b);
+        if (r < 0 || std::find(ps.reduced.begin(), ps.reduced.end(), r) != ps.reduced.end())
+          continue;
+        ps.reduced.push_back(r);
+        ps.E.push_back(Eigen::MatrixXd::Zero(problem.block_size(b), 3));
+      }
     const int nr = static_cast<int>(ps.reduced.size());
     // G_a = sum_b Q_ab E_b  (n_a x 3), so that E^T Q E = sum_a E_a^T G_a.
     std::vector<Eigen::MatrixXd> G(nr);

@@ -59,6 +59,11 @@ class NormalEquations {
 
   int point_count() const { return static_cast<int>(points_.size()); }
   BlockId point_block(int p) const { return points_[p]; }
+  // All observations of eliminated point p, active or not.
+  std::span<const ObservationId> point_observations(int p) const {
+    return {point_obs_.data() + point_obs_begin_[p],
+            static_cast<size_t>(point_obs_begin_[p + 1] - point_obs_begin_[p])};
+  }
 
   // Linearises at the problem's current values. Returns false where a model is undefined.
   bool assemble(const Problem& problem, double lambda);

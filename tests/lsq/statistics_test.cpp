@@ -131,3 +131,23 @@ TEST_CASE("global test and F-test", "[lsq][statistics]") {
   CHECK(t.critical == Approx(2.08596 * 2.08596).epsilon(1e-4));
   CHECK(t.rejected);
 }
+
+TEST_CASE("a rejected image observation is tested as a prediction", "[lsq][statistics]") {
+  auto bundle = testing::make_pinhole_bundle({});
+  // A rejected observation stays out of the adjustment; its cofactor blocks
+  // must still be available so that it is tested as a prediction.
+  const lsq::ObservationId rejected = 5;
+  bundle.problem.set_active(rejected, false);
+  lsq::Adjustment adjustment(bundle.problem, {});
+  const auto summary = adjustment.solve();
+  REQUIRE(summary.converged());
+  const auto covariance = adjustment.covariance();
+  for (auto a : bundle.problem.observation_blocks(rejected))
+    for (auto b : bundle.problem.observation_blocks(rejected)) CHECK(covariance.has_cofactor(a, b));
+  const auto reliability = lsq::compute_reliability(bundle.problem, covariance, summary.sigma0, {});
+  const auto k = reliability.first[rejected];
+  CHECK(reliability.redundancy[k] == 0.0);
+  // A prediction's residual cofactor is Q_ll + A Q_xx A^T: larger than its sigma.
+  CHECK(reliability.sigma_v[k] > 0.5);      // the image sigma of the bundle is 0.5
+  CHECK(std::abs(reliability.w[k]) < 5.0);  // noise only: |w| within a few units
+}
