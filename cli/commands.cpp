@@ -5,6 +5,7 @@
 #include "cli/adjust_command.hpp"
 #include "cli/bal_command.hpp"
 #include "cli/check_command.hpp"
+#include "cli/georeference_command.hpp"
 #include "cli/simulate_command.hpp"
 
 namespace alidade::cli {
@@ -13,6 +14,7 @@ void add_all_commands(CLI::App& app, Action& action) {
   add_adjust_command(app, action);
   add_bal_command(app, action);
   add_check_command(app, action);
+  add_georeference_command(app, action);
   add_simulate_command(app, action);
 }
 

@@ -31,6 +31,14 @@ add_test(NAME "cli: check the calibration example"
 set_tests_properties("cli: check the calibration example" PROPERTIES
   PASS_REGULAR_EXPRESSION "53 photos, 340 points.*redundancy 2933")
 
+# georeference: every photo of the example is oriented from GPS/IMU alone and
+# its six check points are compared (the given lever arm and boresight are
+# the nominal, wrong ones, so the differences are decimetres to metres).
+add_test(NAME "cli: georeference the calibration example"
+         COMMAND $<TARGET_FILE:alidade> georeference "${calibration_example}")
+set_tests_properties("cli: georeference the calibration example" PROPERTIES
+  PASS_REGULAR_EXPRESSION "53 of 53 photos oriented.*Check points.*k6 +1[0-9].*RMS +[0-9.]+ +[0-9.]+ +[0-9.]+")
+
 # simulate: the calibration spec gives the example's block.
 add_test(NAME "cli: simulate the calibration spec"
          COMMAND $<TARGET_FILE:alidade> simulate
