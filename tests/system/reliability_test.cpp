@@ -60,6 +60,57 @@ std::int64_t residual_components(const io::AdjustmentResult& result) {
 
 }  // namespace
 
+// N repetitions of the block (seeds 1..N: new noise, and new aircraft jitter
+// about the same flight plan). For each free auxiliary component the
+// empirical standard deviation of the estimation error must match the mean
+// of the predicted (a posteriori) sigmas. The sampling error of an sd from N
+// draws is 1/sqrt(2N); the tolerance is 3 such standard errors.
+TEST_CASE("reliability: Monte Carlo scatter of the auxiliary parameters matches their sigmas",
+          "[system][reliability]") {
+  // N = 200: 1/sqrt(2N) = 5 %, tolerance 15 %. One block costs about 0.15 s
+  // of CPU, so the 200 adjustments take about 30 s CPU time.
+  constexpr int kN = 200;
+  const double tolerance = 3 / std::sqrt(2.0 * kN);
+  std::map<std::string, std::vector<double>> errors, sigmas;
+  std::vector<double> sigma0_squared;
+  double redundancy = 0;
+  for (std::uint32_t seed = 1; seed <= kN; ++seed) {
+    SimulatedBlock sim = simulate(small_spec(seed));
+    free_auxiliaries(sim.block);
+    const testing::AdjustedBlock adjusted = testing::adjust(sim.block);
+    INFO("seed " << seed << ": " << adjusted.summary.message << adjusted.covariance_error);
+    REQUIRE(adjusted.summary.converged());
+    REQUIRE(adjusted.covariance);
+    for (const auto& e : testing::auxiliary_errors(adjusted, sim.truth)) {
+      errors[e.name].push_back(e.estimate - e.truth);
+      sigmas[e.name].push_back(e.sigma);
+    }
+    sigma0_squared.push_back(adjusted.summary.sigma0 * adjusted.summary.sigma0);
+    redundancy = static_cast<double>(adjusted.summary.redundancy);
+  }
+  // boresight 3, lever arm 3, heading rate 1.
+  REQUIRE(errors.size() == 7);
+  for (const auto& [name, e] : errors) {
+    REQUIRE(e.size() == static_cast<std::size_t>(kN));
+    double mean = 0, mean_sigma = 0;
+    for (double x : e) mean += x / kN;
+    for (double s : sigmas[name]) mean_sigma += s / kN;
+    double ss = 0;
+    for (double x : e) ss += (x - mean) * (x - mean);
+    const double sd = std::sqrt(ss / (kN - 1));
+    INFO(name << ": empirical sd " << sd << " mean sigma " << mean_sigma << " ratio "
+              << sd / mean_sigma << " mean error " << mean);
+    CHECK(std::abs(sd / mean_sigma - 1) < tolerance);
+  }
+  // sigma0^2 is chi-square(r)/r with spread sqrt(2/r); its mean over N blocks
+  // has the spread sqrt(2/r)/sqrt(N).
+  double mean_s2 = 0;
+  for (double s : sigma0_squared) mean_s2 += s / kN;
+  const double spread = std::sqrt(2 / redundancy) / std::sqrt(static_cast<double>(kN));
+  INFO("mean sigma0^2 " << mean_s2 << " redundancy " << redundancy << " spread " << spread);
+  CHECK(std::abs(mean_s2 - 1) < 3 * spread);
+}
+
 // Blunders of 1.5 MDB in one image, one GPS and one IMU component, the MDBs
 // from a clean adjustment of the same block. Their expected w is 1.5 delta0
 // = 6.2 against the critical 3.29, so snooping must reject all three.
