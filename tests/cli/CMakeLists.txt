@@ -61,3 +61,38 @@ add_test(NAME "cli: adjust writes nothing for a malformed project"
                  "${malformed_project}")
 set_tests_properties("cli: adjust writes nothing for a malformed project" PROPERTIES
   PASS_REGULAR_EXPRESSION "02_bad_number\\.adj:2: .*no-output")
+
+# test / compare: F-tests on a result.json read back. The fixture adjusts the
+# calibration example into the build tree; its boresight is several
+# arc-minutes, so "boresight = 0" is rejected, and a result compared with
+# itself does not differ (T = 0).
+set(tested_result_dir "${CMAKE_CURRENT_BINARY_DIR}/tested.out")
+add_test(NAME "cli: adjust the calibration example for test and compare"
+         COMMAND $<TARGET_FILE:alidade> adjust "${calibration_example}"
+                 --out "${tested_result_dir}" --threads 2)
+set_tests_properties("cli: adjust the calibration example for test and compare" PROPERTIES
+  FIXTURES_SETUP calibration_result)
+
+add_test(NAME "cli: test the boresight of the calibration example"
+         COMMAND $<TARGET_FILE:alidade> test "${tested_result_dir}/result.json" mount.m1.boresight)
+set_tests_properties("cli: test the boresight of the calibration example" PROPERTIES
+  FIXTURES_REQUIRED calibration_result
+  PASS_REGULAR_EXPRESSION "mount\\.m1\\.boresight\\.kappa = 0.*T = [0-9.]+, F\\(1 - 0\\.001; 3, 2933\\).*decision: significant")
+
+add_test(NAME "cli: compare a result with itself"
+         COMMAND $<TARGET_FILE:alidade> compare "${tested_result_dir}/result.json"
+                 "${tested_result_dir}/result.json" mount.m1.boresight)
+set_tests_properties("cli: compare a result with itself" PROPERTIES
+  FIXTURES_REQUIRED calibration_result
+  PASS_REGULAR_EXPRESSION "mount\\.m1\\.boresight\\.omega .*T = 0\\.0000, F\\(1 - 0\\.001; 3, 5866\\).*decision: not significant")
+
+add_test(NAME "cli: test rejects an unknown parameter"
+         COMMAND $<TARGET_FILE:alidade> test "${tested_result_dir}/result.json" mount.m1.nonexistent=0)
+set_tests_properties("cli: test rejects an unknown parameter" PROPERTIES
+  FIXTURES_REQUIRED calibration_result WILL_FAIL TRUE)
+
+add_test(NAME "cli: compare rejects an unknown group"
+         COMMAND $<TARGET_FILE:alidade> compare "${tested_result_dir}/result.json"
+                 "${tested_result_dir}/result.json" mount.m9.boresight)
+set_tests_properties("cli: compare rejects an unknown group" PROPERTIES
+  FIXTURES_REQUIRED calibration_result WILL_FAIL TRUE)
