@@ -18,20 +18,12 @@ namespace {
 
 constexpr double kMaxLre = 11;
 
+// The termination as one word of the bench table ("no-convergence", ...); empty when converged.
 std::string failure_word(lsq::Termination t) {
-  switch (t) {
-    case lsq::Termination::converged:
-      return {};
-    case lsq::Termination::no_convergence:
-      return "no-convergence";
-    case lsq::Termination::rank_deficient:
-      return "rank-deficient";
-    case lsq::Termination::invalid_state:
-      return "invalid-state";
-    case lsq::Termination::invalid_options:
-      return "invalid-options";
-  }
-  return "unknown-termination";
+  if (t == lsq::Termination::converged) return {};
+  std::string word = lsq::termination_name(t);
+  std::replace(word.begin(), word.end(), '_', '-');
+  return word;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "io/angle_format.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 
 #include <string_view>
 
@@ -88,27 +89,18 @@ const char* natural_unit(models::ObservationKind kind) {
   }
 }
 
-const char* termination_name(lsq::Termination termination) {
-  switch (termination) {
-    case lsq::Termination::converged:
-      return "converged";
-    case lsq::Termination::no_convergence:
-      return "no convergence";
-    case lsq::Termination::rank_deficient:
-      return "rank deficient";
-    case lsq::Termination::invalid_state:
-      return "invalid state";
-    case lsq::Termination::invalid_options:
-      return "invalid options";
-  }
-  return "?";
+// The termination in words: "no convergence", "rank deficient", ...
+std::string termination_words(lsq::Termination termination) {
+  std::string words = lsq::termination_name(termination);
+  std::replace(words.begin(), words.end(), '_', ' ');
+  return words;
 }
 
 void write_failure_banner(const AdjustmentResult& r, std::ostream& out) {
   if (r.summary.converged()) return;
   const std::string rule(78, '*');
   out << rule << '\n'
-      << fmt::format("*** ADJUSTMENT FAILED: {}\n", termination_name(r.summary.termination))
+      << fmt::format("*** ADJUSTMENT FAILED: {}\n", termination_words(r.summary.termination))
       << fmt::format("*** {}\n", r.summary.message.empty() ? "(no message)" : r.summary.message);
   if (!r.summary.undetermined_parameters.empty()) {
     out << "*** undetermined parameters:";
@@ -202,7 +194,7 @@ void write_residual_rms(const AdjustmentResult& r, std::ostream& out) {
 
 void write_convergence(const AdjustmentResult& r, std::ostream& out) {
   heading(out, "Convergence");
-  out << fmt::format("{}: {}\n", termination_name(r.summary.termination),
+  out << fmt::format("{}: {}\n", termination_words(r.summary.termination),
                      r.summary.message.empty() ? "-" : r.summary.message);
 }
 

@@ -6,22 +6,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-std::string termination_name(lsq::Termination termination) {
-  switch (termination) {
-    case lsq::Termination::converged:
-      return "converged";
-    case lsq::Termination::no_convergence:
-      return "no_convergence";
-    case lsq::Termination::rank_deficient:
-      return "rank_deficient";
-    case lsq::Termination::invalid_state:
-      return "invalid_state";
-    case lsq::Termination::invalid_options:
-      return "invalid_options";
-  }
-  return "unknown";
-}
-
 json groups_json(const AdjustmentResult& result) {
   json groups = json::array();
   for (const auto& group : result.groups)
@@ -137,7 +121,7 @@ json result_json(const AdjustmentResult& result) {
           {"project", result.project},
           {"title", result.title},
           {"converged", result.summary.converged()},
-          {"termination", termination_name(result.summary.termination)},
+          {"termination", lsq::termination_name(result.summary.termination)},
           {"message", result.summary.message},
           {"iterations", result.summary.iterations},
           {"sigma0", result.summary.sigma0},

@@ -127,6 +127,22 @@ std::string join(const std::vector<std::string>& names, size_t limit) {
 
 }  // namespace
 
+const char* termination_name(Termination termination) {
+  switch (termination) {
+    case Termination::converged:
+      return "converged";
+    case Termination::no_convergence:
+      return "no_convergence";
+    case Termination::rank_deficient:
+      return "rank_deficient";
+    case Termination::invalid_state:
+      return "invalid_state";
+    case Termination::invalid_options:
+      return "invalid_options";
+  }
+  return "unknown";
+}
+
 std::string SolverOptions::validate() const {
   if (max_iterations < 1) return "max_iterations must be at least 1";
   if (!(correction_tolerance > 0)) return "correction_tolerance must be positive";

@@ -64,6 +64,9 @@ enum class Termination {
   invalid_options
 };
 
+// "converged", "no_convergence", "rank_deficient", "invalid_state", "invalid_options".
+const char* termination_name(Termination termination);
+
 struct SolverSummary {
   Termination termination = Termination::no_convergence;
   std::string message;  // why it stopped, in words
