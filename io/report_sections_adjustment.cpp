@@ -43,20 +43,6 @@ void write_line(std::ostream& out, const std::string& text) {
   out << text.substr(0, text.find_last_not_of(' ') + 1) << '\n';
 }
 
-const char* kind_name(models::ObservationKind kind) {
-  switch (kind) {
-    case models::ObservationKind::image:
-      return "image";
-    case models::ObservationKind::gps:
-      return "gps";
-    case models::ObservationKind::imu:
-      return "imu";
-    case models::ObservationKind::control:
-      return "control";
-  }
-  return "?";
-}
-
 const char* component_label(models::ObservationKind kind, int component) {
   static const char* const kImage[] = {"x", "y"};
   static const char* const kXyz[] = {"X", "Y", "Z"};

@@ -62,8 +62,9 @@ void write_rejections(const AdjustmentResult& r, std::ostream& out) {
                      "photo", "point", "|w|", "critical");
   for (const auto& j : r.rejections)
     out << fmt::format("{:>5} {:<8} {:>8} {:<12} {:<16} {:>9.2f} {:>9.2f}\n", j.round,
-                       kind_name(j.kind), j.index, j.photo.empty() ? "-" : j.photo,
-                       j.point.empty() ? "-" : j.point, std::fabs(j.w), j.critical);
+                       models::observation_kind_name(j.kind), j.index,
+                       j.photo.empty() ? "-" : j.photo, j.point.empty() ? "-" : j.point,
+                       std::fabs(j.w), j.critical);
   out << "Rejected observations are not in the adjustment; they are tested as predictions.\n";
 }
 
@@ -86,7 +87,7 @@ void write_largest_residuals(const AdjustmentResult& r, std::ostream& out) {
     const int c = all[i].component;
     write_line(
         out, fmt::format("{:<8} {:<12} {:<16} {:<8} {:>12.3f} {:>8.2f} {:>7.3f} {:>12.3f} {:<7} {}",
-                         kind_name(o.kind), o.photo.empty() ? "-" : o.photo,
+                         models::observation_kind_name(o.kind), o.photo.empty() ? "-" : o.photo,
                          o.point.empty() ? "-" : o.point, component_label(o.kind, c),
                          natural_value(o.kind, o.residual[c]), at(o.w, c), at(o.redundancy, c),
                          natural_value(o.kind, at(o.mdb, c)), natural_unit(o.kind),

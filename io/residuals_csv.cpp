@@ -54,8 +54,8 @@ void write_residuals_csv(const AdjustmentResult& result, std::ostream& out) {
     const std::vector<std::string> names = component_names(result.block, observation);
     for (size_t c = 0; c < observation.residual.size(); ++c)
       out << fmt::format("{},{},{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.9g},{}\n",
-                         observation_kind_name(observation.kind), csv_field(observation.photo),
-                         csv_field(observation.point),
+                         models::observation_kind_name(observation.kind),
+                         csv_field(observation.photo), csv_field(observation.point),
                          c < names.size() ? names[c] : std::to_string(c), observation.residual[c],
                          observation.sigma[c], observation.redundancy[c], observation.w[c],
                          observation.mdb[c], observation.rejected ? 1 : 0);

@@ -33,7 +33,7 @@ json parameters_json(const AdjustmentResult& result) {
 json observations_json(const AdjustmentResult& result) {
   json observations = json::array();
   for (const auto& observation : result.observations)
-    observations.push_back({{"kind", observation_kind_name(observation.kind)},
+    observations.push_back({{"kind", models::observation_kind_name(observation.kind)},
                             {"photo", observation.photo},
                             {"point", observation.point},
                             {"residual", observation.residual},
@@ -65,7 +65,7 @@ json rejections_json(const AdjustmentResult& result) {
   json rejections = json::array();
   for (const auto& rejection : result.rejections)
     rejections.push_back({{"round", rejection.round},
-                          {"kind", observation_kind_name(rejection.kind)},
+                          {"kind", models::observation_kind_name(rejection.kind)},
                           {"photo", rejection.photo},
                           {"point", rejection.point},
                           {"w", rejection.w},
@@ -97,20 +97,6 @@ json cofactors_json(const AdjustmentResult& result) {
 }
 
 }  // namespace
-
-std::string observation_kind_name(models::ObservationKind kind) {
-  switch (kind) {
-    case models::ObservationKind::image:
-      return "image";
-    case models::ObservationKind::gps:
-      return "gps";
-    case models::ObservationKind::imu:
-      return "imu";
-    case models::ObservationKind::control:
-      return "control";
-  }
-  return "unknown";
-}
 
 json result_json(const AdjustmentResult& result) {
   json correlations = json::array();

@@ -21,8 +21,6 @@
 
 namespace alidade::io {
 
-std::string observation_kind_name(models::ObservationKind kind);
-
 nlohmann::ordered_json result_json(const AdjustmentResult& result);
 
 // Writes result_json(result), indented.

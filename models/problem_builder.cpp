@@ -387,6 +387,20 @@ class Builder {
 
 }  // namespace
 
+const char* observation_kind_name(ObservationKind kind) {
+  switch (kind) {
+    case ObservationKind::image:
+      return "image";
+    case ObservationKind::gps:
+      return "gps";
+    case ObservationKind::imu:
+      return "imu";
+    case ObservationKind::control:
+      return "control";
+  }
+  return "unknown";
+}
+
 BlockProblem build_problem(const Block& block) {
   return Builder(block).build();
 }

@@ -33,6 +33,9 @@ namespace alidade::models {
 
 enum class ObservationKind { image, gps, imu, control };
 
+// "image", "gps", "imu" or "control" (result.json, residuals.csv, reports).
+const char* observation_kind_name(ObservationKind kind);
+
 struct ObservationSource {
   ObservationKind kind;
   int index;  // into Block::images, ::gps, ::imu, or the point index for control
