@@ -157,6 +157,16 @@ Eigen::Map<const Eigen::MatrixXd> Problem::whitening(ObservationId i) const {
   return {whitening_.data() + r.weight_offset, n, n};
 }
 
+void Problem::set_weight_factor(ObservationId i, double factor) {
+  if (!(factor > 0) || !std::isfinite(factor))
+    throw std::invalid_argument("set_weight_factor: factor must be positive and finite");
+  const auto& r = observations_[i];
+  const int n = models_[r.model]->residual_size();
+  Eigen::LLT<Eigen::MatrixXd> llt(Eigen::MatrixXd(covariance(i)));
+  Eigen::Map<Eigen::MatrixXd>(whitening_.data() + r.weight_offset, n, n) =
+      std::sqrt(factor) * llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
+}
+
 std::int64_t Problem::observation_component_count() const {
   std::int64_t count = 0;
   for (const auto& r : observations_)

@@ -123,6 +123,10 @@ class Problem {
   // W with W^T W = Q_ll^-1 (lower triangular, m x m, without the group factor).
   Eigen::Map<const Eigen::MatrixXd> whitening(ObservationId i) const;
   void set_active(ObservationId i, bool active) { observations_[i].active = active; }
+  // Robust reweighting: P_i := factor Q_ll^-1, i.e. W := sqrt(factor) L^-1
+  // recomputed from the a priori covariance, which stays as given (factor 1
+  // restores the a priori weight). factor must be positive and finite.
+  void set_weight_factor(ObservationId i, double factor);
 
   // Number of active residual components plus weighted parameter components.
   std::int64_t observation_component_count() const;
