@@ -5,6 +5,7 @@
 #include "io/direct_georeferencing.hpp"
 #include "lsq/adjustment.hpp"
 #include "lsq/covariance.hpp"
+#include "lsq/robust_weights.hpp"
 #include "lsq/statistics.hpp"
 
 #include <algorithm>
@@ -19,6 +20,8 @@ namespace {
 constexpr int kMaxVceRounds = 10;
 constexpr double kVceRelativeChange = 0.01;
 constexpr int kMaxRejections = 1000;
+constexpr int kMaxRobustRounds = 30;
+constexpr double kRobustWeightChange = 0.01;
 constexpr double kCorrelationThreshold = 0.9;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -235,8 +238,76 @@ void fill_block_tests(const lsq::Problem& problem, const Eigen::VectorXd& given,
   }
 }
 
+lsq::RobustSettings robust_settings(models::Robust robust) {
+  lsq::RobustSettings settings;
+  settings.function =
+      robust == models::Robust::huber ? lsq::RobustFunction::huber : lsq::RobustFunction::danish;
+  return settings;
+}
+
+// Weights from the standardised residuals of the current adjustment (active
+// observations; the others keep theirs); returns the largest change.
+double next_weights(const lsq::Problem& problem, const lsq::Reliability& reliability,
+                    const lsq::RobustSettings& settings, const std::vector<double>& weight,
+                    std::vector<double>& next, std::vector<double>& test) {
+  double largest_change = 0;
+  next = weight;
+  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
+    if (!problem.observation(i).active) continue;
+    test[i] = lsq::standardised_residual(reliability, i, weight[i]);
+    next[i] = lsq::robust_weight(test[i], settings);
+    largest_change = std::max(largest_change, std::abs(next[i] - weight[i]));
+  }
+  return largest_change;
+}
+
+// The down-weighted observations (weight < 1), ascending weight.
+std::vector<RobustObservation> downweighted(const models::BlockProblem& built,
+                                            const models::Block& block,
+                                            const lsq::Reliability& reliability,
+                                            const std::vector<double>& weight,
+                                            const std::vector<double>& test) {
+  std::vector<RobustObservation> out;
+  for (lsq::ObservationId i = 0; i < built.problem.observation_count(); ++i) {
+    if (!(weight[i] < 1)) continue;
+    RobustObservation observation;
+    observation.kind = built.source[i].kind;
+    observation.index = built.source[i].index;
+    describe_source(block, built.source[i], observation.photo, observation.point);
+    for (int c = 0; c < built.problem.residual_size(i); ++c)
+      observation.residual.push_back(reliability.residual[reliability.first[i] + c]);
+    observation.test = test[i];
+    observation.weight = weight[i];
+    out.push_back(std::move(observation));
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return a.weight < b.weight; });
+  return out;
+}
+
+// snooping=on after the reweighting: the down-weighted observations with t
+// above the w-test's critical value are rejected (round 0) and every weight
+// returns to 1.
+void reject_suspects(lsq::Problem& problem, const std::vector<double>& test,
+                     std::vector<double>& weight, AdjustmentResult& result) {
+  const double critical = result.settings.w_critical();
+  for (RobustObservation& suspect : result.robust.downweighted) {
+    if (!(suspect.test > critical)) continue;
+    suspect.rejected = true;
+    result.rejections.push_back(
+        {0, suspect.kind, suspect.index, suspect.photo, suspect.point, suspect.test, critical});
+  }
+  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
+    if (weight[i] < 1 && test[i] > critical) problem.set_active(i, false);
+    problem.set_weight_factor(i, 1.0);
+  }
+  std::fill(weight.begin(), weight.end(), 1.0);
+  result.robust.weights_in_final = false;
+}
+
 void fill_observations(const models::BlockProblem& built, const models::Block& block,
-                       const lsq::Reliability& r, AdjustmentResult& result) {
+                       const lsq::Reliability& r, const std::vector<double>& weight,
+                       AdjustmentResult& result) {
   const lsq::Problem& problem = built.problem;
   for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
     const auto& record = problem.observation(i);
@@ -259,6 +330,7 @@ void fill_observations(const models::BlockProblem& built, const models::Block& b
     }
     observation.block_test = r.block_test[i];
     observation.rejected = !record.active;
+    observation.weight = weight[i];
     result.observations.push_back(std::move(observation));
   }
 }
@@ -353,6 +425,33 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
   };
   if (!assess_or_fail()) return result;
 
+  std::vector<double> weight(problem.observation_count(), 1.0);
+  if (given.adjust.robust != models::Robust::off) {
+    const lsq::RobustSettings settings = robust_settings(given.adjust.robust);
+    RobustResult& robust = result.robust;
+    robust.function = given.adjust.robust;
+    robust.constant = settings.constant();
+    std::vector<double> next, test(weight.size(), 0.0);
+    for (;;) {
+      robust.largest_change =
+          next_weights(problem, quality->reliability, settings, weight, next, test);
+      robust.settled = robust.largest_change < kRobustWeightChange;
+      if (robust.settled || robust.rounds == kMaxRobustRounds) break;
+      weight = next;
+      for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i)
+        problem.set_weight_factor(i, weight[i]);
+      ++robust.rounds;
+      append_solve(result.summary, adjustment.solve(), false);
+      if (!assess_or_fail()) return result;
+    }
+    robust.downweighted = downweighted(built, given, quality->reliability, weight, test);
+    if (given.adjust.snooping) {
+      reject_suspects(problem, test, weight, result);
+      append_solve(result.summary, adjustment.solve(), false);
+      if (!assess_or_fail()) return result;
+    }
+  }
+
   if (given.adjust.vce) {
     for (int round = 0; round < kMaxVceRounds; ++round) {
       double largest_change = 0;
@@ -394,7 +493,7 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
                        result.settings.alpha);
   fill_parameters(built, quality->covariance, sigma0, result);
   fill_block_tests(problem, given_values, sigma0, result);
-  fill_observations(built, given, quality->reliability, result);
+  fill_observations(built, given, quality->reliability, weight, result);
   fill_groups(problem, quality->groups, result, result.groups);
   fill_checkpoints(built, result);
   return result;

@@ -38,49 +38,86 @@ struct ObservationResult {
   std::vector<double> residual;  // v = computed - observed, SI
   std::vector<double> sigma;     // a priori sigma incl. the group's variance factor, SI
   std::vector<double> redundancy, w, tau, gross_error, mdb, external;
-  double block_test = 0;         // e^T R^-1 e, chi-square with residual.size() dof
-  bool rejected = false;         // by data snooping: not in the adjustment, tested as prediction
+  double block_test = 0;  // e^T R^-1 e, chi-square with residual.size() dof
+  bool rejected = false;  // by data snooping: not in the adjustment, tested as prediction
+  double weight = 1;      // robust weight factor in the final adjustment (P -> weight P)
 };
 
 struct GroupResult {
-  std::string name;              // image.CAMERA, gps, imu, control
-  std::int64_t count = 0;        // residual components
+  std::string name;        // image.CAMERA, gps, imu, control
+  std::int64_t count = 0;  // residual components
   double redundancy = 0;
-  double variance_factor = 1;    // in use for the final adjustment
-  double estimated_factor = 1;   // Foerstner estimate at the end
-  std::vector<double> rms;       // RMS of residuals per component (x,y / X,Y,Z / r,p,h), SI
+  double variance_factor = 1;   // in use for the final adjustment
+  double estimated_factor = 1;  // Foerstner estimate at the end
+  std::vector<double> rms;      // RMS of residuals per component (x,y / X,Y,Z / r,p,h), SI
 };
 
 struct CheckpointResult {
   std::string point;
   Eigen::Vector3d difference = Eigen::Vector3d::Zero();  // given - intersected, X Y H (frame axes)
   int rays = 0;
-  std::string failure;           // non-empty: could not be intersected, and why
+  std::string failure;  // non-empty: could not be intersected, and why
 };
 
 struct Rejection {
-  int round = 0;                 // data-snooping round, 1-based
+  int round = 0;  // data-snooping round, 1-based; 0: after robust reweighting
   models::ObservationKind kind = models::ObservationKind::image;
   int index = 0;
   std::string photo, point;
-  double w = 0;                  // the test value that rejected it
+  double w = 0;  // the test value that rejected it
   double critical = 0;
 };
 
+// An observation that robust reweighting down-weighted (weight < 1).
+struct RobustObservation {
+  models::ObservationKind kind = models::ObservationKind::image;
+  int index = 0;
+  std::string photo, point;
+  std::vector<double> residual;  // v at the end of the reweighting, SI
+  double test = 0;               // standardised residual t (lsq/robust_weights.hpp)
+  double weight = 1;             // its final robust weight factor
+  bool rejected = false;         // snooping=on: rejected as t > the w-test's critical value
+};
+
+// "off", "huber" or "danish", as in the project file.
+inline const char* robust_name(models::Robust robust) {
+  switch (robust) {
+    case models::Robust::huber:
+      return "huber";
+    case models::Robust::danish:
+      return "danish";
+    case models::Robust::off:
+      break;
+  }
+  return "off";
+}
+
+// Robust reweighting (adjust robust=huber|danish; io/adjust_block.hpp).
+struct RobustResult {
+  models::Robust function = models::Robust::off;
+  double constant = 0;           // Huber's k or the Danish c
+  int rounds = 0;                // reweighted re-adjustments
+  bool settled = false;          // the weights settled before the round limit
+  double largest_change = 0;     // max |w_new - w| of the last round
+  bool weights_in_final = true;  // false: snooping=on turned the suspects into rejections
+                                 // and the final adjustment has all weights 1
+  std::vector<RobustObservation> downweighted;  // ascending weight
+};
+
 struct TestResult {
-  std::string hypothesis;        // what was tested, in words
+  std::string hypothesis;  // what was tested, in words
   std::vector<std::string> parameters;
   lsq::HypothesisTest test;
 };
 
 struct AdjustmentResult {
   std::string title;
-  std::string project;           // the project file
+  std::string project;  // the project file
   models::Frame frame;
   // Counts for the summary.
   std::int64_t photos = 0, points = 0, image_observations = 0, gps_observations = 0,
                imu_observations = 0, control_points = 0, check_points = 0;
-  lsq::SolverSummary summary;    // convergence, iterations, log, sigma0, redundancy
+  lsq::SolverSummary summary;  // convergence, iterations, log, sigma0, redundancy
   lsq::TestSettings settings;
   lsq::GlobalTest global_test;
   std::vector<GroupResult> groups;
@@ -89,12 +126,13 @@ struct AdjustmentResult {
   std::vector<ObservationResult> observations;
   std::vector<CheckpointResult> checkpoints;
   std::vector<Rejection> rejections;
-  std::vector<TestResult> tests;                // t-tests and drift / boresight F-tests
+  RobustResult robust;
+  std::vector<TestResult> tests;  // t-tests and drift / boresight F-tests
   // Cofactors of all auxiliary (non-photo, non-point) free or weighted
   // parameters, in the order of `auxiliary_names`, for `alidade test`.
   std::vector<std::string> auxiliary_names;
   Eigen::MatrixXd auxiliary_cofactors;
-  models::Block block;           // the block with the adjusted values
+  models::Block block;  // the block with the adjusted values
 };
 
 }  // namespace alidade::io

@@ -44,4 +44,7 @@ void write_checkpoints(const AdjustmentResult& r, std::ostream& out);
 void write_rejections(const AdjustmentResult& r, std::ostream& out);
 void write_largest_residuals(const AdjustmentResult& r, std::ostream& out);
 
+// report_sections_robust.cpp
+void write_robust(const AdjustmentResult& r, std::ostream& out);  // only when robust is on
+
 }  // namespace alidade::io::report

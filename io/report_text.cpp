@@ -17,6 +17,7 @@ void write_report(const AdjustmentResult& result, std::ostream& out) {
   write_hypothesis_tests(result, out);
   write_checkpoints(result, out);
   write_correlations(result, out);
+  write_robust(result, out);
   write_rejections(result, out);
   write_largest_residuals(result, out);
   write_convergence(result, out);

@@ -43,8 +43,29 @@ json observations_json(const AdjustmentResult& result) {
                             {"tau", observation.tau},
                             {"mdb", observation.mdb},
                             {"block_test", observation.block_test},
-                            {"rejected", observation.rejected}});
+                            {"rejected", observation.rejected},
+                            {"weight", observation.weight}});
   return observations;
+}
+
+json robust_json(const AdjustmentResult& result) {
+  const RobustResult& robust = result.robust;
+  json downweighted = json::array();
+  for (const auto& observation : robust.downweighted)
+    downweighted.push_back({{"kind", models::observation_kind_name(observation.kind)},
+                            {"photo", observation.photo},
+                            {"point", observation.point},
+                            {"residual", observation.residual},
+                            {"test", observation.test},
+                            {"weight", observation.weight},
+                            {"rejected", observation.rejected}});
+  return {{"function", robust_name(robust.function)},
+          {"constant", robust.constant},
+          {"rounds", robust.rounds},
+          {"settled", robust.settled},
+          {"largest_change", robust.largest_change},
+          {"weights_in_final", robust.weights_in_final},
+          {"downweighted", std::move(downweighted)}};
 }
 
 json checkpoints_json(const AdjustmentResult& result) {
@@ -123,6 +144,7 @@ json result_json(const AdjustmentResult& result) {
           {"observations", observations_json(result)},
           {"checkpoints", checkpoints_json(result)},
           {"rejections", rejections_json(result)},
+          {"robust", robust_json(result)},
           {"tests", tests_json(result)},
           {"auxiliary_cofactors", cofactors_json(result)}};
 }

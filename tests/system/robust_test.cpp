@@ -1,0 +1,339 @@
+// Robust reweighting on a simulated block with planted gross errors of 10 to
+// 30 sigma in image, GPS and IMU observations: the Danish method gives the
+// blunders weights near 0 and the clean observations weight 1, and brings
+// the auxiliary parameters back to the truth where the plain adjustment is
+// pulled off; Huber's weights reduce the pull; result.json and report.txt
+// list every down-weighted observation; with snooping=on the located
+// blunders are rejected and the final adjustment is unweighted.
+#include "io/adjust_block.hpp"
+#include "io/report_text.hpp"
+#include "io/result_json.hpp"
+#include "models/simulator.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace alidade;
+using namespace alidade::models;
+
+namespace {
+
+constexpr double kArcmin = std::numbers::pi / 180 / 60;
+
+// 2 strips of 6 photos at 1:5000 with GPS and IMU, a boresight of
+// arc-minutes, a lever arm off its nominal value and a heading drift (the
+// reliability tests' block).
+SimulatedBlock simulated_block() {
+  SimulationSpec spec;
+  spec.seed = 5;
+  spec.flights.front().strips = 2;
+  spec.flights.front().photos_per_strip = 6;
+  spec.boresight_rad = {3 * kArcmin, -1 * kArcmin, 2 * kArcmin};
+  spec.lever_given_m_camera = {0.0, 0.0, 1.2};
+  spec.lever_m_camera = {0.05, -0.03, 1.25};
+  spec.imu_drift_scope = DriftScope::block;
+  spec.imu_rate_rad_s = {{0, 0, 5e-6}};
+  SimulatedBlock sim = simulate(spec);
+  sim.block.estimates.push_back({"mount.m1.boresight", std::nullopt, {}});
+  sim.block.estimates.push_back({"mount.m1.lever", std::nullopt, {}});
+  sim.block.imu_drift.rate = true;
+  sim.block.imu_drift.angles = {false, false, true};
+  return sim;
+}
+
+struct Blunder {
+  ObservationKind kind;
+  int index;
+  double sigmas;  // size in a priori sigmas
+};
+
+// Three image blunders (20, 25, 30 sigma) on points of the most rays, on
+// different photos and points; two GPS (10 and 20 sigma, along X) and two
+// IMU blunders (15 and 25 sigma, roll) on photos of the first strip, so that
+// they pull the lever arm and the boresight the same way.
+std::vector<Blunder> plant_blunders(Block& block) {
+  std::vector<Blunder> out;
+  std::vector<int> rays(block.points.size(), 0);
+  for (const auto& image : block.images) ++rays[image.point];
+  std::vector<int> order(block.images.size());
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return rays[block.images[a].point] > rays[block.images[b].point];
+  });
+  std::vector<int> photos, points;
+  const double image_sigmas[] = {20, 25, 30};
+  for (const int i : order) {
+    if (out.size() == 3) break;
+    auto& image = block.images[i];
+    if (std::count(photos.begin(), photos.end(), image.photo) ||
+        std::count(points.begin(), points.end(), image.point))
+      continue;
+    const double size = image_sigmas[out.size()];
+    image.xy_m[out.size() % 2] += size * block.sigmas.image_m;
+    photos.push_back(image.photo);
+    points.push_back(image.point);
+    out.push_back({ObservationKind::image, i, size});
+  }
+  std::vector<int> first_strip;
+  for (int k = 0; k < static_cast<int>(block.gps.size()); ++k)
+    if (block.photos[block.gps[k].photo].strip == 0) first_strip.push_back(k);
+  REQUIRE(first_strip.size() >= 5);
+  block.gps[first_strip[1]].position_m.x() += 10 * block.sigmas.gps_m;
+  block.gps[first_strip[3]].position_m.x() += 20 * block.sigmas.gps_m;
+  out.push_back({ObservationKind::gps, first_strip[1], 10});
+  out.push_back({ObservationKind::gps, first_strip[3], 20});
+  std::vector<int> first_strip_imu;
+  for (int k = 0; k < static_cast<int>(block.imu.size()); ++k)
+    if (block.photos[block.imu[k].photo].strip == 0) first_strip_imu.push_back(k);
+  REQUIRE(first_strip_imu.size() >= 5);
+  block.imu[first_strip_imu[2]].rph_rad.x() += 15 * block.sigmas.imu_rad;
+  block.imu[first_strip_imu[4]].rph_rad.x() += 25 * block.sigmas.imu_rad;
+  out.push_back({ObservationKind::imu, first_strip_imu[2], 15});
+  out.push_back({ObservationKind::imu, first_strip_imu[4], 25});
+  return out;
+}
+
+io::AdjustOptions adjust_options() {
+  io::AdjustOptions o;
+  o.project = "robust.adj";
+  o.threads = 2;
+  return o;
+}
+
+io::AdjustmentResult adjusted(Block block, Robust robust, bool snooping = false) {
+  block.adjust.robust = robust;
+  block.adjust.snooping = snooping;
+  io::AdjustmentResult result = io::adjust_block(std::move(block), adjust_options());
+  INFO(result.summary.message);
+  REQUIRE(result.summary.converged());
+  return result;
+}
+
+bool is_blunder(const io::ObservationResult& o, const std::vector<Blunder>& blunders) {
+  return std::any_of(blunders.begin(), blunders.end(),
+                     [&](const Blunder& b) { return b.kind == o.kind && b.index == o.index; });
+}
+
+const io::ObservationResult& observation_of(const io::AdjustmentResult& result, const Blunder& b) {
+  const auto it = std::find_if(
+      result.observations.begin(), result.observations.end(),
+      [&](const io::ObservationResult& o) { return o.kind == b.kind && o.index == b.index; });
+  REQUIRE(it != result.observations.end());
+  return *it;
+}
+
+// Truth of the free auxiliary components.
+std::map<std::string, double> auxiliary_truth(const SimulationTruth& truth) {
+  return {{"mount.m1.lever.x", truth.lever_m_camera.x()},
+          {"mount.m1.lever.y", truth.lever_m_camera.y()},
+          {"mount.m1.lever.z", truth.lever_m_camera.z()},
+          {"mount.m1.boresight.omega", truth.boresight_rad.x()},
+          {"mount.m1.boresight.phi", truth.boresight_rad.y()},
+          {"mount.m1.boresight.kappa", truth.boresight_rad.z()},
+          {"imu_drift.block.rate.heading", truth.imu_rate_rad_s.front().z()}};
+}
+
+// (estimate - truth) / sigma of every free auxiliary component, sigma from
+// the adjustment of the clean block: one yardstick for all variants (the
+// plain adjustment's own sigmas are inflated by its blunders).
+std::map<std::string, double> normalised_errors(const io::AdjustmentResult& result,
+                                                const io::AdjustmentResult& clean,
+                                                const SimulationTruth& truth) {
+  const auto expected = auxiliary_truth(truth);
+  std::map<std::string, double> out;
+  for (const auto& [name, value] : expected) {
+    const auto find = [&](const io::AdjustmentResult& r) {
+      const auto it = std::find_if(r.parameters.begin(), r.parameters.end(),
+                                   [&](const io::ParameterResult& p) { return p.name == name; });
+      REQUIRE(it != r.parameters.end());
+      return *it;
+    };
+    const io::ParameterResult estimate = find(result);
+    const io::ParameterResult yardstick = find(clean);
+    REQUIRE(yardstick.sigma > 0);
+    out[name] = (estimate.value - value) / yardstick.sigma;
+  }
+  return out;
+}
+
+double largest_abs(const std::map<std::string, double>& errors) {
+  double out = 0;
+  for (const auto& [name, e] : errors) out = std::max(out, std::abs(e));
+  return out;
+}
+
+std::string describe(const std::map<std::string, double>& errors) {
+  std::ostringstream out;
+  for (const auto& [name, e] : errors) out << "  " << name << " " << e << "\n";
+  return out.str();
+}
+
+struct Runs {
+  SimulatedBlock sim = simulated_block();
+  Block blundered = sim.block;
+  std::vector<Blunder> blunders = plant_blunders(blundered);
+  io::AdjustmentResult clean = adjusted(sim.block, Robust::off);
+};
+
+}  // namespace
+
+TEST_CASE("robust: the Danish method down-weights planted blunders and recovers the truth",
+          "[system][robust]") {
+  const Runs runs;
+  const io::AdjustmentResult plain = adjusted(runs.blundered, Robust::off);
+  const io::AdjustmentResult danish = adjusted(runs.blundered, Robust::danish);
+  const auto e_clean = normalised_errors(runs.clean, runs.clean, runs.sim.truth);
+  const auto e_plain = normalised_errors(plain, runs.clean, runs.sim.truth);
+  const auto e_danish = normalised_errors(danish, runs.clean, runs.sim.truth);
+  std::ostringstream log;
+  log << "clean (sigma0 " << runs.clean.summary.sigma0 << "):\n"
+      << describe(e_clean) << "plain (sigma0 " << plain.summary.sigma0 << "):\n"
+      << describe(e_plain) << "danish (sigma0 " << danish.summary.sigma0 << ", "
+      << danish.robust.rounds << " rounds, settled " << danish.robust.settled << "):\n"
+      << describe(e_danish);
+  for (const Blunder& b : runs.blunders)
+    log << "blunder " << observation_kind_name(b.kind) << " " << b.index << " (" << b.sigmas
+        << " sigma): weight " << observation_of(danish, b).weight << "\n";
+  INFO(log.str());
+
+  CHECK(danish.robust.settled);
+  CHECK(danish.robust.weights_in_final);
+  // A blunder of >= 10 sigma ends with t near its size (r -> 1 once it is
+  // down-weighted), so w = exp(1 - (10/3)^2) = 4e-5 or less; 1e-3 leaves room
+  // for a t down to 8.
+  for (const Blunder& b : runs.blunders) CHECK(observation_of(danish, b).weight < 1e-3);
+  // Clean observations: t is |N(0,1)| (largest of 2 or 3 components), above
+  // c = 3 with probability 0.5-0.8 %, so about 1 in 100 is down-weighted;
+  // allow 2 %. None is far out: t > 5 (w < 0.17) has probability ~1e-6.
+  int clean = 0, downweighted = 0;
+  double lowest = 1;
+  for (const auto& o : danish.observations) {
+    if (is_blunder(o, runs.blunders)) continue;
+    ++clean;
+    if (o.weight < 1) ++downweighted;
+    lowest = std::min(lowest, o.weight);
+  }
+  INFO("clean observations " << clean << ", down-weighted " << downweighted << ", lowest weight "
+                             << lowest);
+  CHECK(downweighted <= 0.02 * clean);
+  CHECK(lowest > 0.17);
+  // The estimates: a normalised error is N(0,1) for an unbiased estimate;
+  // 4 sigma is the limit of the calibration block tests. The plain
+  // adjustment must be visibly pulled (beyond 5 sigma somewhere: the 20-sigma
+  // GPS blunder alone moves lever.x by about 20 sigma_gps / 6 against its
+  // sigma of about sigma_gps / sqrt(12)).
+  CHECK(largest_abs(e_danish) < 4);
+  CHECK(largest_abs(e_plain) > 5);
+  // The Danish estimates also lie within 1 sigma of the clean adjustment's:
+  // weights near 0 remove 2 of the 12 GPS and 2 of the 12 IMU epochs, which
+  // moves the parameters they determine by a difference of sigma about
+  // sqrt(12/10 - 1) = 0.45 clean sigmas; 1 allows 2.2 of it.
+  for (const auto& [name, e] : e_danish) CHECK(std::abs(e - e_clean.at(name)) < 1);
+}
+
+TEST_CASE("robust: Huber weights reduce the pull of the blunders", "[system][robust]") {
+  const Runs runs;
+  const io::AdjustmentResult plain = adjusted(runs.blundered, Robust::off);
+  const io::AdjustmentResult huber = adjusted(runs.blundered, Robust::huber);
+  const auto e_plain = normalised_errors(plain, runs.clean, runs.sim.truth);
+  const auto e_huber = normalised_errors(huber, runs.clean, runs.sim.truth);
+  std::ostringstream log;
+  log << "plain:\n"
+      << describe(e_plain) << "huber (" << huber.robust.rounds << " rounds, settled "
+      << huber.robust.settled << "):\n"
+      << describe(e_huber);
+  for (const Blunder& b : runs.blunders)
+    log << "blunder " << observation_kind_name(b.kind) << " " << b.index << " (" << b.sigmas
+        << " sigma): weight " << observation_of(huber, b).weight << "\n";
+  INFO(log.str());
+  CHECK(huber.robust.settled);
+  // Huber's weight k / t: a blunder of >= 10 sigma keeps most of its size in
+  // t, so its weight is below k / 5 = 0.3.
+  for (const Blunder& b : runs.blunders) CHECK(observation_of(huber, b).weight < 0.3);
+  // Bounded influence: the largest error at most half the plain one.
+  CHECK(largest_abs(e_huber) < 0.5 * largest_abs(e_plain));
+}
+
+TEST_CASE("robust: result.json and report.txt list every down-weighted observation",
+          "[system][robust]") {
+  const Runs runs;
+  const io::AdjustmentResult danish = adjusted(runs.blundered, Robust::danish);
+  const nlohmann::ordered_json json = io::result_json(danish);
+  REQUIRE(json.contains("robust"));
+  const auto& robust = json["robust"];
+  CHECK(robust["function"] == "danish");
+  CHECK(robust["constant"].get<double>() == 3.0);
+  CHECK(robust["weights_in_final"] == true);
+  CHECK(robust["rounds"].get<int>() == danish.robust.rounds);
+  // Every observation with weight < 1 in "observations" is in "downweighted".
+  std::size_t below_one = 0;
+  for (const auto& o : json["observations"]) {
+    REQUIRE(o.contains("weight"));
+    if (o["weight"].get<double>() < 1) ++below_one;
+  }
+  CHECK(robust["downweighted"].size() == below_one);
+  CHECK(below_one >= runs.blunders.size());
+  std::ostringstream report;
+  io::write_report(danish, report);
+  const std::string text = report.str();
+  CHECK(text.find("Robust reweighting\n") != std::string::npos);
+  for (const Blunder& b : runs.blunders) {
+    const io::ObservationResult& o = observation_of(danish, b);
+    const auto entry = std::find_if(robust["downweighted"].begin(), robust["downweighted"].end(),
+                                    [&](const auto& d) {
+                                      return d["kind"] == observation_kind_name(b.kind) &&
+                                             d["photo"] == o.photo && d["point"] == o.point;
+                                    });
+    REQUIRE(entry != robust["downweighted"].end());
+    CHECK((*entry)["weight"].get<double>() == o.weight);
+    CHECK((*entry)["test"].get<double>() > 8);
+    CHECK((*entry)["rejected"] == false);
+    // The report line: kind, index, photo and point, then t and the weight
+    // (below 1e-3, so written with an exponent).
+    const std::string photo = o.photo.empty() ? "-" : o.photo;
+    bool listed = false;
+    std::istringstream lines(text);
+    for (std::string l; std::getline(lines, l);)
+      if (l.rfind(observation_kind_name(b.kind), 0) == 0 &&
+          l.find(" " + std::to_string(b.index) + " ") != std::string::npos &&
+          l.find(" " + photo + " ") != std::string::npos && l.find("e-") != std::string::npos)
+        listed = true;
+    CHECK(listed);
+  }
+}
+
+TEST_CASE(
+    "robust with snooping: the located blunders are rejected, the final adjustment unweighted",
+    "[system][robust]") {
+  const Runs runs;
+  const io::AdjustmentResult result = adjusted(runs.blundered, Robust::danish, true);
+  CHECK_FALSE(result.robust.weights_in_final);
+  for (const auto& o : result.observations) CHECK(o.weight == 1);
+  for (const Blunder& b : runs.blunders) {
+    const io::ObservationResult& o = observation_of(result, b);
+    CHECK(o.rejected);
+    const auto rejection = std::find_if(
+        result.rejections.begin(), result.rejections.end(),
+        [&](const io::Rejection& r) { return r.kind == b.kind && r.index == b.index; });
+    REQUIRE(rejection != result.rejections.end());
+    CHECK(rejection->round == 0);
+    // Tested as a prediction, a rejected blunder of s sigma has w of about
+    // s sqrt(r), r its redundancy number when it was in the adjustment
+    // (0.4 to 1 here): more than s / 2, which is beyond the critical 3.29.
+    double largest = 0;
+    for (const double w : o.w) largest = std::max(largest, std::abs(w));
+    INFO(observation_kind_name(b.kind) << " " << b.index << " prediction w " << largest);
+    CHECK(largest > b.sigmas / 2);
+  }
+  const auto errors = normalised_errors(result, runs.clean, runs.sim.truth);
+  INFO(describe(errors));
+  CHECK(largest_abs(errors) < 4);
+  CHECK(result.global_test.passed);
+}
