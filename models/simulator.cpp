@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -46,6 +48,29 @@ class Random {
   std::mt19937 engine_;
   std::normal_distribution<double> normal_;
 };
+
+// SplitMix64's finaliser: a bijection of 64-bit words with full avalanche.
+std::uint64_t mix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// Two independent standard normal numbers that depend on (seed, photo,
+// candidate point) alone (Box-Muller on two hashed uniforms), so the image
+// noise of a pair is the same whatever else the block contains and costs
+// nothing for the pairs that are never evaluated.
+Eigen::Vector2d image_pair_normal(std::uint32_t seed, std::size_t photo, std::size_t candidate) {
+  const std::uint64_t key = mix64(
+      mix64(mix64((std::uint64_t{seed} << 32) | std::uint32_t(Stream::image)) ^ photo) ^ candidate);
+  const std::uint64_t other = mix64(key);
+  constexpr double kUnit = 1.0 / 9007199254740992.0;  // 2^-53
+  const double u1 = ((key >> 11) + 0.5) * kUnit;      // in (0, 1): log(u1) is finite
+  const double u2 = (other >> 11) * kUnit;
+  const double radius = std::sqrt(-2 * std::log(u1));
+  return {radius * std::cos(2 * kPi * u2), radius * std::sin(2 * kPi * u2)};
+}
 
 // ---- frames -------------------------------------------------------------
 
@@ -244,6 +269,72 @@ std::vector<Candidate> plan_points(const SimulationSpec& spec) {
   return out;
 }
 
+// Candidates bucketed on a square grid of the tangent plane, so that the
+// candidates near a photo's nadir are found without visiting all of them.
+class CandidateGrid {
+ public:
+  CandidateGrid(const std::vector<Candidate>& candidates, double cell_m) : cell_m_(cell_m) {
+    lo_ = hi_ = candidates.empty() ? Eigen::Vector2d::Zero() : candidates.front().en_m;
+    for (const Candidate& c : candidates) {
+      lo_ = lo_.cwiseMin(c.en_m);
+      hi_ = hi_.cwiseMax(c.en_m);
+    }
+    columns_ = cell(hi_.x() - lo_.x()) + 1;
+    rows_ = cell(hi_.y() - lo_.y()) + 1;
+    start_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+    for (const Candidate& c : candidates) ++start_[bucket(c.en_m) + 1];
+    for (std::size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
+    members_.resize(candidates.size());
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t k = 0; k < candidates.size(); ++k)  // ascending within each bucket
+      members_[fill[bucket(candidates[k].en_m)]++] = k;
+  }
+
+  // Indices, ascending, of the candidates within radius_m of en_m.
+  void within(const std::vector<Candidate>& candidates, const Eigen::Vector2d& en_m,
+              double radius_m, std::vector<std::size_t>& out) const {
+    out.clear();
+    const int c0 = std::max(0, cell(en_m.x() - radius_m - lo_.x()));
+    const int c1 = std::min(columns_ - 1, cell(en_m.x() + radius_m - lo_.x()));
+    const int r0 = std::max(0, cell(en_m.y() - radius_m - lo_.y()));
+    const int r1 = std::min(rows_ - 1, cell(en_m.y() + radius_m - lo_.y()));
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) {
+        const std::size_t b = static_cast<std::size_t>(r) * columns_ + c;
+        for (std::size_t m = start_[b]; m < start_[b + 1]; ++m)
+          if ((candidates[members_[m]].en_m - en_m).norm() <= radius_m) out.push_back(members_[m]);
+      }
+    std::sort(out.begin(), out.end());
+  }
+
+ private:
+  int cell(double offset_m) const {
+    // Clamped so that an unbounded radius stays within int.
+    return static_cast<int>(std::floor(std::clamp(offset_m / cell_m_, -1.0, 1e8)));
+  }
+  std::size_t bucket(const Eigen::Vector2d& en_m) const {
+    return static_cast<std::size_t>(cell(en_m.y() - lo_.y())) * columns_ + cell(en_m.x() - lo_.x());
+  }
+
+  double cell_m_;
+  Eigen::Vector2d lo_, hi_;
+  int columns_ = 1, rows_ = 1;
+  std::vector<std::size_t> start_;    // bucket b holds members_[start_[b] .. start_[b + 1])
+  std::vector<std::size_t> members_;  // candidate indices, bucket after bucket
+};
+
+// Horizontal distance from the nadir beyond which a photo sees no ground
+// point: the steepest ray of the format (its corner, tilted by |omega| +
+// |phi| at most) from `clearance_m` above the lowest terrain, with a fifth
+// and 50 m to spare for distortion and for the curvature of the tangent
+// plane; unbounded for rays within 10 deg of the horizon.
+double ground_reach_m(const SimulationSpec& spec, double clearance_m, double tilt_rad) {
+  const double corner_rad = std::atan(std::sqrt(0.5) * spec.format_m / spec.camera.c);
+  const double ray_rad = corner_rad + tilt_rad;
+  if (ray_rad >= 80 * kSimulatorDegree) return std::numeric_limits<double>::infinity();
+  return 1.2 * std::max(clearance_m, 0.0) * std::tan(ray_rad) + 50;
+}
+
 // ---- predictions through the observation models ---------------------------
 
 std::vector<double> camera_block(const Camera& camera) {
@@ -382,6 +473,8 @@ SimulatedBlock simulate(const SimulationSpec& spec) {
   Random motion(spec.seed, Stream::motion);
   std::vector<Eigen::Matrix3d> photo_j;         // frame_wrt_enu at each projection centre
   std::vector<int> index_in_strip, strip_size;  // for the strip-ends pattern
+  std::vector<Eigen::Vector2d> photo_en_m;      // nadir in the tangent plane
+  std::vector<double> photo_reach_m;            // ground_reach_m of each photo
   double clock_s = 0;
   for (size_t s = 0; s < plan.size(); ++s) {
     const PlannedStrip& planned = plan[s];
@@ -413,6 +506,10 @@ SimulatedBlock simulate(const SimulationSpec& spec) {
           j * Eigen::Vector3d(planned.speed_m_s * std::sin(planned.azimuth_rad),
                               planned.speed_m_s * std::cos(planned.azimuth_rad), 0);
       photo_j.push_back(j);
+      photo_en_m.push_back(en);
+      photo_reach_m.push_back(ground_reach_m(spec,
+                                             planned.height_m + jitter.z() + spec.terrain_relief_m,
+                                             std::abs(omega) + std::abs(phi)));
       index_in_strip.push_back(static_cast<int>(p));
       strip_size.push_back(static_cast<int>(planned.en_m.size()));
       block.photos.push_back(std::move(photo));
@@ -468,8 +565,8 @@ SimulatedBlock simulate(const SimulationSpec& spec) {
                                 : p);
   }
 
-  // Image observations: every photo against every candidate, noise drawn for
-  // each pair whether it is seen or not.
+  // Image observations: every photo against the candidates within its
+  // ground reach, with the noise of the pair (image_pair_normal).
   std::unique_ptr<lsq::ObservationModel> image_model;
   if (spec.camera.calibration == CalibrationModel::brown)
     image_model =
@@ -479,13 +576,17 @@ SimulatedBlock simulate(const SimulationSpec& spec) {
         spec.frame, EbnerCalibration{spec.camera.ebner_base});
   const std::vector<double> camera = camera_block(spec.camera);
   const double half_format_m = 0.95 * spec.format_m / 2;  // keep clear of the format edge
-  Random image_noise(spec.seed, Stream::image);
+  double smallest_footprint_m = std::numeric_limits<double>::infinity();
+  for (const FlightSpec& flight : spec.flights)
+    smallest_footprint_m =
+        std::min(smallest_footprint_m, flight_geometry(spec, flight).footprint_m);
+  const CandidateGrid grid(candidates, smallest_footprint_m / 4);
   std::vector<std::vector<ImageObservation>> images_of(candidates.size());
+  std::vector<std::size_t> near;
   for (size_t i = 0; i < photo_count; ++i) {
     const bool strip_end = index_in_strip[i] < 2 || index_in_strip[i] >= strip_size[i] - 2;
-    for (size_t k = 0; k < candidates.size(); ++k) {
-      const double ex = image_noise.normal(noise * spec.image_sigma_m);
-      const double ey = image_noise.normal(noise * spec.image_sigma_m);
+    grid.within(candidates, photo_en_m[i], photo_reach_m[i], near);
+    for (const size_t k : near) {
       if (spec.tie_pattern == TiePattern::strip_ends && candidates[k].kind == PointKind::tie &&
           !strip_end)
         continue;
@@ -494,7 +595,7 @@ SimulatedBlock simulate(const SimulationSpec& spec) {
       if (std::abs(xy.x()) > half_format_m || std::abs(xy.y()) > half_format_m) continue;
       ImageObservation image;
       image.photo = static_cast<int>(i);
-      image.xy_m = xy + Eigen::Vector2d(ex, ey);
+      image.xy_m = xy + noise * spec.image_sigma_m * image_pair_normal(spec.seed, i, k);
       images_of[k].push_back(image);
     }
   }

@@ -7,7 +7,8 @@
 //   - a Block whose observations are the predictions of the observation
 //     models of image_observation.hpp, gps_observation.hpp and
 //     imu_observation.hpp at the true state, plus Gaussian noise drawn from
-//     std::mt19937 seeded with `seed` (the same spec gives the same block);
+//     std::mt19937 streams seeded with `seed` and, for image points, a hash
+//     of (seed, photo, point) (the same spec gives the same block);
 //     the approximations Photo::eo and Point::approx are the truth plus
 //     Gaussian perturbations, so an adjustment can start from them; the
 //     mount and camera hold their *given* (nominal) values; control points
