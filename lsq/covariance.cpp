@@ -1,37 +1,140 @@
 // Selected inverse of the reduced system plus point back-substitution; see covariance.hpp.
+//
+// The cofactor blocks of reduced-block pairs on the pattern of S (every pair
+// that shares an observation or a point) are gathered once from the
+// selected inverse into a copy of S's layout, so that the point blocks and
+// the reliability read dense blocks instead of single entries; pairs
+// outside that pattern (but on the factor's) are read entry by entry.
+// Each point keeps Q_pr for its reduced blocks side by side in one 3 x n
+// matrix.
 #include "lsq/covariance.hpp"
 
 #include "lsq/adjustment.hpp"
 #include "lsq/linearized_system.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
-#include <unordered_map>
 
 namespace alidade::lsq {
+
+namespace {
+
+using ConstBlock = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+
+// Q_pr of one point for the reduced blocks r it is coupled to (or seen with
+// through rejected observations): columns column[k] .. + size of reduced[k].
+struct PointCofactors {
+  std::vector<int> reduced;
+  std::vector<int> column;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Q_pr;
+
+  int find(int r) const {
+    const auto it = std::find(reduced.begin(), reduced.end(), r);
+    return it == reduced.end() ? -1 : static_cast<int>(it - reduced.begin());
+  }
+};
+
+}  // namespace
 
 struct Covariance::Impl {
   const Problem* problem = nullptr;
   std::vector<int> reduced_index;  // block -> reduced index or -1
-  std::vector<int> reduced_start;  // reduced index -> first scalar
   std::unique_ptr<SelectedInverse> inverse;
-  // Eliminated points: Q_pp and Q_pr for every reduced block r coupled to p.
+  // S^-1 on the pattern of S: blocks (r, c), r <= c, laid out like S's values.
+  std::optional<BlockSparseMatrix> Q_reduced;
   std::vector<int> point_index;  // block -> point index or -1
   std::vector<Eigen::Matrix3d> Q_pp;
-  std::vector<std::unordered_map<int, Eigen::MatrixXd>> Q_pr;
+  std::vector<PointCofactors> points;
 
-  Eigen::MatrixXd reduced_block(int ra, int rb) const {
-    const int na = sizes[ra], nb = sizes[rb];
-    Eigen::MatrixXd Q(na, nb);
-    for (int i = 0; i < na; ++i)
-      for (int j = 0; j < nb; ++j)
-        Q(i, j) = (*inverse)(reduced_start[ra] + i, reduced_start[rb] + j);
-    return Q;
+  int size(int r) const { return Q_reduced->block_size(r); }
+
+  // Block (r, c), r <= c, of Q_reduced; has data() == nullptr outside the pattern of S.
+  ConstBlock stored(int r, int c) const {
+    const auto offset = Q_reduced->block_offset(r, c);
+    const double* data = offset < 0 ? nullptr : Q_reduced->values().data() + offset;
+    return ConstBlock(data, size(r), size(c), Eigen::OuterStride<>(Q_reduced->column_stride(c)));
   }
-  std::vector<int> sizes;  // reduced index -> block size
+
+  void reduced_block(int ra, int rb, Eigen::MatrixXd& out) const {
+    if (const ConstBlock block = stored(std::min(ra, rb), std::max(ra, rb)); block.data()) {
+      if (ra <= rb)
+        out = block;
+      else
+        out = block.transpose();
+      return;
+    }
+    const int na = size(ra), nb = size(rb);
+    out.resize(na, nb);
+    const int sa = Q_reduced->block_start(ra), sb = Q_reduced->block_start(rb);
+    for (int i = 0; i < na; ++i)
+      for (int j = 0; j < nb; ++j) out(i, j) = (*inverse)(sa + i, sb + j);
+  }
 };
 
 namespace {
+
+// Q_reduced's values: every block of S's pattern read from the selected inverse.
+void gather_reduced_cofactors(Covariance::Impl& impl) {
+  BlockSparseMatrix& Q = *impl.Q_reduced;
+  const SelectedInverse& inverse = *impl.inverse;
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int c = 0; c < Q.block_count(); ++c)
+    for (int r : Q.column_blocks(c)) {
+      auto block = Q.block(Q.values().data(), r, c);
+      const int sr = Q.block_start(r), sc = Q.block_start(c);
+      for (int j = 0; j < block.cols(); ++j)
+        for (int i = 0; i < block.rows(); ++i) block(i, j) = inverse(sr + i, sc + j);
+    }
+}
+
+// Q_pp = C^-1 + C^-1 E^T Q_cc E C^-1 and Q_pr = -C^-1 E^T Q_cc of point p.
+void point_cofactors(const Problem& problem, const NormalEquations& ne,
+                     const Covariance::Impl& impl, int p, Eigen::Matrix3d& Q_pp,
+                     PointCofactors& out, Eigen::MatrixXd& scratch) {
+  PointSystem ps = ne.point_system(problem, p, 0.0);
+  // Reduced blocks seen only through rejected (inactive) observations of
+  // the point have no coupling (E = 0) but still a cofactor with it, which
+  // the test of the rejected observation as a prediction needs.
+  for (ObservationId i : ne.point_observations(p))
+    for (BlockId b : problem.observation_blocks(i)) {
+      const int r = ne.reduced_index(b);
+      if (r < 0 || std::find(ps.reduced.begin(), ps.reduced.end(), r) != ps.reduced.end()) continue;
+      ps.reduced.push_back(r);
+      ps.E.push_back(Eigen::MatrixXd::Zero(problem.block_size(b), 3));
+    }
+  const int nr = static_cast<int>(ps.reduced.size());
+  out.reduced = ps.reduced;
+  out.column.resize(nr);
+  int columns = 0;
+  for (int a = 0; a < nr; ++a) {
+    out.column[a] = columns;
+    columns += impl.size(ps.reduced[a]);
+  }
+  // G^T = sum_b E_b^T Q_ba (3 x n_a per a), so that E^T Q E = sum_a G_a^T E_a.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Gt =
+      Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, columns);
+  for (int a = 0; a < nr; ++a) {
+    auto Gt_a = Gt.middleCols(out.column[a], impl.size(ps.reduced[a]));
+    for (int b = 0; b < nr; ++b) {
+      const int ra = ps.reduced[a], rb = ps.reduced[b];
+      if (const ConstBlock block = impl.stored(std::min(ra, rb), std::max(ra, rb)); block.data()) {
+        if (rb <= ra)
+          Gt_a.noalias() += ps.E[b].transpose() * block;
+        else
+          Gt_a.noalias() += ps.E[b].transpose() * block.transpose();
+      } else {
+        impl.reduced_block(rb, ra, scratch);
+        Gt_a.noalias() += ps.E[b].transpose() * scratch;
+      }
+    }
+  }
+  Eigen::Matrix3d EtQE = Eigen::Matrix3d::Zero();
+  for (int a = 0; a < nr; ++a)
+    EtQE.noalias() += Gt.middleCols(out.column[a], impl.size(ps.reduced[a])) * ps.E[a];
+  Q_pp = ps.C_inverse + ps.C_inverse * EtQE * ps.C_inverse;
+  out.Q_pr.noalias() = -ps.C_inverse * Gt;
+}
 
 std::unique_ptr<Covariance::Impl> make_impl(const Problem& problem, LinearizedSystem& system) {
   auto impl = std::make_unique<Covariance::Impl>();
@@ -42,43 +145,20 @@ std::unique_ptr<Covariance::Impl> make_impl(const Problem& problem, LinearizedSy
   if (!ne.undetermined_points().empty() || !system.solver->factorize(ne.reduced_matrix()))
     throw std::runtime_error("covariance: the normal equations are singular at the estimates");
   impl->inverse = system.solver->selected_inverse();
-  const auto& S = ne.reduced_matrix();
+  impl->Q_reduced.emplace(ne.reduced_matrix());
+  gather_reduced_cofactors(*impl);
   impl->reduced_index.assign(problem.block_count(), -1);
   impl->point_index.assign(problem.block_count(), -1);
-  for (int r = 0; r < ne.reduced_block_count(); ++r) {
-    impl->reduced_index[ne.reduced_block(r)] = r;
-    impl->reduced_start.push_back(S.block_start(r));
-    impl->sizes.push_back(S.block_size(r));
-  }
+  for (int r = 0; r < ne.reduced_block_count(); ++r) impl->reduced_index[ne.reduced_block(r)] = r;
   const int np = ne.point_count();
   impl->Q_pp.resize(np);
-  impl->Q_pr.resize(np);
-#pragma omp parallel for schedule(dynamic, 64)
-  for (int p = 0; p < np; ++p) {
-    PointSystem ps = ne.point_system(problem, p, 0.0);
-    // Reduced blocks seen only through rejected (inactive) observations of
-    // the point have no coupling (E = 0) but still a cofactor with it, which
-    // the test of the rejected observation as a prediction needs.
-    for (ObservationId i : ne.point_observations(p))
-      for (BlockId b : problem.observation_blocks(i)) {
-        const int r = ne.reduced_index(b);
-        if (r < 0 || std::find(ps.reduced.begin(), ps.reduced.end(), r) != ps.reduced.end())
-          continue;
-        ps.reduced.push_back(r);
-        ps.E.push_back(Eigen::MatrixXd::Zero(problem.block_size(b), 3));
-      }
-    const int nr = static_cast<int>(ps.reduced.size());
-    // G_a = sum_b Q_ab E_b  (n_a x 3), so that E^T Q E = sum_a E_a^T G_a.
-    std::vector<Eigen::MatrixXd> G(nr);
-    for (int a = 0; a < nr; ++a) {
-      G[a] = Eigen::MatrixXd::Zero(ps.E[a].rows(), 3);
-      for (int b = 0; b < nr; ++b)
-        G[a].noalias() += impl->reduced_block(ps.reduced[a], ps.reduced[b]) * ps.E[b];
-    }
-    Eigen::Matrix3d EtQE = Eigen::Matrix3d::Zero();
-    for (int a = 0; a < nr; ++a) EtQE.noalias() += ps.E[a].transpose() * G[a];
-    impl->Q_pp[p] = ps.C_inverse + ps.C_inverse * EtQE * ps.C_inverse;
-    for (int a = 0; a < nr; ++a) impl->Q_pr[p][ps.reduced[a]] = -ps.C_inverse * G[a].transpose();
+  impl->points.resize(np);
+#pragma omp parallel
+  {
+    Eigen::MatrixXd scratch;
+#pragma omp for schedule(dynamic, 64)
+    for (int p = 0; p < np; ++p)
+      point_cofactors(problem, ne, *impl, p, impl->Q_pp[p], impl->points[p], scratch);
   }
   for (int p = 0; p < np; ++p) impl->point_index[ne.point_block(p)] = p;
   return impl;
@@ -101,36 +181,47 @@ bool Covariance::has_cofactor(BlockId a, BlockId b) const {
   const int ra = d.reduced_index[a], rb = d.reduced_index[b];
   const int pa = d.point_index[a], pb = d.point_index[b];
   if ((ra < 0 && pa < 0) || (rb < 0 && pb < 0)) return true;  // a fixed block: zeros
-  if (ra >= 0 && rb >= 0) return d.inverse->contains(d.reduced_start[ra], d.reduced_start[rb]);
+  if (ra >= 0 && rb >= 0)
+    return d.inverse->contains(d.Q_reduced->block_start(ra), d.Q_reduced->block_start(rb));
   if (pa >= 0 && pb >= 0) return a == b;
-  if (pa >= 0) return d.Q_pr[pa].count(rb) > 0;
-  return d.Q_pr[pb].count(ra) > 0;
+  if (pa >= 0) return d.points[pa].find(rb) >= 0;
+  return d.points[pb].find(ra) >= 0;
 }
 
 Eigen::MatrixXd Covariance::cofactor(BlockId a, BlockId b) const {
+  Eigen::MatrixXd Q;
+  cofactor(a, b, Q);
+  return Q;
+}
+
+void Covariance::cofactor(BlockId a, BlockId b, Eigen::MatrixXd& Q) const {
   const Impl& d = *impl_;
   const Problem& problem = *d.problem;
-  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(problem.block_size(a), problem.block_size(b));
   if (!has_cofactor(a, b))
     throw std::out_of_range("cofactor: blocks " + problem.block_name(a) + " and " +
                             problem.block_name(b) + " share no observation");
   const int ra = d.reduced_index[a], rb = d.reduced_index[b];
   const int pa = d.point_index[a], pb = d.point_index[b];
-  if ((ra < 0 && pa < 0) || (rb < 0 && pb < 0)) return Q;
-  if (ra >= 0 && rb >= 0)
-    Q = d.reduced_block(ra, rb);
-  else if (pa >= 0 && pb >= 0)
+  if ((ra < 0 && pa < 0) || (rb < 0 && pb < 0)) {
+    Q.setZero(problem.block_size(a), problem.block_size(b));
+    return;
+  }
+  if (ra >= 0 && rb >= 0) {
+    d.reduced_block(ra, rb, Q);
+  } else if (pa >= 0 && pb >= 0) {
     Q = d.Q_pp[pa];
-  else if (pa >= 0)
-    Q = d.Q_pr[pa].at(rb);
-  else
-    Q = d.Q_pr[pb].at(ra).transpose();
+  } else if (pa >= 0) {
+    const PointCofactors& point = d.points[pa];
+    Q = point.Q_pr.middleCols(point.column[point.find(rb)], d.size(rb));
+  } else {
+    const PointCofactors& point = d.points[pb];
+    Q = point.Q_pr.middleCols(point.column[point.find(ra)], d.size(ra)).transpose();
+  }
   // Fixed components inside free blocks carry an identity row; their cofactor is 0.
   for (int i = 0; i < Q.rows(); ++i)
     if (problem.state(a, i) == ComponentState::fixed) Q.row(i).setZero();
   for (int j = 0; j < Q.cols(); ++j)
     if (problem.state(b, j) == ComponentState::fixed) Q.col(j).setZero();
-  return Q;
 }
 
 Covariance Adjustment::covariance() const {

@@ -7,7 +7,9 @@
 // and coupling E to the reduced blocks,
 //     Q_pp = C^-1 + C^-1 E^T Q_cc E C^-1,     Q_pc = -C^-1 E^T Q_cc.
 // That yields the cofactor block of every pair of blocks that share an
-// observation, which is what reliability analysis needs.
+// observation, which is what reliability analysis needs. Cost: about one
+// factorisation for the selected inverse (supernodal, selected_inverse.hpp),
+// one assembly for the point blocks.
 #pragma once
 
 #include "lsq/problem.hpp"
@@ -34,6 +36,8 @@ class Covariance {
   // point); throws std::out_of_range for others. Fixed blocks and fixed
   // components have zero cofactors.
   Eigen::MatrixXd cofactor(BlockId a, BlockId b) const;
+  // The same into `Q` (resized), which reuses Q's storage when the size is unchanged.
+  void cofactor(BlockId a, BlockId b, Eigen::MatrixXd& Q) const;
   // Whether cofactor(a, b) is available.
   bool has_cofactor(BlockId a, BlockId b) const;
 

@@ -7,7 +7,9 @@
 //     Z_jj = 1/D_j - sum_{k in R_j} L_kj Z_kj
 // where R_j is the row pattern of column j below the diagonal. Every Z_ik
 // needed lies on the pattern of L (a property of the elimination tree), so
-// the full inverse is never formed. Cost is that of the factorisation.
+// the full inverse is never formed. The recurrences run supernode by
+// supernode with dense products (selected_inverse.cpp), so the cost is about
+// that of the factorisation.
 #pragma once
 
 #include <vector>

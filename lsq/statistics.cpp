@@ -42,6 +42,55 @@ double Reliability::total_redundancy() const {
          std::accumulate(prior_redundancy.begin(), prior_redundancy.end(), 0.0);
 }
 
+namespace {
+
+// Per-thread buffers of compute_reliability, reused from one observation to
+// the next (no allocation while the sizes stay the same).
+struct ObservationScratch {
+  std::vector<Eigen::MatrixXd> J;   // per touched block: n_k x m (= row-major m x n_k)
+  std::vector<Eigen::MatrixXd> WA;  // per touched block: W A_k, m x n_k
+  std::vector<double*> pointers;    // into J, null for fixed blocks
+  Eigen::MatrixXd W, Q, T, M, R, W_inverse, QvvP, Qvv, PQvvP, P;
+  Eigen::VectorXd v, e, Pv;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
+};
+
+// Residual s.v, whitening s.W (group factor included) and
+// s.M = W A Q_xx A^T W^T of observation i at the problem's state.
+void observation_cofactors(const Problem& problem, const Covariance& covariance, ObservationId i,
+                           ObservationScratch& s) {
+  const auto blocks = problem.observation_blocks(i);
+  const int m = problem.residual_size(i);
+  const int nk = static_cast<int>(blocks.size());
+  if (static_cast<int>(s.J.size()) < nk) {
+    s.J.resize(nk);
+    s.WA.resize(nk);
+  }
+  s.pointers.assign(nk, nullptr);
+  for (int k = 0; k < nk; ++k) {
+    if (problem.is_block_fixed(blocks[k])) continue;
+    s.J[k].resize(problem.block_size(blocks[k]), m);
+    s.pointers[k] = s.J[k].data();
+  }
+  s.v.resize(m);
+  problem.evaluate(i, s.v.data(), s.pointers.data());
+  s.W = problem.whitening(i) / std::sqrt(problem.variance_factor(problem.observation(i).group));
+  for (int k = 0; k < nk; ++k)
+    if (s.pointers[k]) s.WA[k].noalias() = s.W * s.J[k].transpose();
+  s.M.setZero(m, m);
+  for (int a = 0; a < nk; ++a) {
+    if (!s.pointers[a]) continue;
+    for (int b = 0; b < nk; ++b) {
+      if (!s.pointers[b]) continue;
+      covariance.cofactor(blocks[a], blocks[b], s.Q);
+      s.T.noalias() = s.WA[a] * s.Q;
+      s.M.noalias() += s.T * s.WA[b].transpose();
+    }
+  }
+}
+
+}  // namespace
+
 Reliability compute_reliability(const Problem& problem, const Covariance& covariance, double sigma0,
                                 const TestSettings& settings) {
   Reliability out;
@@ -59,58 +108,46 @@ Reliability compute_reliability(const Problem& problem, const Covariance& covari
   out.weighted_square.assign(n, 0.0);
   const double delta0 = settings.delta0();
 
-#pragma omp parallel for schedule(dynamic, 256)
-  for (ObservationId i = 0; i < n; ++i) {
-    const auto blocks = problem.observation_blocks(i);
-    const int m = problem.residual_size(i);
-    const int nk = static_cast<int>(blocks.size());
-    std::vector<Eigen::MatrixXd> J(nk);
-    std::vector<double*> pointers(nk, nullptr);
-    for (int k = 0; k < nk; ++k) {
-      if (problem.is_block_fixed(blocks[k])) continue;
-      J[k].resize(problem.block_size(blocks[k]), m);  // column-major n x m = row-major m x n
-      pointers[k] = J[k].data();
-    }
-    Eigen::VectorXd v(m);
-    problem.evaluate(i, v.data(), pointers.data());
-    const auto& record = problem.observation(i);
-    const Eigen::MatrixXd W =
-        problem.whitening(i) / std::sqrt(problem.variance_factor(record.group));
-    const Eigen::VectorXd e = W * v;
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(m, m);
-    std::vector<Eigen::MatrixXd> WA(nk);
-    for (int k = 0; k < nk; ++k)
-      if (pointers[k]) WA[k] = W * J[k].transpose();
-    for (int a = 0; a < nk; ++a) {
-      if (!pointers[a]) continue;
-      for (int b = 0; b < nk; ++b) {
-        if (!pointers[b]) continue;
-        M.noalias() += WA[a] * covariance.cofactor(blocks[a], blocks[b]) * WA[b].transpose();
-      }
-    }
-    const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(m, m);
-    const Eigen::MatrixXd R =
-        record.active ? Eigen::MatrixXd(identity - M) : Eigen::MatrixXd(identity + M);
-    const Eigen::MatrixXd W_inverse = W.triangularView<Eigen::Lower>().solve(identity);
-    const Eigen::MatrixXd QvvP = W_inverse * R * W;
-    const Eigen::MatrixXd Qvv = W_inverse * R * W_inverse.transpose();
-    const Eigen::MatrixXd PQvvP = W.transpose() * R * W;
-    const Eigen::MatrixXd P = W.transpose() * W;
-    const Eigen::VectorXd Pv = W.transpose() * e;
-    out.weighted_square[i] = e.squaredNorm();
-    out.block_test[i] = e.dot(R.ldlt().solve(e));
-    for (int c = 0; c < m; ++c) {
-      const auto k = out.first[i] + c;
-      const double pqp = PQvvP(c, c);
-      out.residual[k] = v[c];
-      out.sigma_v[k] = std::sqrt(std::max(Qvv(c, c), 0.0));
-      out.redundancy[k] = record.active ? QvvP(c, c) : 0.0;
-      if (pqp > 0) {
-        out.w[k] = Pv[c] / std::sqrt(pqp);
-        out.tau[k] = sigma0 > 0 ? out.w[k] / sigma0 : 0.0;
-        out.gross_error[k] = -Pv[c] / pqp;
-        out.mdb[k] = delta0 / std::sqrt(pqp);
-        out.external[k] = delta0 * std::sqrt(std::max(P(c, c) / pqp - 1.0, 0.0));
+#pragma omp parallel
+  {
+    ObservationScratch s;
+#pragma omp for schedule(dynamic, 256)
+    for (ObservationId i = 0; i < n; ++i) {
+      const int m = problem.residual_size(i);
+      const auto& record = problem.observation(i);
+      observation_cofactors(problem, covariance, i, s);
+      // s.M = W A Q_xx A^T W^T; R = I - M (I + M for a prediction).
+      if (record.active)
+        s.R = -s.M;
+      else
+        s.R = s.M;
+      s.R.diagonal().array() += 1.0;
+      s.W_inverse.setIdentity(m, m);
+      s.W.triangularView<Eigen::Lower>().solveInPlace(s.W_inverse);
+      s.T.noalias() = s.W_inverse * s.R;
+      s.QvvP.noalias() = s.T * s.W;
+      s.Qvv.noalias() = s.T * s.W_inverse.transpose();
+      s.T.noalias() = s.W.transpose() * s.R;
+      s.PQvvP.noalias() = s.T * s.W;
+      s.P.noalias() = s.W.transpose() * s.W;
+      s.e.noalias() = s.W * s.v;
+      s.Pv.noalias() = s.W.transpose() * s.e;
+      out.weighted_square[i] = s.e.squaredNorm();
+      s.ldlt.compute(s.R);
+      out.block_test[i] = s.e.dot(s.ldlt.solve(s.e));
+      for (int c = 0; c < m; ++c) {
+        const auto k = out.first[i] + c;
+        const double pqp = s.PQvvP(c, c);
+        out.residual[k] = s.v[c];
+        out.sigma_v[k] = std::sqrt(std::max(s.Qvv(c, c), 0.0));
+        out.redundancy[k] = record.active ? s.QvvP(c, c) : 0.0;
+        if (pqp > 0) {
+          out.w[k] = s.Pv[c] / std::sqrt(pqp);
+          out.tau[k] = sigma0 > 0 ? out.w[k] / sigma0 : 0.0;
+          out.gross_error[k] = -s.Pv[c] / pqp;
+          out.mdb[k] = delta0 / std::sqrt(pqp);
+          out.external[k] = delta0 * std::sqrt(std::max(s.P(c, c) / pqp - 1.0, 0.0));
+        }
       }
     }
   }
