@@ -57,6 +57,14 @@ long factor_position(const SimplicialFactor& f, int i, int j) {
 }
 
 std::vector<double> takahashi_inverse(const SimplicialFactor& f) {
+  // Eigen splits products above 50000 flops over the OpenMP threads; for the
+  // many mid-sized products here the team start-up and barriers cost more
+  // than they save (3x slower with 2 threads), so they run on this thread.
+  // nbThreads 0 afterwards is Eigen's default: follow omp_get_max_threads().
+  struct SerialProducts {
+    SerialProducts() { Eigen::setNbThreads(1); }
+    ~SerialProducts() { Eigen::setNbThreads(0); }
+  } serial_products;
   std::vector<double> z(f.value.size(), 0.0);
   Matrix L_JJ, L_RJ, U, Z_RR, Z_RJ, Z_JJ, L_inverse;
   int last = f.n - 1;
