@@ -1,6 +1,7 @@
 # Benchmarks: built with the project, run by hand (see bench/README.md), never by the tests.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/ceres_bal.cpp)
+list(REMOVE_ITEM bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/ceres_bal.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/ceres_aerial.cpp)
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(bench_${name} ${source})
@@ -25,6 +26,9 @@ if(Ceres_FOUND)
   endforeach()
   add_executable(ceres_bal ceres_bal.cpp)
   target_link_libraries(ceres_bal PRIVATE alidade::io Ceres::ceres fmt::fmt)
+  # The Ceres baseline of the aerial-block comparison (run_aerial.sh).
+  add_executable(ceres_aerial ceres_aerial.cpp)
+  target_link_libraries(ceres_aerial PRIVATE alidade::io Ceres::ceres fmt::fmt)
 else()
-  message(STATUS "bench: Ceres not found (libceres-dev), ceres_bal is not built")
+  message(STATUS "bench: Ceres not found (libceres-dev), ceres_bal and ceres_aerial are not built")
 endif()

@@ -1,0 +1,103 @@
+// Adjusts a simulated aerial block with alidade and prints what the
+// comparison table needs (bench/run_aerial.sh, bench/README.md "Aerial
+// blocks" and "Reliability cost").
+//
+// Usage: aerial_block SPEC [--threads N] [--reliability]
+//   SPEC: a spec file of `alidade simulate` (e.g. bench/aerial_2000.spec),
+//   simulated in memory (bench/aerial_problem.hpp);
+//   --reliability: after the adjustment, the quality assessment of
+//   io/adjust_block.cpp: cofactors (lsq::Adjustment::covariance, Takahashi
+//   selected inverse plus the point blocks), reliability of every
+//   observation (redundancy numbers, w and tau tests, MDB, external
+//   reliability) and the group statistics, timed on their own.
+// The solve is lsq::Adjustment with the solver options `alidade adjust`
+// uses. Times are wall clock of the solve alone (simulation and problem
+// building are printed apart); cost is v^T P v / 2, as Ceres reports it.
+// Exit status 0 converged, 1 bad spec, 2 not converged.
+#include "bench/aerial_problem.hpp"
+#include "lsq/adjustment.hpp"
+#include "lsq/statistics.hpp"
+#include "models/input_error.hpp"
+
+#include <fmt/core.h>
+
+#include <cstring>
+#include <string>
+
+int main(int argc, char** argv) {
+  using namespace alidade;
+  std::string spec;
+  int threads = 2;
+  bool reliability = false;
+  for (int a = 1; a < argc; ++a) {
+    if (!std::strcmp(argv[a], "--threads") && a + 1 < argc) {
+      threads = std::stoi(argv[++a]);
+    } else if (!std::strcmp(argv[a], "--reliability")) {
+      reliability = true;
+    } else if (spec.empty() && argv[a][0] != '-') {
+      spec = argv[a];
+    } else {
+      spec.clear();
+      break;
+    }
+  }
+  if (spec.empty()) {
+    fmt::print(stderr, "usage: {} SPEC [--threads N] [--reliability]\n", argv[0]);
+    return 1;
+  }
+  bench::AerialProblem aerial;
+  try {
+    aerial = bench::make_aerial_problem(spec);
+  } catch (const models::InputError& error) {
+    fmt::print(stderr, "ERROR: {}\n", error.what());
+    return 1;
+  }
+  lsq::Problem& problem = aerial.built->problem;
+  fmt::print("photos: {}\ntie points: {}\ncontrol points: {}\nimage observations: {}\n",
+             aerial.photos, aerial.tie_points, aerial.control_points, aerial.image_observations);
+  fmt::print("simulate: {:.3f} s\nbuild: {:.3f} s\npeak memory before solve: {:.0f} MiB\n",
+             aerial.simulate_seconds, aerial.build_seconds, bench::peak_memory_mib());
+
+  lsq::SolverOptions options = bench::adjust_solver_options(aerial.adjust, threads);
+  options.on_iteration = [](const lsq::IterationInfo& info) {
+    fmt::print(stderr, "iteration {:3d}  v^T P v {:.10e}  lambda {:.1e}  {}  {:.3f} s\n",
+               info.iteration, info.vtpv, info.lambda, info.accepted ? "accepted" : "rejected",
+               info.seconds);
+  };
+  const auto start = std::chrono::steady_clock::now();
+  lsq::Adjustment adjustment(problem, options);
+  const lsq::SolverSummary summary = adjustment.solve();
+  const double solve_seconds = bench::seconds_since(start);
+  fmt::print("observations: {}\nunknowns: {}\nredundancy: {}\n", summary.observations,
+             summary.unknowns, summary.redundancy);
+  fmt::print("termination: {} ({})\niterations: {}\n", lsq::termination_name(summary.termination),
+             summary.message, summary.iterations);
+  fmt::print("initial cost: {:.10e}\nfinal cost: {:.10e}\nsigma0: {:.6f}\n",
+             summary.initial_vtpv / 2, summary.final_vtpv / 2, summary.sigma0);
+  fmt::print("time: {:.3f} s\n", solve_seconds);
+  fmt::print("peak memory after solve: {:.0f} MiB\n", bench::peak_memory_mib());
+  if (!summary.converged()) return 2;
+
+  if (reliability) {
+    const lsq::TestSettings settings{aerial.adjust.alpha, aerial.adjust.alpha, aerial.adjust.beta};
+    auto t0 = std::chrono::steady_clock::now();
+    const lsq::Covariance covariance = adjustment.covariance();
+    const double covariance_seconds = bench::seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    const lsq::Reliability r =
+        lsq::compute_reliability(problem, covariance, summary.sigma0, settings);
+    const auto groups = lsq::group_statistics(problem, r);
+    const double reliability_seconds = bench::seconds_since(t0);
+    const double total = covariance_seconds + reliability_seconds;
+    fmt::print("covariance time: {:.3f} s\nreliability time: {:.3f} s\n", covariance_seconds,
+               reliability_seconds);
+    fmt::print("quality time: {:.3f} s\nquality / solve: {:.3f}\n", total, total / solve_seconds);
+    fmt::print("sum of redundancy numbers: {:.6f} (redundancy {})\n", r.total_redundancy(),
+               summary.redundancy);
+    for (const auto& group : groups)
+      fmt::print("group {}: {} components, redundancy {:.3f}, estimated factor {:.4f}\n",
+                 group.name, group.count, group.redundancy, group.estimated_factor);
+    fmt::print("peak memory after reliability: {:.0f} MiB\n", bench::peak_memory_mib());
+  }
+  return 0;
+}

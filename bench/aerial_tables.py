@@ -1,0 +1,198 @@
+#!/usr/bin/env python3
+"""Tables of bench/run_aerial.sh: reads the outputs of aerial_block and
+ceres_aerial in OUT (alidade_SIZE_K.txt, ceres_SIZE_K.txt,
+reliability_2000_K.txt; `key: value` lines) and replaces the "Aerial blocks"
+and "Reliability cost" sections of README (appended when missing; the other
+sections are left as they are).
+
+Usage: aerial_tables.py OUT README
+"""
+import datetime
+import glob
+import os
+import re
+import statistics
+import sys
+
+
+def os_name():
+    try:
+        with open("/etc/os-release") as f:
+            for line in f:
+                if line.startswith("PRETTY_NAME="):
+                    return line.split("=", 1)[1].strip().strip('"')
+    except OSError:
+        pass
+    return "Linux"
+
+
+def read_run(path):
+    values = {}
+    with open(path) as f:
+        for line in f:
+            key, sep, value = line.partition(": ")
+            if sep:
+                values[key.strip()] = value.strip()
+    return values
+
+
+def number(run, key):
+    match = re.match(r"[-+0-9.eE]+", run.get(key, ""))
+    return float(match.group(0)) if match else float("nan")
+
+
+def runs_of(out, solver, size):
+    paths = sorted(glob.glob(os.path.join(out, f"{solver}_{size}_*.txt")))
+    return [read_run(p) for p in paths]
+
+
+def median_run(runs, key="time"):
+    """The median of `key` and the run nearest to it (its other figures are reported)."""
+    times = [number(r, key) for r in runs]
+    middle = statistics.median(times)
+    nearest = min(runs, key=lambda r: abs(number(r, key) - middle))
+    return middle, nearest
+
+
+def loads(runs):
+    return ", ".join(r.get("load before", "?").split(" ")[0] for r in runs)
+
+
+def peak(run):
+    return number(run, "peak memory after solve")
+
+
+def aerial_section(out):
+    sizes = sorted({int(m.group(1)) for p in glob.glob(os.path.join(out, "alidade_*_*.txt"))
+                    if (m := re.search(r"alidade_(\d+)_\d+\.txt$", p))})
+    rows, growth = [], []
+    first_loads, last_loads = [], []
+    for size in sizes:
+        a_runs, c_runs = runs_of(out, "alidade", size), runs_of(out, "ceres", size)
+        a_time, a = median_run(a_runs)
+        first_loads.append(a_runs[0].get("load before", "?"))
+        last_loads.append(a_runs[-1].get("load after", "?"))
+        observations = number(a, "observations")
+        if c_runs:
+            c_time, c = median_run(c_runs)
+            ratio = f"{a_time / c_time:.2f}"
+            c_cost = number(c, "final cost")
+            rel = (number(a, "final cost") - c_cost) / c_cost
+            c_cells = (f"{c_time:.2f}", ratio, f"{c_cost:.10e}", f"{rel:+.1e}",
+                       c.get("iterations", "?"), f"{peak(c):.0f}")
+        else:
+            c_time, c_cells = float("nan"), ("-",) * 6
+        termination = a.get("termination", "?").split(" ")[0]
+        a_cost = f"{number(a, 'final cost'):.10e}"
+        if termination != "converged":
+            a_cost += f" ({termination})"
+        rows.append("| " + " | ".join([
+            a.get("photos", "?"), a.get("tie points", "?"), f"{observations:.0f}",
+            a.get("unknowns", "?"), f"{a_time:.2f}", c_cells[0], c_cells[1], a_cost, c_cells[2],
+            c_cells[3], f"{a.get('iterations', '?')} / {c_cells[4]}",
+            f"{peak(a):.0f} / {c_cells[5]}", f"{len(a_runs)} / {len(c_runs)}",
+            loads(a_runs + c_runs)]) + " |")
+        growth.append((a.get("photos", "?"), observations, a_time, c_time, peak(a),
+                       peak(c) if c_runs else float("nan")))
+    base = growth[0] if growth else None
+    growth_rows = []
+    for photos, obs, a_time, c_time, a_mem, c_mem in growth:
+        a_us = 1e6 * a_time / obs
+        a_bytes = a_mem * 2**20 / obs
+        growth_rows.append("| " + " | ".join([
+            photos, f"{obs:.0f}", f"{a_us:.2f}", f"{1e6 * c_time / obs:.2f}",
+            f"{a_bytes:.0f}", f"{c_mem * 2**20 / obs:.0f}",
+            f"{a_us / (1e6 * base[2] / base[1]):.2f}",
+            f"{a_bytes / (base[4] * 2**20 / base[1]):.2f}"]) + " |")
+    now = datetime.datetime.now(datetime.timezone.utc).strftime("%a %b %d %H:%M UTC %Y")
+    return f"""## Aerial blocks
+
+`bench/run_aerial.sh`: `aerial_block SPEC --threads 2` (alidade: lsq::Adjustment with
+the solver options of `alidade adjust`) against `ceres_aerial SPEC --threads 2`
+(Ceres 2.1.0, SPARSE_SCHUR, Levenberg-Marquardt, tie points eliminated), both on the same
+problem: the block simulated in memory from `bench/aerial.spec` plus one flight line
+(1:5000, 153 mm camera, strips x photos + 2 cross strips; 18 x 25, 36 x 52, 72 x 108), the
+spec's estimates applied and the lsq problem built as `alidade adjust` builds it
+(bench/aerial_problem.hpp). GPS and IMU on every photo, a GPS shift and an IMU heading-rate
+drift per strip, lever arm and boresight free, control on a 5 km grid, tie points on a 55 m
+ground grid. Ceres evaluates alidade's own observation models (analytic Jacobians),
+whitened as lsq whitens them, so both minimise the same v^T P v. Stopping rules: alidade's
+(lsq/solver.hpp: correction below 1e-4 of its sigma and relative change of v^T P v below
+1e-8, at most 20 iterations); Ceres at most 20 iterations, function tolerance 1e-8,
+gradient and parameter tolerances at their defaults. Times are of the solve alone
+(simulation and problem building excluded), medians over the runs (the solvers taking
+turns); cost (v^T P v / 2), iterations and peak memory (getrusage ru_maxrss of the whole
+process, simulation included) are those of the median run. Observations count residual
+components (two per image point).
+
+Machine: {os.cpu_count()} cores, {os_name()}, shared with other jobs; {now}.
+Load average (1 min) before each run is in the last column;
+before the first and after the last run of each size: {'; '.join(f'{b} / {e}' for b, e in
+zip(first_loads, last_loads))}.
+
+| photos | tie points | observations | unknowns | alidade s | Ceres s | ratio | alidade cost | Ceres cost | (a - c) / c | iterations a / c | peak MiB a / c | runs a / c | load (1 min) per run |
+|---|---|---|---|---|---|---|---|---|---|---|---|---|---|
+{chr(10).join(rows)}
+
+Growth across the series (time and peak memory per observation component; the last two
+columns relative to the smallest block, 1.00 = linear growth):
+
+| photos | observations | alidade us/obs | Ceres us/obs | alidade bytes/obs | Ceres bytes/obs | alidade time/obs vs smallest | alidade memory/obs vs smallest |
+|---|---|---|---|---|---|---|---|
+{chr(10).join(growth_rows)}
+"""
+
+
+def reliability_section(out):
+    runs = sorted(glob.glob(os.path.join(out, "reliability_2000_*.txt")))
+    if not runs:
+        return None
+    runs = [read_run(p) for p in runs]
+    solve, r = median_run(runs, "time")
+    quality = statistics.median(number(x, "quality time") for x in runs)
+    covariance = statistics.median(number(x, "covariance time") for x in runs)
+    reliability = statistics.median(number(x, "reliability time") for x in runs)
+    ratios = [number(x, "quality time") / number(x, "time") for x in runs]
+    now = datetime.datetime.now(datetime.timezone.utc).strftime("%a %b %d %H:%M UTC %Y")
+    return f"""## Reliability cost
+
+`aerial_block SPEC --threads 2 --reliability` on the 2000-photo block of "Aerial blocks"
+(run by `bench/run_aerial.sh`): after the adjustment, the quality assessment of
+io/adjust_block.cpp, timed apart: the cofactors (lsq::Adjustment::covariance: the
+reduced system factored at the estimates, Takahashi selected inverse, point blocks
+Q_pp and Q_pc) and the reliability of every observation (lsq::compute_reliability:
+redundancy numbers, w- and tau-tests, MDB, external reliability, block tests) with the
+group statistics. Target: quality time <= solve time. Medians of {len(runs)} runs; {now};
+load average (1 min) before each run: {loads(runs)}.
+
+| photos | observations | solve s | iterations | covariance s | reliability s | quality s | quality / solve (per run) | sum r_i / redundancy |
+|---|---|---|---|---|---|---|---|---|
+| {r.get('photos', '?')} | {r.get('observations', '?')} | {solve:.2f} | {r.get('iterations', '?')} | {covariance:.2f} | {reliability:.2f} | {quality:.2f} | {', '.join(f'{x:.2f}' for x in ratios)} | {r.get('sum of redundancy numbers', '?').split(' ')[0]} / {r.get('redundancy', '?')} |
+"""
+
+
+def replace_section(text, title, body):
+    pattern = re.compile(r"^## " + re.escape(title) + r"\n.*?(?=^## |\Z)", re.M | re.S)
+    if pattern.search(text):
+        return pattern.sub(lambda _: body + "\n", text, count=1)
+    return text.rstrip("\n") + "\n\n" + body
+
+
+def main():
+    out, readme = sys.argv[1], sys.argv[2]
+    aerial = aerial_section(out)
+    reliability = reliability_section(out)
+    with open(readme) as f:
+        text = f.read()
+    text = replace_section(text, "Aerial blocks", aerial)
+    if reliability:
+        text = replace_section(text, "Reliability cost", reliability)
+    with open(readme, "w") as f:
+        f.write(text.rstrip("\n") + "\n")
+    print(aerial)
+    if reliability:
+        print(reliability)
+
+
+if __name__ == "__main__":
+    main()
