@@ -119,7 +119,9 @@ ground grid. Ceres evaluates alidade's own observation models (analytic Jacobian
 whitened as lsq whitens them, so both minimise the same v^T P v. Stopping rules: alidade's
 (lsq/solver.hpp: correction below 1e-4 of its sigma and relative change of v^T P v below
 1e-8, at most 20 iterations); Ceres at most 20 iterations, function tolerance 1e-8,
-gradient and parameter tolerances at their defaults. Times are of the solve alone
+gradient tolerance at its default, parameter tolerance off (its default of 1e-8
+relative to the norm of all parameters, UTM coordinates included, stops Ceres with
+decimetre corrections to come). Times are of the solve alone
 (simulation and problem building excluded), medians over the runs (the solvers taking
 turns); cost (v^T P v / 2), iterations and peak memory (getrusage ru_maxrss of the whole
 process, simulation included) are those of the median run. Observations count residual

@@ -16,7 +16,11 @@
 // Stopping rule comparable to alidade's (lsq/solver.hpp): at most the
 // block's `iterations` steps, relative change of the cost below the block's
 // tolerance (function_tolerance = cost_tolerance, 1e-8 by default); the
-// gradient and parameter tolerances keep Ceres' defaults (1e-10, 1e-8).
+// gradient tolerance keeps Ceres' default (1e-10). The parameter tolerance
+// is off (1e-16): it compares the step with the norm of all parameters,
+// which UTM coordinates of 4.6e6 m make so large that Ceres' default of
+// 1e-8 stops it with decimetre corrections still to come (on the 8000-photo
+// block at a cost 5e-5 above the minimum).
 //
 // Usage: ceres_aerial SPEC [--threads N]
 // Prints, like aerial_block: sizes, initial cost, final cost (v^T P v / 2),
@@ -176,6 +180,7 @@ int main(int argc, char** argv) {
   options.num_threads = threads;
   options.max_num_iterations = aerial.adjust.iterations;
   options.function_tolerance = aerial.adjust.tolerance;
+  options.parameter_tolerance = 1e-16;
   options.logging_type = ceres::PER_MINIMIZER_ITERATION;
   options.minimizer_progress_to_stdout = false;
   ceres::Solver::Summary summary;
