@@ -16,6 +16,7 @@
 
 #include <fmt/core.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -36,12 +37,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<std::string_view> names(argv + 2, argv + argc);
+  const bool verbose = std::getenv("ALIDADE_NIST_VERBOSE") != nullptr;
   if (names.empty()) {
     const auto all = alidade::models::nist_function_names();
     names.assign(all.begin(), all.end());
   }
   const std::filesystem::path dir = argv[1];
-  const alidade::lsq::SolverOptions options = alidade::io::nist_solver_options();
+  alidade::lsq::SolverOptions options = alidade::io::nist_solver_options();
+  if (verbose)
+    options.on_iteration = [](const alidade::lsq::IterationInfo& info) {
+      fmt::print(stderr, "{:6d} vtpv {:.15e} ratio {:.3e} lambda {:.3e} {}\n", info.iteration,
+                 info.vtpv, info.max_correction_ratio, info.lambda, info.accepted ? "+" : "-");
+    };
   int runs = 0;
   int on_target = 0;
   std::vector<std::string> notes;

@@ -254,14 +254,22 @@ SolverSummary Adjustment::solve() {
   // Undamped checks in a row that found a null space, and the last finding.
   // Such a state may be an accident of the path (two columns that damped
   // steps will separate, an exponent driven to underflow): Levenberg-Marquardt
-  // steps continue from it, and a deficiency still present at the third check
-  // or at convergence is reported.
-  constexpr int kDeficientChecksToReport = 3;
+  // steps continue from it while they still reduce v^T P v, and a deficiency
+  // found again after damped steps that no longer do, or at convergence, is
+  // reported.
   constexpr int kDampedStepsBetweenChecks = 3;
   int damped_since_deficiency = 0;
   int consecutive_deficient = 0;
+  double cost_at_deficiency = 0;
+  // Damped steps that lower v^T P v by less than this share (sigma0 by
+  // 0.05 %), or by less than this much of one observation's expected share
+  // of v^T P v (1, in a priori variance units) when the fit is near exact,
+  // only move along the flat directions: the deficiency is real.
+  constexpr double kStalledDecrease = 1e-3;
   Deficiency last_deficiency;
   double lambda_growth = 2.0;
+  double last_lambda = 0;  // the damping in use before it was last dropped
+  constexpr double kNegligibleDampingShare = 1e-3;
   bool rounding_check = false;  // this undamped step follows a rounding-level damped one
   Eigen::VectorXd trial(x.size());
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
@@ -281,9 +289,13 @@ SolverSummary Adjustment::solve() {
       Deficiency deficiency =
           find_deficiency(problem_, ne, solver, factored, options_.rank_tolerance);
       if (deficiency.found) {
+        const bool stalled =
+            consecutive_deficient > 0 &&
+            cost_at_deficiency - cost <= kStalledDecrease * std::max(cost_at_deficiency, 1.0);
         last_deficiency = deficiency;
         ++consecutive_deficient;
-        if (consecutive_deficient >= kDeficientChecksToReport || !options_.levenberg_marquardt) {
+        cost_at_deficiency = cost;
+        if (stalled || !options_.levenberg_marquardt) {
           summary.undetermined_parameters = deficiency.names;
           return finish(Termination::rank_deficient, deficiency.message);
         }
@@ -294,6 +306,7 @@ SolverSummary Adjustment::solve() {
     }
     Eigen::VectorXd dx;
     double predicted_decrease = 0;
+    double damping_share = 0;  // lambda dx^T D dx / predicted decrease: what damping changes
     if (factored) {
       Eigen::VectorXd dx_reduced = ne.reduced_rhs();
       solver.solve(dx_reduced);
@@ -306,6 +319,7 @@ SolverSummary Adjustment::solve() {
       for (Eigen::Index i = 0; i < dx.size(); ++i)
         damping_term += NormalEquations::damping_weight(ne.diagonal()[i]) * dx[i] * dx[i];
       predicted_decrease = dx_dot_b + lambda * damping_term;
+      if (predicted_decrease > 0) damping_share = lambda * damping_term / predicted_decrease;
     }
     bool small_step = false, at_rounding = false;
     if (factored) {
@@ -362,8 +376,15 @@ SolverSummary Adjustment::solve() {
       // A step accepted as a rounding-level change (rho <= 0) leaves it as it is.
       const double rho = predicted_decrease > 0 ? change / predicted_decrease : 0.0;
       if (lambda > 0 && rho > 0) {
-        lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
-        if (lambda < 1e-7) lambda = 0.0;
+        // Damping is dropped once it no longer shapes the step; along a
+        // curved, ill-conditioned valley (Bennett5) that takes a lambda far
+        // below any fixed threshold.
+        if (damping_share < kNegligibleDampingShare) {
+          last_lambda = lambda;
+          lambda = 0.0;
+        } else {
+          lambda *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3));
+        }
       }
       // After a deficiency, a few damped steps move the state before the
       // next undamped check.
@@ -375,7 +396,9 @@ SolverSummary Adjustment::solve() {
     } else {
       if (!options_.levenberg_marquardt)
         return finish(Termination::no_convergence, "v^T P v increased (Levenberg-Marquardt off)");
-      lambda = lambda == 0 ? options_.initial_lambda : lambda * lambda_growth;
+      // A failed Gauss-Newton step resumes from the damping that last worked.
+      lambda = lambda == 0 ? (last_lambda > 0 ? 2.0 * last_lambda : options_.initial_lambda)
+                           : lambda * lambda_growth;
       lambda_growth *= 2.0;
       if (lambda > 1e16)
         return finish(Termination::no_convergence,

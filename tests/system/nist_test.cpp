@@ -78,3 +78,30 @@ TEST_CASE("nist: lower and average difficulty problems reach the certified digit
   }
   CHECK(tested == 38);  // 19 problems of lower and average difficulty, two starts each
 }
+
+// Issue target of the whole StRD suite: at least 50 of the 54 runs reach
+// LRE 6 in the parameters and 4 in the standard deviations (the bench prints
+// the same count). The runs that miss it today are Lanczos1 from both starts
+// (its data's rounding, above), MGH17 from start 1 (b4 = b5) and BoxBOD from
+// start 1, whose path reaches the plateau b2 -> infinity.
+TEST_CASE("nist: at least 50 of the 54 StRD runs reach the certified digits") {
+  const auto dir = std::filesystem::path(ALIDADE_SHARED_DATA_DIR) / "nist";
+  if (!std::filesystem::is_directory(dir)) {
+    WARN("skipped: " << dir << " is absent");
+    return;
+  }
+  const auto options = alidade::io::nist_solver_options();
+  int runs = 0, on_target = 0;
+  for (std::string_view name : alidade::models::nist_function_names()) {
+    const auto dataset = alidade::io::read_nist_dataset(dir / (std::string(name) + ".dat"));
+    for (int start : {1, 2}) {
+      const auto run = alidade::io::run_nist(dataset, start, options);
+      ++runs;
+      const bool good = run.ok() && run.lre_values >= kMinLreValues && run.lre_sds >= kMinLreSds;
+      on_target += good;
+      if (!good) UNSCOPED_INFO(name << " start " << start << " misses: " << run.summary.message);
+    }
+  }
+  CHECK(runs == 54);
+  CHECK(on_target >= 50);
+}
