@@ -176,10 +176,16 @@ TEST_CASE("reliability: data snooping rejects blunders of 1.5 MDB", "[system][re
 
 // GPS given with half its true sigma: its variance factor must come out 4.
 // The Foerstner estimate factor * vtpv_g / r_g is chi-square(r_g)/r_g times
-// the true factor, so its spread is about 4 sqrt(2/r_g); allow 3 of it.
+// the true factor, so its spread is about 4 sqrt(2/r_g); allow 3 of it. The
+// block has 6 strips of 20 photos so that r_g is large enough (about 200)
+// for "near 4" to mean something: 3 spreads are then about 1.2. The groups
+// given with their true sigmas must come out near 1 in the same way.
 TEST_CASE("reliability: variance components recover a GPS sigma mis-scaled by 2",
           "[system][reliability]") {
-  SimulatedBlock sim = simulate(small_spec(11));
+  SimulationSpec spec = small_spec(11);
+  spec.flights.front().strips = 6;
+  spec.flights.front().photos_per_strip = 20;
+  SimulatedBlock sim = simulate(spec);
   free_auxiliaries(sim.block);
   sim.block.sigmas.gps_m /= 2;
   for (auto& g : sim.block.gps) REQUIRE(g.sigma_m.x() < 0);  // the group default applies
@@ -196,10 +202,15 @@ TEST_CASE("reliability: variance components recover a GPS sigma mis-scaled by 2"
   }
   INFO(log.str());
   REQUIRE(gps);
-  REQUIRE(gps->redundancy > 0);
+  REQUIRE(gps->redundancy > 100);
   const double spread = 4 * std::sqrt(2 / gps->redundancy);
   CHECK(std::abs(gps->variance_factor - 4) < 3 * spread);
   CHECK(std::abs(gps->estimated_factor - 4) < 3 * spread);
+  for (const auto& g : result.groups) {
+    if (&g == gps || g.redundancy < 10) continue;
+    INFO(g.name);
+    CHECK(std::abs(g.variance_factor - 1) < 3 * std::sqrt(2 / g.redundancy));
+  }
 }
 
 namespace {
