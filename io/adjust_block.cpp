@@ -119,12 +119,38 @@ void describe_source(const models::Block& block, const models::ObservationSource
   }
 }
 
-// Largest |w| over the components of the active observations.
+// Active image observations per point. A rejection must leave every point
+// in at least 2 photos: one ray does not determine it, and which ray of a
+// 2-ray point is wrong cannot be told (both have nearly the same test value).
+class RayCount {
+ public:
+  RayCount(const models::BlockProblem& built, const models::Block& block)
+      : built_(built), block_(block), rays_(block.points.size(), 0) {
+    for (lsq::ObservationId i = 0; i < built.problem.observation_count(); ++i)
+      if (built.problem.observation(i).active && is_image(i)) ++rays_[point(i)];
+  }
+  bool may_reject(lsq::ObservationId i) const { return !is_image(i) || rays_[point(i)] > 2; }
+  void reject(lsq::ObservationId i) {
+    if (is_image(i)) --rays_[point(i)];
+  }
+
+ private:
+  bool is_image(lsq::ObservationId i) const {
+    return built_.source[i].kind == models::ObservationKind::image;
+  }
+  int point(lsq::ObservationId i) const { return block_.images[built_.source[i].index].point; }
+  const models::BlockProblem& built_;
+  const models::Block& block_;
+  std::vector<int> rays_;
+};
+
+// Largest |w| over the components of the active observations that may be rejected.
 std::optional<std::pair<lsq::ObservationId, double>> largest_w(const lsq::Problem& problem,
-                                                               const lsq::Reliability& r) {
+                                                               const lsq::Reliability& r,
+                                                               const RayCount& rays) {
   std::optional<std::pair<lsq::ObservationId, double>> best;
   for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
-    if (!problem.observation(i).active) continue;
+    if (!problem.observation(i).active || !rays.may_reject(i)) continue;
     for (int c = 0; c < problem.residual_size(i); ++c) {
       const double w = r.w[r.first[i] + c];
       if (std::isfinite(w) && (!best || std::abs(w) > std::abs(best->second))) best = {{i, w}};
@@ -261,7 +287,8 @@ double next_weights(const lsq::Problem& problem, const lsq::Reliability& reliabi
   return largest_change;
 }
 
-// The down-weighted observations (weight < 1), ascending weight.
+// The down-weighted observations (weight < 1), ascending weight; rejected
+// ones (reject_suspects) are marked.
 std::vector<RobustObservation> downweighted(const models::BlockProblem& built,
                                             const models::Block& block,
                                             const lsq::Reliability& reliability,
@@ -278,6 +305,7 @@ std::vector<RobustObservation> downweighted(const models::BlockProblem& built,
       observation.residual.push_back(reliability.residual[reliability.first[i] + c]);
     observation.test = test[i];
     observation.weight = weight[i];
+    observation.rejected = !built.problem.observation(i).active;
     out.push_back(std::move(observation));
   }
   std::stable_sort(out.begin(), out.end(),
@@ -286,23 +314,27 @@ std::vector<RobustObservation> downweighted(const models::BlockProblem& built,
 }
 
 // snooping=on after the reweighting: the down-weighted observations with t
-// above the w-test's critical value are rejected (round 0) and every weight
-// returns to 1.
-void reject_suspects(lsq::Problem& problem, const std::vector<double>& test,
-                     std::vector<double>& weight, AdjustmentResult& result) {
+// above the w-test's critical value are rejected (round 0), largest t first,
+// except where RayCount forbids it.
+void reject_suspects(const models::BlockProblem& built, const models::Block& block,
+                     lsq::Problem& problem, const std::vector<double>& test,
+                     const std::vector<double>& weight, AdjustmentResult& result) {
   const double critical = result.settings.w_critical();
-  for (RobustObservation& suspect : result.robust.downweighted) {
-    if (!(suspect.test > critical)) continue;
-    suspect.rejected = true;
-    result.rejections.push_back(
-        {0, suspect.kind, suspect.index, suspect.photo, suspect.point, suspect.test, critical});
+  RayCount rays(built, block);
+  std::vector<lsq::ObservationId> suspects;
+  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i)
+    if (problem.observation(i).active && weight[i] < 1 && test[i] > critical) suspects.push_back(i);
+  std::stable_sort(suspects.begin(), suspects.end(),
+                   [&](auto a, auto b) { return test[a] > test[b]; });
+  for (const lsq::ObservationId i : suspects) {
+    if (!rays.may_reject(i)) continue;
+    rays.reject(i);
+    const models::ObservationSource& source = built.source[i];
+    problem.set_active(i, false);
+    Rejection rejection{0, source.kind, source.index, {}, {}, test[i], critical};
+    describe_source(block, source, rejection.photo, rejection.point);
+    result.rejections.push_back(std::move(rejection));
   }
-  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
-    if (weight[i] < 1 && test[i] > critical) problem.set_active(i, false);
-    problem.set_weight_factor(i, 1.0);
-  }
-  std::fill(weight.begin(), weight.end(), 1.0);
-  result.robust.weights_in_final = false;
 }
 
 void fill_observations(const models::BlockProblem& built, const models::Block& block,
@@ -444,9 +476,13 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
       append_solve(result.summary, adjustment.solve(), false);
       if (!assess_or_fail()) return result;
     }
+    if (given.adjust.snooping) reject_suspects(built, given, problem, test, weight, result);
     robust.downweighted = downweighted(built, given, quality->reliability, weight, test);
     if (given.adjust.snooping) {
-      reject_suspects(problem, test, weight, result);
+      for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i)
+        problem.set_weight_factor(i, 1.0);
+      std::fill(weight.begin(), weight.end(), 1.0);
+      robust.weights_in_final = false;
       append_solve(result.summary, adjustment.solve(), false);
       if (!assess_or_fail()) return result;
     }
@@ -470,8 +506,9 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
 
   if (given.adjust.snooping) {
     const double critical = result.settings.w_critical();
+    RayCount rays(built, given);
     for (int round = 1; round <= kMaxRejections; ++round) {
-      const auto worst = largest_w(problem, quality->reliability);
+      const auto worst = largest_w(problem, quality->reliability, rays);
       if (!worst || std::abs(worst->second) <= critical) break;
       Rejection rejection;
       rejection.round = round;
@@ -482,6 +519,7 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
       rejection.critical = critical;
       result.rejections.push_back(std::move(rejection));
       problem.set_active(worst->first, false);
+      rays.reject(worst->first);
       append_solve(result.summary, adjustment.solve(), false);
       if (!assess_or_fail()) return result;
     }

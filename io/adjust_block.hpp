@@ -22,7 +22,8 @@
 //     snooping=off the final statistics are those of the reweighted
 //     adjustment. With snooping=on the robust stage locates the gross
 //     errors: the down-weighted observations with t above the w-test's
-//     critical value are rejected at once (Rejection round 0), all weights
+//     critical value are rejected at once (Rejection round 0; not an image
+//     observation whose point would be left in fewer than 2 photos), all weights
 //     are reset to 1 and the block re-adjusted, so that the data snooping
 //     of step 5 and every test after it work on an ordinary least-squares
 //     adjustment (and test the rejected ones as predictions). The weights
@@ -33,7 +34,10 @@
 //     at most 10 rounds;
 //  5. snooping=on: the active observation with the largest |w| above
 //     TestSettings::w_critical() is switched off and the block re-solved,
-//     repeated (each rejection recorded), at most 1000 rejections;
+//     repeated (each rejection recorded), at most 1000 rejections; an image
+//     observation whose point would be left in fewer than 2 photos is never
+//     rejected (one ray does not determine the point, and the two rays of
+//     a 2-ray point have nearly the same test value);
 //  6. covariance, reliability, group statistics, global test (alpha from
 //     Block::adjust), parameters with a posteriori sigmas and t-values,
 //     correlations |rho| >= 0.9 among auxiliary parameters, the auxiliary

@@ -337,3 +337,42 @@ TEST_CASE(
   CHECK(largest_abs(errors) < 4);
   CHECK(result.global_test.passed);
 }
+
+// Regression: rejecting both rays of a 2-ray point (or one of them) leaves
+// it undetermined and ended the adjustment as rank deficient. A blunder on
+// such a point is down-weighted and listed, but never rejected.
+TEST_CASE("robust with snooping: a blunder on a 2-ray point is listed, not rejected",
+          "[system][robust]") {
+  SimulatedBlock sim = simulated_block();
+  Block& block = sim.block;
+  std::vector<int> rays(block.points.size(), 0);
+  for (const auto& image : block.images) ++rays[image.point];
+  const int point = static_cast<int>(std::max_element(rays.begin(), rays.end()) - rays.begin());
+  REQUIRE(rays[point] > 2);
+  int kept = 0;
+  std::erase_if(block.images,
+                [&](const ImageObservation& image) { return image.point == point && ++kept > 2; });
+  std::vector<int> pair;
+  for (int i = 0; i < static_cast<int>(block.images.size()); ++i)
+    if (block.images[i].point == point) pair.push_back(i);
+  REQUIRE(pair.size() == 2);
+  // Across the base (y, in a strip flown along x): an x-parallax would only
+  // move the point's height.
+  block.images[pair[0]].xy_m.y() += 20 * block.sigmas.image_m;
+
+  const io::AdjustmentResult result = adjusted(block, Robust::danish, true);
+  for (const int i : pair) {
+    const Blunder ray{ObservationKind::image, i, 20};
+    CHECK_FALSE(observation_of(result, ray).rejected);
+    const auto listed = std::find_if(
+        result.robust.downweighted.begin(), result.robust.downweighted.end(),
+        [&](const io::RobustObservation& o) { return o.kind == ray.kind && o.index == i; });
+    REQUIRE(listed != result.robust.downweighted.end());
+    CHECK(listed->test > result.settings.w_critical());
+    CHECK_FALSE(listed->rejected);
+  }
+  // Data snooping alone keeps the pair as well.
+  const io::AdjustmentResult snooped = adjusted(block, Robust::off, true);
+  for (const int i : pair)
+    CHECK_FALSE(observation_of(snooped, {ObservationKind::image, i, 20}).rejected);
+}
