@@ -355,7 +355,14 @@ SolverSummary Adjustment::solve() {
 
     // After a damped step at the rounding level, an undamped step that does
     // not decrease v^T P v shows the iteration has reached the rounding floor.
-    const bool at_floor = rounding_check && !info.accepted && settled;
+    // Its change need not be below cost_tolerance: where the residuals are at
+    // the rounding level of the observations (NIST Lanczos1, v^T P v 1e-25)
+    // v^T P v itself carries only a few digits. The rejected correction must
+    // be defined and below one standard deviation, i.e. within the noise of
+    // the estimates: a state where a parameter's column vanished (NIST
+    // BoxBOD on its plateau b2 -> infinity) proposes an enormous one instead.
+    const bool at_floor = rounding_check && !info.accepted && std::isfinite(info.vtpv) &&
+                          info.max_correction_ratio < 1.0;
     rounding_check = false;
     if (factored && lambda == 0 && (at_rounding || at_floor || (small_step && settled))) {
       if (consecutive_deficient > 0) {

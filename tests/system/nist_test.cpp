@@ -81,9 +81,9 @@ TEST_CASE("nist: lower and average difficulty problems reach the certified digit
 
 // Issue target of the whole StRD suite: at least 50 of the 54 runs reach
 // LRE 6 in the parameters and 4 in the standard deviations (the bench prints
-// the same count). The runs that miss it today are Lanczos1 from both starts
-// (its data's rounding, above), MGH17 from start 1 (b4 = b5) and BoxBOD from
-// start 1, whose path reaches the plateau b2 -> infinity.
+// the same count), and every run that reports convergence has the digits. The runs that miss it
+// today are Lanczos1 from both starts (its data's rounding, above), MGH17 from start 1 (b4 = b5)
+// and BoxBOD from start 1, whose path reaches the plateau b2 -> infinity.
 TEST_CASE("nist: at least 50 of the 54 StRD runs reach the certified digits") {
   const auto dir = std::filesystem::path(ALIDADE_SHARED_DATA_DIR) / "nist";
   if (!std::filesystem::is_directory(dir)) {
@@ -99,6 +99,9 @@ TEST_CASE("nist: at least 50 of the 54 StRD runs reach the certified digits") {
       ++runs;
       const bool good = run.ok() && run.lre_values >= kMinLreValues && run.lre_sds >= kMinLreSds;
       on_target += good;
+      // A run that did not reach the minimum must say so, not print wrong digits.
+      INFO(name << " start " << start << ": " << run.summary.message);
+      CHECK((!run.ok() || run.lre_values >= kMinLreValues));
       if (!good) UNSCOPED_INFO(name << " start " << start << " misses: " << run.summary.message);
     }
   }
