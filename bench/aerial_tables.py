@@ -70,8 +70,8 @@ def aerial_section(out):
     for size in sizes:
         a_runs, c_runs = runs_of(out, "alidade", size), runs_of(out, "ceres", size)
         a_time, a = median_run(a_runs)
-        first_loads.append(a_runs[0].get("load before", "?"))
-        last_loads.append(a_runs[-1].get("load after", "?"))
+        first_loads.append(a_runs[0].get("load before", "?").split(" ")[0])
+        last_loads.append((c_runs or a_runs)[-1].get("load after", "?").split(" ")[0])
         observations = number(a, "observations")
         if c_runs:
             c_time, c = median_run(c_runs)
@@ -142,6 +142,15 @@ columns relative to the smallest block, 1.00 = linear growth):
 | photos | observations | alidade us/obs | Ceres us/obs | alidade bytes/obs | Ceres bytes/obs | alidade time/obs vs smallest | alidade memory/obs vs smallest |
 |---|---|---|---|---|---|---|---|
 {chr(10).join(growth_rows)}
+
+Memory per observation stays flat, and the 8000-photo block adjusts in under 2 GiB. Time
+per observation grows at 8000 photos, for Ceres as well: `perf record` of aerial_block
+(whole process, simulation included; 2026-12-14) puts the supernodal factorisation of
+the reduced camera system (OpenBLAS dgemm and its threads' sched_yield, CHOLMOD) at
+2.5 % of the samples for 516 photos and about 12 % for 8032, the fill of the reduced
+system of a two-dimensional block growing faster than its photos (constrained AMD
+ordering; METIS is not installed), while assembly and model evaluation keep their
+share.
 """
 
 
@@ -170,6 +179,17 @@ load average (1 min) before each run: {loads(runs)}.
 | photos | observations | solve s | iterations | covariance s | reliability s | quality s | quality / solve (per run) | sum r_i / redundancy |
 |---|---|---|---|---|---|---|---|---|
 | {r.get('photos', '?')} | {r.get('observations', '?')} | {solve:.2f} | {r.get('iterations', '?')} | {covariance:.2f} | {reliability:.2f} | {quality:.2f} | {', '.join(f'{x:.2f}' for x in ratios)} | {r.get('sum of redundancy numbers', '?').split(' ')[0]} / {r.get('redundancy', '?')} |
+
+Before the supernodal Takahashi recurrences and the block-wise cofactors (lsq at commit
+a0c44aa), the same run took 72.5 s for the cofactors and 6.3 s for the reliability,
+8.0 times its solve (9.9 s; load 9.6; the current code in the run after it: 6.6 s,
+2.5 s, 0.75 times 12.2 s). The time went to the column-by-column recurrences with a
+binary search per entry (on the factor of the 516-photo block, n = 3222 with 604k
+entries: 3.2 s against 0.18 s supernodal; on this block's, n = 12246 with 3.4M entries,
+the supernodal recurrences take 0.75 s), to cofactor blocks read entry by entry for
+every point, to a hash map per point and to allocations per observation. Eigen's
+OpenMP split of the mid-sized products made the supernodal recurrences 3 times slower
+with 2 threads, so they run on one.
 """
 
 

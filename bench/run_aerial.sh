@@ -52,6 +52,7 @@ run() {
   echo "$label: $(grep -E '^(time|final cost|iterations):' "$file" | tr '\n' ' ')"
 }
 
+mkdir -p "$OUT"
 echo "outputs in $OUT"
 for size in $SIZES; do
   spec=$(spec_of "$size")
