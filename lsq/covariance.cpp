@@ -182,7 +182,8 @@ bool Covariance::has_cofactor(BlockId a, BlockId b) const {
   const int pa = d.point_index[a], pb = d.point_index[b];
   if ((ra < 0 && pa < 0) || (rb < 0 && pb < 0)) return true;  // a fixed block: zeros
   if (ra >= 0 && rb >= 0)
-    return d.inverse->contains(d.Q_reduced->block_start(ra), d.Q_reduced->block_start(rb));
+    return d.Q_reduced->block_offset(std::min(ra, rb), std::max(ra, rb)) >= 0 ||
+           d.inverse->contains(d.Q_reduced->block_start(ra), d.Q_reduced->block_start(rb));
   if (pa >= 0 && pb >= 0) return a == b;
   if (pa >= 0) return d.points[pa].find(rb) >= 0;
   return d.points[pb].find(ra) >= 0;

@@ -50,7 +50,7 @@ struct ObservationScratch {
   std::vector<Eigen::MatrixXd> J;   // per touched block: n_k x m (= row-major m x n_k)
   std::vector<Eigen::MatrixXd> WA;  // per touched block: W A_k, m x n_k
   std::vector<double*> pointers;    // into J, null for fixed blocks
-  Eigen::MatrixXd W, Q, T, M, R, W_inverse, QvvP, Qvv, PQvvP, P;
+  Eigen::MatrixXd W, Q, T, MT, M, R, W_inverse, QvvP, Qvv, PQvvP, P;
   Eigen::VectorXd v, e, Pv;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
 };
@@ -77,14 +77,17 @@ void observation_cofactors(const Problem& problem, const Covariance& covariance,
   s.W = problem.whitening(i) / std::sqrt(problem.variance_factor(problem.observation(i).group));
   for (int k = 0; k < nk; ++k)
     if (s.pointers[k]) s.WA[k].noalias() = s.W * s.J[k].transpose();
+  // M = sum_ab WA_a Q_ab WA_b^T: the pairs a < b once with their transposes (Q_ba = Q_ab^T).
   s.M.setZero(m, m);
   for (int a = 0; a < nk; ++a) {
     if (!s.pointers[a]) continue;
-    for (int b = 0; b < nk; ++b) {
+    for (int b = a; b < nk; ++b) {
       if (!s.pointers[b]) continue;
       covariance.cofactor(blocks[a], blocks[b], s.Q);
       s.T.noalias() = s.WA[a] * s.Q;
-      s.M.noalias() += s.T * s.WA[b].transpose();
+      s.MT.noalias() = s.T * s.WA[b].transpose();
+      s.M += s.MT;
+      if (b != a) s.M += s.MT.transpose();
     }
   }
 }
