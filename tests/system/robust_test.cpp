@@ -325,12 +325,13 @@ TEST_CASE(
     REQUIRE(rejection != result.rejections.end());
     CHECK(rejection->round == 0);
     // Tested as a prediction, a rejected blunder of s sigma has w of about
-    // s sqrt(r), r its redundancy number when it was in the adjustment
-    // (0.4 to 1 here): more than s / 2, which is beyond the critical 3.29.
+    // s sqrt(r), r its redundancy number when it was in the adjustment:
+    // with s >= 10 and r above 0.25 that stays beyond the critical value
+    // by more than the noise (1) of w, so the rejection stands.
     double largest = 0;
     for (const double w : o.w) largest = std::max(largest, std::abs(w));
     INFO(observation_kind_name(b.kind) << " " << b.index << " prediction w " << largest);
-    CHECK(largest > b.sigmas / 2);
+    CHECK(largest > result.settings.w_critical() + 1);
   }
   const auto errors = normalised_errors(result, runs.clean, runs.sim.truth);
   INFO(describe(errors));
