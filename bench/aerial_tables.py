@@ -26,6 +26,13 @@ def os_name():
     return "Linux"
 
 
+def measured_at(paths):
+    """When the newest of the runs ended (their files' modification time), UTC."""
+    newest = max(os.path.getmtime(p) for p in paths)
+    return datetime.datetime.fromtimestamp(newest, datetime.timezone.utc).strftime(
+        "%a %b %d %H:%M UTC %Y")
+
+
 def read_run(path):
     values = {}
     with open(path) as f:
@@ -95,6 +102,8 @@ def aerial_section(out):
         growth.append((a.get("photos", "?"), observations, a_time, c_time, peak(a),
                        peak(c) if c_runs else float("nan")))
     base = growth[0] if growth else None
+    now = measured_at(glob.glob(os.path.join(out, "alidade_*_*.txt")) +
+                      glob.glob(os.path.join(out, "ceres_*_*.txt")))
     growth_rows = []
     for photos, obs, a_time, c_time, a_mem, c_mem in growth:
         a_us = 1e6 * a_time / obs
@@ -104,7 +113,6 @@ def aerial_section(out):
             f"{a_bytes:.0f}", f"{c_mem * 2**20 / obs:.0f}",
             f"{a_us / (1e6 * base[2] / base[1]):.2f}",
             f"{a_bytes / (base[4] * 2**20 / base[1]):.2f}"]) + " |")
-    now = datetime.datetime.now(datetime.timezone.utc).strftime("%a %b %d %H:%M UTC %Y")
     return f"""## Aerial blocks
 
 `bench/run_aerial.sh`: `aerial_block SPEC --threads 2` (alidade: lsq::Adjustment with
@@ -155,16 +163,16 @@ share.
 
 
 def reliability_section(out):
-    runs = sorted(glob.glob(os.path.join(out, "reliability_2000_*.txt")))
-    if not runs:
+    paths = sorted(glob.glob(os.path.join(out, "reliability_2000_*.txt")))
+    if not paths:
         return None
-    runs = [read_run(p) for p in runs]
+    runs = [read_run(p) for p in paths]
     solve, r = median_run(runs, "time")
     quality = statistics.median(number(x, "quality time") for x in runs)
     covariance = statistics.median(number(x, "covariance time") for x in runs)
     reliability = statistics.median(number(x, "reliability time") for x in runs)
     ratios = [number(x, "quality time") / number(x, "time") for x in runs]
-    now = datetime.datetime.now(datetime.timezone.utc).strftime("%a %b %d %H:%M UTC %Y")
+    now = measured_at(paths)
     return f"""## Reliability cost
 
 `aerial_block SPEC --threads 2 --reliability` on the 2000-photo block of "Aerial blocks"
