@@ -159,6 +159,12 @@ the reduced camera system (OpenBLAS dgemm and its threads' sched_yield, CHOLMOD)
 system of a two-dimensional block growing faster than its photos (constrained AMD
 ordering; METIS is not installed), while assembly and model evaluation keep their
 share.
+
+The simulator measures each photo against the candidate points within its ground reach
+only (models/simulator.cpp): the 516-photo block simulates in 0.8 s instead of 13.7 s
+with every photo against every candidate (the same 200376 image points), a cost that
+grew with photos times points (about an hour at 8032 photos); the 8032-photo block now
+simulates in 15 to 26 s.
 """
 
 
