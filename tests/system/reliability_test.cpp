@@ -174,10 +174,12 @@ TEST_CASE("reliability: data snooping rejects blunders of 1.5 MDB", "[system][re
   CHECK(others <= expected + 3 * std::sqrt(expected));
 }
 
-// GPS given with half its true sigma: its variance factor must come out 4.
-// The Foerstner estimate factor * vtpv_g / r_g is chi-square(r_g)/r_g times
-// the true factor, so its spread is about 4 sqrt(2/r_g); allow 3 of it. The
-// block has 6 strips of 20 photos so that r_g is large enough (about 200)
+// GPS given with half its true sigma: its variance factor must come out 4
+// times the variance of the GPS noise this simulation drew (in units of its
+// true sigma; the same block simulated without noise gives the noise
+// itself). The Foerstner estimate factor * vtpv_g / r_g is chi-square(r_g)/r_g
+// times the true factor, so its spread is about 4 sqrt(2/r_g); allow 3 of it.
+// The block has 6 strips of 20 photos so that r_g is large enough (about 220)
 // for "near 4" to mean something: 3 spreads are then about 1.2. The groups
 // given with their true sigmas must come out near 1 in the same way.
 TEST_CASE("reliability: variance components recover a GPS sigma mis-scaled by 2",
@@ -186,6 +188,14 @@ TEST_CASE("reliability: variance components recover a GPS sigma mis-scaled by 2"
   spec.flights.front().strips = 6;
   spec.flights.front().photos_per_strip = 20;
   SimulatedBlock sim = simulate(spec);
+  spec.add_noise = false;
+  const SimulatedBlock noise_free = simulate(spec);
+  double noise_square_sum = 0;
+  for (std::size_t i = 0; i < sim.block.gps.size(); ++i)
+    noise_square_sum +=
+        (sim.block.gps[i].position_m - noise_free.block.gps[i].position_m).squaredNorm();
+  const double drawn_variance_ratio =
+      noise_square_sum / (3.0 * sim.block.gps.size() * std::pow(spec.gps_sigma_m, 2));
   free_auxiliaries(sim.block);
   sim.block.sigmas.gps_m /= 2;
   for (auto& g : sim.block.gps) REQUIRE(g.sigma_m.x() < 0);  // the group default applies
@@ -204,8 +214,9 @@ TEST_CASE("reliability: variance components recover a GPS sigma mis-scaled by 2"
   REQUIRE(gps);
   REQUIRE(gps->redundancy > 100);
   const double spread = 4 * std::sqrt(2 / gps->redundancy);
-  CHECK(std::abs(gps->variance_factor - 4) < 3 * spread);
-  CHECK(std::abs(gps->estimated_factor - 4) < 3 * spread);
+  INFO("drawn GPS noise variance / sigma^2: " << drawn_variance_ratio);
+  CHECK(std::abs(gps->variance_factor - 4 * drawn_variance_ratio) < 3 * spread);
+  CHECK(std::abs(gps->estimated_factor - 4 * drawn_variance_ratio) < 3 * spread);
   for (const auto& g : result.groups) {
     if (&g == gps || g.redundancy < 10) continue;
     INFO(g.name);
