@@ -16,22 +16,45 @@ double NormalEquations::damping_weight(double diagonal) {
   return std::max(diagonal, 1e-6);
 }
 
-using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using RowMajorMap = Eigen::Map<RowMajorMatrix>;
+namespace {
 
-// Per-thread buffers for one observation's residual and Jacobians.
+// Calls f(std::integral_constant<int, n>) for the common block sizes (a
+// point 3, a photo 6, Brown 8 and Ebner 15 calibrations, a BAL camera 9) and
+// f(std::integral_constant<int, Eigen::Dynamic>) for any other size.
+template <class F>
+void with_size(int n, F&& f) {
+  switch (n) {
+    case 3:
+      return f(std::integral_constant<int, 3>{});
+    case 6:
+      return f(std::integral_constant<int, 6>{});
+    case 8:
+      return f(std::integral_constant<int, 8>{});
+    case 9:
+      return f(std::integral_constant<int, 9>{});
+    case 15:
+      return f(std::integral_constant<int, 15>{});
+    default:
+      return f(std::integral_constant<int, Eigen::Dynamic>{});
+  }
+}
+
+// An n x 3 coupling block E_a or E_a C^-1, column-major.
+template <int N>
+using CouplingMap = Eigen::Map<Eigen::Matrix<double, N, 3>>;
+template <int N>
+using ConstCouplingMap = Eigen::Map<const Eigen::Matrix<double, N, 3>>;
+
+int pair_index(int a, int c) {
+  return c * (c + 1) / 2 + a;
+}  // a <= c
+
+}  // namespace
+
+// Per-thread state of one assembly.
 struct NormalEquations::Scratch {
-  Scratch(int max_residual, int max_block, int max_blocks)
-      : residual(max_residual),
-        whitened(max_residual),
-        raw(static_cast<size_t>(max_blocks) * max_residual * max_block),
-        weighted(static_cast<size_t>(max_blocks) * max_residual * max_block),
-        raw_pointer(max_blocks),
-        stride(static_cast<size_t>(max_residual) * max_block) {}
-  std::vector<double> residual, whitened, raw, weighted;
-  std::vector<double*> raw_pointer;
-  size_t stride;
-  double* weighted_jacobian(int k) { return weighted.data() + k * stride; }
+  NormalTermTargets targets;
+  std::vector<double> F;  // E_a C^-1 of the current point, slot after slot
 };
 
 NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, int threads)
@@ -39,7 +62,14 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
   const int nb = problem.block_count();
   reduced_index_.assign(nb, -1);
   point_index_.assign(nb, -1);
+  fixed_.assign(problem.parameter_count(), 0);
+  block_has_fixed_.assign(nb, 0);
   for (BlockId b = 0; b < nb; ++b) {
+    for (int c = 0; c < problem.block_size(b); ++c)
+      if (problem.state(b, c) == ComponentState::fixed) {
+        fixed_[problem.offset(b) + c] = 1;
+        block_has_fixed_[b] = 1;
+      }
     if (problem.is_block_fixed(b)) continue;
     if (eliminate_points && problem.is_eliminated(b)) {
       point_index_[b] = static_cast<int>(points_.size());
@@ -48,13 +78,6 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
       reduced_index_[b] = static_cast<int>(reduced_blocks_.size());
       reduced_blocks_.push_back(b);
     }
-    max_block_ = std::max(max_block_, problem.block_size(b));
-  }
-  for (ModelId m = 0; m < problem.model_count(); ++m) {
-    max_residual_ = std::max(max_residual_, problem.model(m).residual_size());
-    max_blocks_per_obs_ =
-        std::max(max_blocks_per_obs_, static_cast<int>(problem.model(m).block_sizes().size()));
-    for (int size : problem.model(m).block_sizes()) max_block_ = std::max(max_block_, size);
   }
 
   // Observations per point (CSR) and the direct ones.
@@ -77,27 +100,39 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
       if (obs_point[i] >= 0) point_obs_[fill[obs_point[i]]++] = i;
   }
 
-  // Block pattern of S: pairs within a direct observation, and pairs of
-  // reduced blocks that see the same point.
+  // Slots of each point: the reduced blocks its observations touch, sorted.
   std::vector<std::vector<int>> upper(reduced_blocks_.size());
   std::vector<int> touched;
-  auto add_pairs = [&](std::vector<int>& set) {
+  auto unique_sorted = [](std::vector<int>& set) {
     std::sort(set.begin(), set.end());
     set.erase(std::unique(set.begin(), set.end()), set.end());
+  };
+  auto add_pairs = [&](const std::vector<int>& set) {
     for (size_t a = 0; a < set.size(); ++a)
       for (size_t c = a + 1; c < set.size(); ++c) upper[set[c]].push_back(set[a]);
   };
-  for (ObservationId i : direct_obs_) {
-    touched.clear();
-    for (BlockId b : problem.observation_blocks(i))
-      if (reduced_index_[b] >= 0) touched.push_back(reduced_index_[b]);
-    add_pairs(touched);
-  }
+  slot_begin_.assign(points_.size() + 1, 0);
+  E_begin_.assign(points_.size() + 1, 0);
   for (size_t p = 0; p < points_.size(); ++p) {
     touched.clear();
     for (auto k = point_obs_begin_[p]; k < point_obs_begin_[p + 1]; ++k)
       for (BlockId b : problem.observation_blocks(point_obs_[k]))
         if (reduced_index_[b] >= 0) touched.push_back(reduced_index_[b]);
+    unique_sorted(touched);
+    add_pairs(touched);
+    int E_size = 0;
+    for (int r : touched) {
+      slots_.push_back({r, E_size});
+      E_size += 3 * problem.block_size(reduced_blocks_[r]);
+    }
+    slot_begin_[p + 1] = static_cast<std::int64_t>(slots_.size());
+    E_begin_[p + 1] = E_begin_[p] + E_size;
+  }
+  for (ObservationId i : direct_obs_) {
+    touched.clear();
+    for (BlockId b : problem.observation_blocks(i))
+      if (reduced_index_[b] >= 0) touched.push_back(reduced_index_[b]);
+    unique_sorted(touched);
     add_pairs(touched);
   }
   std::vector<int> sizes(reduced_blocks_.size());
@@ -106,7 +141,43 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
   S_ = BlockSparseMatrix(std::move(sizes), std::move(upper));
   rhs_ = Eigen::VectorXd::Zero(S_.scalar_size());
   diagonal_ = Eigen::VectorXd::Ones(problem.parameter_count());
+
+  // S positions of every point's slot pairs, and each observation's slots.
+  pair_begin_.assign(points_.size() + 1, 0);
+  for (size_t p = 0; p < points_.size(); ++p) {
+    const auto n = slot_begin_[p + 1] - slot_begin_[p];
+    pair_begin_[p + 1] = pair_begin_[p] + n * (n + 1) / 2;
+  }
+  pair_offset_.resize(pair_begin_.back());
+  const std::int64_t refs =
+      n_obs == 0 ? 0
+                 : problem.observation(n_obs - 1).blocks_offset +
+                       static_cast<std::int64_t>(problem.observation_blocks(n_obs - 1).size());
+  obs_slot_.assign(refs, -1);
+  for (size_t p = 0; p < points_.size(); ++p) {
+    const Slot* slots = slots_.data() + slot_begin_[p];
+    const int n = static_cast<int>(slot_begin_[p + 1] - slot_begin_[p]);
+    for (int c = 0; c < n; ++c)
+      for (int a = 0; a <= c; ++a)
+        pair_offset_[pair_begin_[p] + pair_index(a, c)] =
+            static_cast<int>(S_.block_offset(slots[a].reduced, slots[c].reduced));
+    for (auto k = point_obs_begin_[p]; k < point_obs_begin_[p + 1]; ++k) {
+      const ObservationId i = point_obs_[k];
+      const auto blocks = problem.observation_blocks(i);
+      for (size_t j = 0; j < blocks.size(); ++j) {
+        const int r = reduced_index_[blocks[j]];
+        if (r < 0) continue;
+        const Slot* slot = std::lower_bound(
+            slots, slots + n, r, [](const Slot& s, int value) { return s.reduced < value; });
+        obs_slot_[problem.observation(i).blocks_offset + j] = static_cast<int>(slot - slots);
+      }
+    }
+  }
+  E_values_.assign(E_begin_.back(), 0.0);
   point_cache_.resize(points_.size());
+  S_buffers_.resize(threads_ - 1);
+  rhs_buffers_.resize(threads_ - 1);
+  diag_buffers_.resize(threads_ - 1);
 }
 
 std::vector<bool> NormalEquations::global_blocks() const {
@@ -126,96 +197,74 @@ std::vector<bool> NormalEquations::global_blocks() const {
   return global;
 }
 
-template <class DirectFn>
-bool NormalEquations::linearize_observation(const Problem& problem, ObservationId i, Scratch& s,
-                                            DirectFn&& direct) const {
+// The parts of an observation's targets that do not depend on its point.
+void NormalEquations::fill_targets(const Problem& problem, ObservationId i,
+                                   NormalTermTargets& t) const {
   const ObservationRecord& record = problem.observation(i);
-  if (!record.active) return true;
   const auto blocks = problem.observation_blocks(i);
-  const int m = problem.residual_size(i);
-  const int nk = static_cast<int>(blocks.size());
-  for (int k = 0; k < nk; ++k)
-    s.raw_pointer[k] = problem.is_block_fixed(blocks[k]) ? nullptr : s.raw.data() + k * s.stride;
-  if (!problem.evaluate(i, s.residual.data(), s.raw_pointer.data())) return false;
-  const double scale = 1.0 / std::sqrt(problem.variance_factor(record.group));
-  const auto W = problem.whitening(i);
-  Eigen::Map<Eigen::VectorXd> e(s.whitened.data(), m);
-  e.noalias() = scale * W * Eigen::Map<const Eigen::VectorXd>(s.residual.data(), m);
-  for (int k = 0; k < nk; ++k) {
-    if (s.raw_pointer[k] == nullptr) continue;
-    const int n = problem.block_size(blocks[k]);
-    RowMajorMap A(s.weighted_jacobian(k), m, n);
-    A.noalias() = scale * W * RowMajorMap(s.raw_pointer[k], m, n);
-    for (int c = 0; c < n; ++c)
-      if (problem.state(blocks[k], c) == ComponentState::fixed) A.col(c).setZero();
+  const auto data = problem.observation_data(i);
+  t.data = data.data();
+  t.W = problem.whitening(i).data();
+  t.scale = 1.0 / std::sqrt(problem.variance_factor(record.group));
+  t.point = -1;
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    const BlockId b = blocks[k];
+    t.values[k] = problem.values(b).data();
+    const int r = reduced_index_[b];
+    t.reduced[k] = r;
+    t.fixed[k] = block_has_fixed_[b] ? fixed_.data() + problem.offset(b) : nullptr;
+    if (r < 0) continue;
+    t.rhs_start[k] = S_.block_start(r);
+    t.S_stride[k] = S_.column_stride(r);
   }
-  direct(blocks, m, e);
-  return true;
 }
 
-// One observation's direct terms: A_a^T A_c into S for every pair of its
-// reduced blocks (a <= c; a block listed twice gets both orders), -A_a^T e
-// into the right-hand side and the column norms into the undamped diagonal.
-void NormalEquations::add_to_reduced(const Problem& problem, std::span<const BlockId> blocks, int m,
-                                     const Eigen::Map<Eigen::VectorXd>& e, Scratch& s,
-                                     double* S_values, double* rhs, double* reduced_diag) const {
-  const int nk = static_cast<int>(blocks.size());
-  for (int a = 0; a < nk; ++a) {
-    const int ra = reduced_index_[blocks[a]];
-    if (ra < 0) continue;
-    RowMajorMap Aa(s.weighted_jacobian(a), m, problem.block_size(blocks[a]));
-    Eigen::Map<Eigen::VectorXd>(rhs + S_.block_start(ra), Aa.cols()).noalias() -=
-        Aa.transpose() * e;
-    Eigen::Map<Eigen::VectorXd>(reduced_diag + S_.block_start(ra), Aa.cols()) +=
-        Aa.colwise().squaredNorm().transpose();
-    for (int c = 0; c < nk; ++c) {
-      const int rc = reduced_index_[blocks[c]];
-      if (rc < ra) continue;
-      RowMajorMap Ac(s.weighted_jacobian(c), m, problem.block_size(blocks[c]));
-      S_.block(S_values, ra, rc).noalias() += Aa.transpose().lazyProduct(Ac);
-    }
-  }
+bool NormalEquations::linearize_direct(const Problem& problem, ObservationId i, Scratch& s) const {
+  if (!problem.observation(i).active) return true;
+  NormalTermTargets& t = s.targets;
+  fill_targets(problem, i, t);
+  const int nk = static_cast<int>(problem.observation_blocks(i).size());
+  constexpr int kMax = NormalTermTargets::kMaxBlocks;
+  for (int k = 0; k < nk; ++k)
+    for (int l = k; l < nk; ++l)
+      if (t.reduced[k] >= 0 && t.reduced[l] >= 0)
+        t.S_offset[k * kMax + l] = t.S_offset[l * kMax + k] = S_.block_offset(
+            std::min(t.reduced[k], t.reduced[l]), std::max(t.reduced[k], t.reduced[l]));
+  return problem.model(problem.observation(i).model).add_normal_terms(t);
 }
 
 bool NormalEquations::linearize_point(const Problem& problem, int p, double lambda, Scratch& s,
-                                      PointSystem& out, double* S_values, double* rhs,
-                                      double* reduced_diag) const {
-  out.C.setZero();
-  out.b.setZero();
-  out.reduced.clear();  // E keeps its matrices: they are reset when reused
-  std::size_t used = 0;
+                                      double* E, PointCache& cache,
+                                      Eigen::Vector3d& undamped_diagonal, double& min_pivot) const {
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  cache.b.setZero();
+  std::fill(E, E + (E_begin_[p + 1] - E_begin_[p]), 0.0);
   const BlockId point = points_[p];
-  bool ok = true;
-  for (auto k = point_obs_begin_[p]; k < point_obs_begin_[p + 1] && ok; ++k) {
-    ok = linearize_observation(
-        problem, point_obs_[k], s,
-        [&](std::span<const BlockId> blocks, int m, const Eigen::Map<Eigen::VectorXd>& e) {
-          const int nk = static_cast<int>(blocks.size());
-          int slot_p = -1;
-          for (int a = 0; a < nk; ++a)
-            if (blocks[a] == point) slot_p = a;
-          RowMajorMap Ap(s.weighted_jacobian(slot_p), m, 3);
-          out.C.noalias() += Ap.transpose().lazyProduct(Ap);
-          out.b.noalias() -= Ap.transpose() * e;
-          for (int a = 0; a < nk; ++a) {
-            const int ra = reduced_index_[blocks[a]];
-            if (ra < 0) continue;
-            RowMajorMap Aa(s.weighted_jacobian(a), m, problem.block_size(blocks[a]));
-            auto it = std::find(out.reduced.begin(), out.reduced.end(), ra);
-            if (it == out.reduced.end()) {
-              out.reduced.push_back(ra);
-              if (out.E.size() <= used) out.E.emplace_back();
-              out.E[used++].setZero(Aa.cols(), 3);
-              it = out.reduced.end() - 1;
-            }
-            out.E[it - out.reduced.begin()].noalias() += Aa.transpose().lazyProduct(Ap);
-          }
-          if (S_values != nullptr)
-            add_to_reduced(problem, blocks, m, e, s, S_values, rhs, reduced_diag);
-        });
+  const Slot* slots = slots_.data() + slot_begin_[p];
+  const int* pairs = pair_offset_.data() + pair_begin_[p];
+  NormalTermTargets& t = s.targets;
+  t.C = &C;
+  t.b = &cache.b;
+  constexpr int kMax = NormalTermTargets::kMaxBlocks;
+  for (auto k = point_obs_begin_[p]; k < point_obs_begin_[p + 1]; ++k) {
+    const ObservationId i = point_obs_[k];
+    const ObservationRecord& record = problem.observation(i);
+    if (!record.active) continue;
+    fill_targets(problem, i, t);
+    const auto blocks = problem.observation_blocks(i);
+    const int* slot_of = obs_slot_.data() + record.blocks_offset;
+    const int nk = static_cast<int>(blocks.size());
+    for (int a = 0; a < nk; ++a) {
+      if (blocks[a] == point) t.point = a;
+      if (slot_of[a] < 0) continue;
+      t.E[a] = E + slots[slot_of[a]].E_offset;
+      for (int c = a; c < nk; ++c)
+        if (slot_of[c] >= 0)
+          t.S_offset[a * kMax + c] = t.S_offset[c * kMax + a] =
+              pairs[pair_index(std::min(slot_of[a], slot_of[c]), std::max(slot_of[a], slot_of[c]))];
+    }
+    if (!problem.model(record.model).add_normal_terms(t)) return false;
   }
-  if (!ok) return false;
-  out.E.resize(used);
 
   // Priors and fixed components of the point itself.
   const auto x = problem.values(point);
@@ -223,59 +272,79 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
     switch (problem.state(point, c)) {
       case ComponentState::weighted: {
         const double w = 1.0 / (problem.prior_sigma(point, c) * problem.prior_sigma(point, c));
-        out.C(c, c) += w;
-        out.b(c) -= w * (x[c] - problem.prior_value(point, c));
+        C(c, c) += w;
+        cache.b(c) -= w * (x[c] - problem.prior_value(point, c));
         break;
       }
       case ComponentState::fixed:
-        out.C.row(c).setZero();
-        out.C.col(c).setZero();
-        out.C(c, c) = 1.0;
-        out.b(c) = 0.0;
+        C.row(c).setZero();
+        C.col(c).setZero();
+        C(c, c) = 1.0;
+        cache.b(c) = 0.0;
         break;
       case ComponentState::free:
         break;
     }
   }
   // Equilibrated pivots of the undamped C: a tiny one means an undetermined point.
-  {
-    const Eigen::Vector3d d = out.C.diagonal();
-    double min_pivot = 1.0;
-    if ((d.array() > 0).all()) {
-      const Eigen::Vector3d inv_sqrt = d.cwiseSqrt().cwiseInverse();
-      const Eigen::Matrix3d Ce = inv_sqrt.asDiagonal() * out.C * inv_sqrt.asDiagonal();
-      Eigen::LDLT<Eigen::Matrix3d> ldlt(Ce);
-      min_pivot = ldlt.vectorD().minCoeff();
-    } else {
-      min_pivot = 0.0;
-    }
-    out.min_equilibrated_pivot = min_pivot;
+  const Eigen::Vector3d d = C.diagonal();
+  min_pivot = 0.0;
+  if ((d.array() > 0).all()) {
+    const Eigen::Vector3d inv_sqrt = d.cwiseSqrt().cwiseInverse();
+    const Eigen::Matrix3d Ce = inv_sqrt.asDiagonal() * C * inv_sqrt.asDiagonal();
+    min_pivot = Eigen::LDLT<Eigen::Matrix3d>(Ce).vectorD().minCoeff();
   }
-  out.undamped_diagonal = out.C.diagonal();
-  for (int c = 0; c < 3; ++c) {
-    if (problem.state(point, c) == ComponentState::fixed) continue;
-    out.C(c, c) += lambda * damping_weight(out.C(c, c));
-  }
-  Eigen::LLT<Eigen::Matrix3d> llt(out.C);
-  if (llt.info() != Eigen::Success || out.min_equilibrated_pivot < rank_tolerance)
-    out.C_inverse.setZero();
+  undamped_diagonal = d;
+  for (int c = 0; c < 3; ++c)
+    if (problem.state(point, c) != ComponentState::fixed) C(c, c) += lambda * damping_weight(d(c));
+  Eigen::LLT<Eigen::Matrix3d> llt(C);
+  if (llt.info() != Eigen::Success || min_pivot < rank_tolerance)
+    cache.C_inverse.setZero();
   else
-    out.C_inverse = llt.solve(Eigen::Matrix3d::Identity());
-  if (S_values == nullptr) return true;
+    cache.C_inverse = llt.solve(Eigen::Matrix3d::Identity());
+  return true;
+}
 
-  // Schur complement contributions.
-  const int nr = static_cast<int>(out.reduced.size());
-  for (int a = 0; a < nr; ++a) {
-    const Eigen::Matrix<double, Eigen::Dynamic, 3> F = out.E[a].lazyProduct(out.C_inverse);
-    const int ra = out.reduced[a];
-    Eigen::Map<Eigen::VectorXd>(rhs + S_.block_start(ra), F.rows()).noalias() -= F * out.b;
-    for (int c = 0; c < nr; ++c) {
-      const int rc = out.reduced[c];
-      if (rc < ra) continue;
-      S_.block(S_values, ra, rc).noalias() -= F.lazyProduct(out.E[c].transpose());
+// S -= sum E_a C^-1 E_c^T and s -= E_a C^-1 b over the point's slot pairs
+// (fixed-size loops for the products: see normal_terms.hpp).
+void NormalEquations::subtract_schur(int p, const double* E, const PointCache& cache,
+                                     Scratch& s) const {
+  const Slot* slots = slots_.data() + slot_begin_[p];
+  const int* pairs = pair_offset_.data() + pair_begin_[p];
+  const int n = static_cast<int>(slot_begin_[p + 1] - slot_begin_[p]);
+  const auto E_size = E_begin_[p + 1] - E_begin_[p];
+  if (static_cast<std::int64_t>(s.F.size()) < E_size) s.F.resize(E_size);
+  double* F = s.F.data();
+  NormalTermTargets& t = s.targets;
+  for (int a = 0; a < n; ++a) {
+    const int ra = slots[a].reduced;
+    const int na = S_.block_size(ra);
+    with_size(na, [&](auto size_a) {
+      constexpr int Na = decltype(size_a)::value;
+      CouplingMap<Na> Fa(F + slots[a].E_offset, na, 3);
+      Fa.noalias() =
+          ConstCouplingMap<Na>(E + slots[a].E_offset, na, 3).lazyProduct(cache.C_inverse);
+      Eigen::Map<Eigen::Matrix<double, Na, 1>>(t.rhs + S_.block_start(ra), na).noalias() -=
+          Fa.lazyProduct(cache.b);
+    });
+  }
+  for (int c = 0; c < n; ++c) {
+    const int rc = slots[c].reduced;
+    const int nc = S_.block_size(rc);
+    const int stride = S_.column_stride(rc);
+    const double* Ec = E + slots[c].E_offset;
+    for (int a = 0; a <= c; ++a) {
+      const int na = S_.block_size(slots[a].reduced);
+      const double* Fa = F + slots[a].E_offset;
+      double* target = t.S + pairs[pair_index(a, c)];
+      with_size(na, [&](auto size_a) {
+        with_size(nc, [&](auto size_c) {
+          constexpr int Na = decltype(size_a)::value, Nc = decltype(size_c)::value;
+          add_product<Na, Nc, 3, -1>(target, stride, Fa, na, Ec, nc, na, nc);
+        });
+      });
     }
   }
-  return true;
 }
 
 bool NormalEquations::assemble(const Problem& problem, double lambda) {
@@ -286,59 +355,53 @@ bool NormalEquations::assemble(const Problem& problem, double lambda) {
   Eigen::VectorXd reduced_diag = Eigen::VectorXd::Zero(n_scalar);
   std::atomic<bool> ok{true};
   std::vector<std::vector<int>> undetermined(threads_);
-  std::vector<std::vector<double>> S_buffers(threads_ - 1), rhs_buffers(threads_ - 1),
-      diag_buffers(threads_ - 1);
 
 #pragma omp parallel num_threads(threads_)
   {
     const int t = omp_get_thread_num();
-    double* S_values = S_.values().data();
-    double* rhs = rhs_.data();
-    double* diag = reduced_diag.data();
+    Scratch s;
+    s.targets.S = S_.values().data();
+    s.targets.rhs = rhs_.data();
+    s.targets.diag = reduced_diag.data();
     if (t > 0) {
-      S_buffers[t - 1].assign(nnz, 0.0);
-      rhs_buffers[t - 1].assign(n_scalar, 0.0);
-      diag_buffers[t - 1].assign(n_scalar, 0.0);
-      S_values = S_buffers[t - 1].data();
-      rhs = rhs_buffers[t - 1].data();
-      diag = diag_buffers[t - 1].data();
+      S_buffers_[t - 1].assign(nnz, 0.0);
+      rhs_buffers_[t - 1].assign(n_scalar, 0.0);
+      diag_buffers_[t - 1].assign(n_scalar, 0.0);
+      s.targets.S = S_buffers_[t - 1].data();
+      s.targets.rhs = rhs_buffers_[t - 1].data();
+      s.targets.diag = diag_buffers_[t - 1].data();
     }
-    Scratch s(max_residual_, max_block_, max_blocks_per_obs_);
 
 #pragma omp for schedule(static) nowait
-    for (std::int64_t k = 0; k < static_cast<std::int64_t>(direct_obs_.size()); ++k) {
-      const bool good = linearize_observation(
-          problem, direct_obs_[k], s,
-          [&](std::span<const BlockId> blocks, int m, const Eigen::Map<Eigen::VectorXd>& e) {
-            add_to_reduced(problem, blocks, m, e, s, S_values, rhs, diag);
-          });
-      if (!good) ok = false;
-    }
+    for (std::int64_t k = 0; k < static_cast<std::int64_t>(direct_obs_.size()); ++k)
+      if (!linearize_direct(problem, direct_obs_[k], s)) ok = false;
 
 #pragma omp for schedule(static)
     for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
-      PointSystem& system = point_cache_[p];
-      if (!linearize_point(problem, p, lambda, s, system, S_values, rhs, diag)) {
+      double* E = E_values_.data() + E_begin_[p];
+      Eigen::Vector3d undamped_diagonal;
+      double min_pivot = 1.0;
+      if (!linearize_point(problem, p, lambda, s, E, point_cache_[p], undamped_diagonal,
+                           min_pivot)) {
         ok = false;
         continue;
       }
-      if (system.min_equilibrated_pivot < rank_tolerance) undetermined[t].push_back(p);
+      subtract_schur(p, E, point_cache_[p], s);
+      if (min_pivot < rank_tolerance) undetermined[t].push_back(p);
       const auto offset = problem.offset(points_[p]);
       for (int c = 0; c < 3; ++c)
-        diagonal_[offset + c] = problem.state(points_[p], c) == ComponentState::fixed
-                                    ? 1.0
-                                    : system.undamped_diagonal[c];
+        diagonal_[offset + c] = fixed_[offset + c] ? 1.0 : undamped_diagonal[c];
     }
 
     // Sum the per-thread buffers into the shared matrix.
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < nnz; ++k)
-      for (auto& buffer : S_buffers) S_.values()[k] += buffer[k];
+      for (auto& buffer : S_buffers_) S_.values()[k] += buffer[k];
 #pragma omp for schedule(static)
     for (int k = 0; k < n_scalar; ++k)
       for (int b = 0; b < threads_ - 1; ++b) {
-        rhs_[k] += rhs_buffers[b][k];
-        reduced_diag[k] += diag_buffers[b][k];
+        rhs_[k] += rhs_buffers_[b][k];
+        reduced_diag[k] += diag_buffers_[b][k];
       }
   }
 
@@ -391,27 +454,43 @@ Eigen::VectorXd NormalEquations::back_substitute(const Problem& problem,
   double product = dx_reduced.dot(rhs_);
 #pragma omp parallel for num_threads(threads_) reduction(+ : product) schedule(static)
   for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
-    {
-      const PointSystem& system = point_cache_[p];
-      Eigen::Vector3d coupling = Eigen::Vector3d::Zero();  // E_p^T dx_r
-      for (size_t a = 0; a < system.reduced.size(); ++a) {
-        const int ra = system.reduced[a];
-        coupling.noalias() +=
-            system.E[a].transpose() * dx_reduced.segment(S_.block_start(ra), system.E[a].rows());
-      }
-      const Eigen::Vector3d dx_p = system.C_inverse * (system.b - coupling);
-      dx.segment<3>(problem.offset(points_[p])) = dx_p;
-      product += coupling.dot(system.C_inverse * system.b) + dx_p.dot(system.b);
+    const PointCache& cache = point_cache_[p];
+    const double* E = E_values_.data() + E_begin_[p];
+    Eigen::Vector3d coupling = Eigen::Vector3d::Zero();  // E_p^T dx_r
+    for (auto k = slot_begin_[p]; k < slot_begin_[p + 1]; ++k) {
+      const int ra = slots_[k].reduced;
+      const int na = S_.block_size(ra);
+      with_size(na, [&](auto size_a) {
+        constexpr int Na = decltype(size_a)::value;
+        coupling.noalias() += ConstCouplingMap<Na>(E + slots_[k].E_offset, na, 3)
+                                  .transpose()
+                                  .lazyProduct(Eigen::Map<const Eigen::Matrix<double, Na, 1>>(
+                                      dx_reduced.data() + S_.block_start(ra), na));
+      });
     }
+    const Eigen::Vector3d dx_p = cache.C_inverse * (cache.b - coupling);
+    dx.segment<3>(problem.offset(points_[p])) = dx_p;
+    product += coupling.dot(cache.C_inverse * cache.b) + dx_p.dot(cache.b);
   }
   if (dx_dot_b) *dx_dot_b = product;
   return dx;
 }
 
 PointSystem NormalEquations::point_system(const Problem& problem, int p, double lambda) const {
-  Scratch s(max_residual_, max_block_, max_blocks_per_obs_);
+  Scratch s;
+  std::vector<double> E(E_begin_[p + 1] - E_begin_[p]);
+  PointCache cache;
   PointSystem system;
-  linearize_point(problem, p, lambda, s, system, nullptr, nullptr, nullptr);
+  linearize_point(problem, p, lambda, s, E.data(), cache, system.undamped_diagonal,
+                  system.min_equilibrated_pivot);
+  system.C_inverse = cache.C_inverse;
+  system.b = cache.b;
+  for (auto k = slot_begin_[p]; k < slot_begin_[p + 1]; ++k) {
+    const int ra = slots_[k].reduced;
+    system.reduced.push_back(ra);
+    system.E.emplace_back(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3>>(
+        E.data() + slots_[k].E_offset, S_.block_size(ra), 3));
+  }
   return system;
 }
 

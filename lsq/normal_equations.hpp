@@ -15,31 +15,36 @@
 //     dx_p = C_p^-1 (b_p - E_p^T dx_r),
 //
 // S is accumulated into a block-sparse matrix whose pattern is computed
-// once, in parallel over chunks of points with one buffer per thread.
+// once, in parallel over chunks of points with one buffer per thread; the
+// S positions of every point's block pairs are computed with the pattern.
+// Each observation's terms come from its model (ObservationModel::
+// add_normal_terms: fixed-size products where the sizes are compile-time
+// constants), and the Schur products of a point use fixed sizes for the
+// common block sizes; no heap allocation happens per observation or point.
 // Fixed components take an identity row and column (their correction is 0).
 // Each point's C^-1, b and couplings E from the last assembly are kept for
-// the back-substitution (a few dozen doubles per point, growing linearly
-// with the observations); the covariance recomputes them.
+// the back-substitution (3 n + 12 doubles per point with n its reduced
+// unknowns, growing linearly with the observations); the covariance
+// recomputes them.
 #pragma once
 
 #include "lsq/block_sparse_matrix.hpp"
+#include "lsq/normal_terms.hpp"
 #include "lsq/problem.hpp"
 
 #include <Eigen/Core>
 
-#include <functional>
-#include <optional>
 #include <vector>
 
 namespace alidade::lsq {
 
 // One eliminated block's normal-equation pieces at the current state.
 struct PointSystem {
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();  // damped, with priors and fixed rows
   Eigen::Matrix3d C_inverse = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   std::vector<int> reduced;                                 // reduced block indices touched, unique
   std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>> E;  // coupling E_k = A_k^T A_p per entry
+                                                            // (C^-1: damped, priors, fixed rows)
   Eigen::Vector3d undamped_diagonal = Eigen::Vector3d::Zero();
   double min_equilibrated_pivot = 1.0;  // of the undamped C
 };
@@ -89,16 +94,22 @@ class NormalEquations {
   double rank_tolerance = 1e-13;
 
  private:
+  // A reduced block seen by a point, in ascending reduced index.
+  struct Slot {
+    int reduced;
+    int E_offset;  // of its E (n x 3, column-major) within the point's E values
+  };
+  struct PointCache {
+    Eigen::Matrix3d C_inverse;
+    Eigen::Vector3d b;
+  };
   struct Scratch;
-  template <class DirectFn>
-  bool linearize_observation(const Problem& problem, ObservationId i, Scratch& s,
-                             DirectFn&& direct) const;
-  void add_to_reduced(const Problem& problem, std::span<const BlockId> blocks, int m,
-                      const Eigen::Map<Eigen::VectorXd>& e, Scratch& s, double* S_values,
-                      double* rhs, double* reduced_diag) const;
-  bool linearize_point(const Problem& problem, int p, double lambda, Scratch& s, PointSystem& out,
-                       double* S_values, double* rhs, double* diag) const;
-  void add_priors_and_damping(const Problem& problem, double lambda);
+  void fill_targets(const Problem& problem, ObservationId i, NormalTermTargets& t) const;
+  bool linearize_direct(const Problem& problem, ObservationId i, Scratch& s) const;
+  bool linearize_point(const Problem& problem, int p, double lambda, Scratch& s, double* E,
+                       PointCache& cache, Eigen::Vector3d& undamped_diagonal,
+                       double& min_pivot) const;
+  void subtract_schur(int p, const double* E, const PointCache& cache, Scratch& s) const;
 
   int threads_;
   std::vector<BlockId> reduced_blocks_;
@@ -107,15 +118,22 @@ class NormalEquations {
   std::vector<int> point_index_;               // block -> point index or -1
   std::vector<std::int64_t> point_obs_begin_;  // CSR: observations of each point
   std::vector<ObservationId> point_obs_;
-  std::vector<ObservationId> direct_obs_;  // observations touching no eliminated block
+  std::vector<ObservationId> direct_obs_;      // observations touching no eliminated block
+  std::vector<std::uint8_t> fixed_;            // per parameter component: 1 when fixed
+  std::vector<std::uint8_t> block_has_fixed_;  // per block
+  std::vector<std::int64_t> slot_begin_;       // CSR per point into slots_
+  std::vector<Slot> slots_;
+  std::vector<std::int64_t> pair_begin_;  // CSR per point: S offsets of its slot pairs (a <= c),
+  std::vector<int> pair_offset_;          //   in the order c (c + 1) / 2 + a
+  std::vector<int> obs_slot_;             // per observation block (flat like the problem's): slot
+  std::vector<std::int64_t> E_begin_;     // CSR per point into E_values_
+  std::vector<double> E_values_;          // from the last assemble()
+  std::vector<PointCache> point_cache_;   // from the last assemble()
   BlockSparseMatrix S_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd diagonal_;
   std::vector<int> undetermined_points_;
-  std::vector<PointSystem> point_cache_;  // per point, from the last assemble()
-  int max_residual_ = 1;
-  int max_block_ = 1;
-  int max_blocks_per_obs_ = 1;
+  std::vector<std::vector<double>> S_buffers_, rhs_buffers_, diag_buffers_;  // threads 1..
 };
 
 }  // namespace alidade::lsq

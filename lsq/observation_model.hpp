@@ -15,7 +15,14 @@
 //
 // evaluate() returns false where the model is undefined at x (a point behind
 // the camera, say); the engine then treats the trial state as unusable.
+//
+// add_normal_terms() is the engine's entry point for the assembly: it
+// evaluates one observation and adds its whitened normal-equation terms
+// (lsq/normal_terms.hpp). Models do not override it: SizedObservationModel
+// does so with fixed-size Eigen matrices, the default works with run-time sizes.
 #pragma once
+
+#include "lsq/normal_terms.hpp"
 
 #include <Eigen/Core>
 
@@ -41,6 +48,11 @@ class ObservationModel {
 
   virtual bool evaluate(const double* data, const double* const* blocks, double* residual,
                         double* const* jacobians) const = 0;
+
+  // Evaluates the observation described by `targets` and adds its terms there.
+  virtual bool add_normal_terms(const NormalTermTargets& targets) const {
+    return add_dynamic_terms(*this, targets);
+  }
 };
 
 // Convenience base for models whose sizes are compile-time constants:
@@ -57,6 +69,13 @@ class SizedObservationModel : public ObservationModel {
   int residual_size() const final { return ResidualSize; }
   std::span<const int> block_sizes() const final { return kBlockSizes; }
   int data_size() const final { return DataSize; }
+
+  bool add_normal_terms(const NormalTermTargets& targets) const final {
+    return add_fixed_size_terms<ResidualSize, BlockSizes...>(
+        [this](const double* data, const double* const* blocks, double* residual,
+               double* const* jacobians) { return evaluate(data, blocks, residual, jacobians); },
+        targets);
+  }
 
   template <int Block>
   using Jacobian =

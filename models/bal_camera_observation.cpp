@@ -1,6 +1,8 @@
 // BAL camera observation model (see bal_camera_observation.hpp).
 #include "models/bal_camera_observation.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace alidade::models {
@@ -12,11 +14,8 @@ Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
   return m;
 }
 
-}  // namespace
-
-Eigen::Matrix3d angle_axis_matrix(const Eigen::Vector3d& w, Eigen::Matrix3d* right_jacobian) {
-  const double t2 = w.squaredNorm();
-  double a, b, c;
+// a = sin t / t, b = (1 - cos t) / t^2, c = (t - sin t) / t^3 for t^2 = `t2`.
+void rodrigues_coefficients(double t2, double& a, double& b, double& c) {
   if (t2 < 1e-8) {
     a = 1 - t2 / 6;
     b = 0.5 - t2 / 24;
@@ -29,6 +28,13 @@ Eigen::Matrix3d angle_axis_matrix(const Eigen::Vector3d& w, Eigen::Matrix3d* rig
     b = 2 * h * h / t2;  // (1 - cos t) / t^2 without cancellation
     c = (t - s) / (t2 * t);
   }
+}
+
+}  // namespace
+
+Eigen::Matrix3d angle_axis_matrix(const Eigen::Vector3d& w, Eigen::Matrix3d* right_jacobian) {
+  double a, b, c;
+  rodrigues_coefficients(w.squaredNorm(), a, b, c);
   const Eigen::Matrix3d W = cross_matrix(w);
   const Eigen::Matrix3d W2 = W * W;
   if (right_jacobian) *right_jacobian = Eigen::Matrix3d::Identity() - b * W + c * W2;
@@ -43,7 +49,20 @@ bool BalCameraObservationModel::evaluate(const double* data, const double* const
   const double f = blocks[0][6], k1 = blocks[0][7], k2 = blocks[0][8];
   const Eigen::Map<const Eigen::Vector3d> X(blocks[1]);
 
-  const bool want_camera = jacobians && jacobians[0];
+  if (!jacobians) {
+    // Cost only: R X = X + a w x X + b w x (w x X), without forming R.
+    double a, b, c;
+    rodrigues_coefficients(w.squaredNorm(), a, b, c);
+    const Eigen::Vector3d wX = w.cross(X);
+    const Eigen::Vector3d P = X + a * wX + b * w.cross(wX) + t;
+    if (P(2) == 0) return false;
+    const Eigen::Vector2d p = -P.head<2>() / P(2);
+    const double r2 = p.squaredNorm();
+    Eigen::Map<Eigen::Vector2d> v(residual);
+    v = f * (1 + r2 * (k1 + k2 * r2)) * p - observed;
+    return v.allFinite();
+  }
+  const bool want_camera = jacobians[0] != nullptr;
   Eigen::Matrix3d J;
   const Eigen::Matrix3d R = angle_axis_matrix(w, want_camera ? &J : nullptr);
   const Eigen::Vector3d P = R * X + t;
@@ -54,7 +73,6 @@ bool BalCameraObservationModel::evaluate(const double* data, const double* const
   Eigen::Map<Eigen::Vector2d> v(residual);
   v = f * distortion * p - observed;
   if (!v.allFinite()) return false;
-  if (!jacobians) return true;
 
   // d pixel / dP = d pixel / dp * dp / dP, with
   //   d pixel / dp = f (distortion I + 2 (k1 + 2 k2 r2) p p^T),
