@@ -43,24 +43,32 @@ class ObservationCost final : public ceres::CostFunction {
 
   bool Evaluate(const double* const* parameters, double* residuals,
                 double** jacobians) const override {
+    // The BAL residual has 2 components: fixed-size whitening, as alidade's assembly.
+    return model_.residual_size() == 2 ? whiten<2>(parameters, residuals, jacobians)
+                                       : whiten<Eigen::Dynamic>(parameters, residuals, jacobians);
+  }
+
+ private:
+  template <int M>
+  bool whiten(const double* const* parameters, double* residuals, double** jacobians) const {
     const int m = model_.residual_size();
     double raw[16];
     if (!model_.evaluate(data_, parameters, raw, jacobians)) return false;
-    Eigen::Map<Eigen::VectorXd>(residuals, m).noalias() =
-        whitening_ * Eigen::Map<const Eigen::VectorXd>(raw, m);
+    const Eigen::Matrix<double, M, M> W = whitening_;
+    Eigen::Map<Eigen::Matrix<double, M, 1>>(residuals, m).noalias() =
+        W * Eigen::Map<const Eigen::Matrix<double, M, 1>>(raw, m);
     if (jacobians) {
       const auto sizes = model_.block_sizes();
       for (size_t k = 0; k < sizes.size(); ++k) {
         if (!jacobians[k]) continue;
-        using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+        using RowMajor = Eigen::Matrix<double, M, Eigen::Dynamic, Eigen::RowMajor>;
         Eigen::Map<RowMajor> J(jacobians[k], m, sizes[k]);
-        J = whitening_ * J;
+        J = (W * J).eval();
       }
     }
     return true;
   }
 
- private:
   const alidade::lsq::ObservationModel& model_;
   const double* data_;
   Eigen::Map<const Eigen::MatrixXd> whitening_;

@@ -2,20 +2,25 @@
 # BAL comparison: `alidade bal` against the Ceres baseline (ceres_bal, the
 # same problem, residual function and datum; see ceres_bal.cpp) on the BAL
 # files, each run RUNS times with the same invocation (--threads THREADS),
-# the solvers taking turns,
-# recording the solve time (median), final cost, iterations and peak
-# resident memory (/usr/bin/time -f %M, median). Ceres is also run on the
-# free network (--free: no datum, Ceres' own bundle_adjuster setting).
-# The markdown table replaces the section "## BAL comparison" of bench/README.md.
+# the solvers taking turns. Per run it records the solve time, final cost,
+# iterations and peak resident memory (/usr/bin/time -f %M), and for alidade
+# also the time to reach: the elapsed time (since the adjustment started) of
+# the first accepted iteration whose cost is at most Ceres' final cost times
+# (1 + 1e-6), read from alidade's per-iteration log (cli/bal_command.hpp).
+# Times and memory are medians over the runs; cost and iterations are those
+# of the median-time run. Ceres is also run on the free network (--free: no
+# datum, Ceres' own bundle_adjuster setting) unless FREE=0.
+# The markdown section replaces "## BAL comparison" in bench/README.md.
 #
-# Usage: bench/run_comparison.sh [BUILD_DIR] [DATA_DIR]      (RUNS, THREADS from the environment)
-# Defaults: BUILD_DIR = build-bal, DATA_DIR = ../shared/data/bal, RUNS = 3, THREADS = 2.
+# Usage: bench/run_comparison.sh [BUILD_DIR] [DATA_DIR]   (RUNS, THREADS, FREE from the environment)
+# Defaults: BUILD_DIR = build, DATA_DIR = ../shared/data/bal, RUNS = 5, THREADS = 2, FREE = 1.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
 data=${2:-$root/../shared/data/bal}
-runs=${RUNS:-3}
+runs=${RUNS:-5}
 threads=${THREADS:-2}
+free=${FREE:-1}
 alidade=$build/cli/alidade
 ceres=$build/bench/ceres_bal
 for exe in "$alidade" "$ceres"; do
@@ -27,14 +32,27 @@ trap 'rm -rf "$work"' EXIT
 median() { sort -g | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'; }
 field() { sed -n "s/^$1: \([^ ]*\).*/\1/p" "$2"; }
 
-# once NAME COMMAND...: one run, appends "time cost iterations memory_kB status" to NAME.runs.
+# once NAME COMMAND...: one run, appends "time cost iterations memory_kB status" to NAME.runs
+# and keeps its per-iteration log (stderr) as NAME.K.err.
 once() {
-  local out=$work/$1
+  local name=$1 out=$work/$1
   shift
-  local status=0
-  /usr/bin/time -f %M -o "$out.mem" "$@" > "$out.out" 2> "$out.err" || status=$?
+  local status=0 k
+  k=$(($(cat "$out.runs" 2> /dev/null | wc -l) + 1))
+  /usr/bin/time -f %M -o "$out.mem" "$@" > "$out.out" 2> "$out.$k.err" || status=$?
   echo "$(field time "$out.out") $(field 'final cost' "$out.out") \
 $(field iterations "$out.out") $(tail -1 "$out.mem") $status" >> "$out.runs"
+}
+
+# reach K TARGET: "elapsed iteration" of the first accepted iteration of alidade run K
+# with cost <= TARGET ("- -" when none).
+reach() {
+  awk -v target="$2" '
+    / cost / && !/rejected/ {
+      for (i = 1; i <= NF; ++i) { if ($i == "cost") c = $(i + 1); if ($i == "at") t = $(i + 1) }
+      if (c + 0 <= target + 0) { print t, $1; found = 1; exit }
+    }
+    END { if (!found) print "-", "-" }' "$work/alidade.$1.err"
 }
 
 # summary NAME: "time cost iterations memory_MB status": median time and memory; cost,
@@ -47,49 +65,75 @@ summary() {
     "$runs_file"
 }
 
-load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 rows=()
 for file in "$data"/problem-*.txt.bz2; do
   problem=$(basename "$file" .txt.bz2)
   echo "run_comparison: $problem" >&2
-  rm -f "$work"/*.runs
+  rm -f "$work"/*.runs "$work"/*.err
+  load_before=$(cut -d' ' -f1 /proc/loadavg)
   # Interleaved, so that a change of the machine's load affects all alike.
   for ((k = 1; k <= runs; ++k)); do
     once alidade "$alidade" bal "$file" --threads "$threads"
     once ceres "$ceres" "$file" --threads "$threads"
-    once free "$ceres" "$file" --threads "$threads" --free
+    [ "$free" = 1 ] && once free "$ceres" "$file" --threads "$threads" --free
   done
+  load_after=$(cut -d' ' -f1 /proc/loadavg)
   read -r a_time a_cost a_iter a_mem a_status < <(summary alidade)
   read -r c_time c_cost c_iter c_mem c_status < <(summary ceres)
-  read -r f_time f_cost f_iter f_mem f_status < <(summary free)
-  ratio=$(awk -v a="$a_time" -v c="$c_time" 'BEGIN {printf "%.2f", a / c}')
+  free_cell="-"
+  if [ "$free" = 1 ]; then
+    read -r f_time f_cost f_iter f_mem f_status < <(summary free)
+    free_cell="$f_time, $f_cost, $f_iter"
+  fi
+  target=$(awk -v c="$c_cost" 'BEGIN {printf "%.12e", c * (1 + 1e-6)}')
+  : > "$work/reach"
+  for ((k = 1; k <= runs; ++k)); do reach "$k" "$target" >> "$work/reach"; done
+  if grep -q '^-' "$work/reach"; then
+    r_time="-"
+    r_iter="-"
+  else
+    r_time=$(awk '{print $1}' "$work/reach" | median)
+    r_iter=$(awk -v t="$r_time" '$1 == t {print $2; exit}' "$work/reach")
+  fi
+  sizes=$(bzcat "$file" | head -1 | awk '{print $1 " / " $2 " / " $3}')
+  ratio() { awk -v a="$1" -v c="$2" 'BEGIN {if (a == "-") print "-"; else printf "%.2f", a / c}'; }
   excess=$(awk -v a="$a_cost" -v c="$c_cost" 'BEGIN {printf "%+.1e", (a - c) / c}')
-  verdict=$(awk -v a="$a_cost" -v c="$c_cost" -v at="$a_time" -v ct="$c_time" \
-    'BEGIN {print (a <= c * (1 + 1e-6) && at <= ct / 2) ? "yes" : "no"}')
+  verdict=$(awk -v r="$r_time" -v ct="$c_time" \
+    'BEGIN {print (r != "-" && r <= ct / 2) ? "yes" : "no"}')
   conv() { [ "$1" = 0 ] && echo "" || echo " (not converged)"; }
-  rows+=("| $problem | $a_time | $c_time | $ratio | $a_cost$(conv "$a_status") | $c_cost | $excess \
-| $a_iter / $c_iter | $a_mem / $c_mem | $f_time, $f_cost, $f_iter | $verdict |")
+  rows+=("| $problem | $sizes | $r_time | $a_time | $c_time | $(ratio "$r_time" "$c_time") \
+| $(ratio "$a_time" "$c_time") | $a_cost$(conv "$a_status") | $c_cost$(conv "$c_status") | $excess \
+| $r_iter / $a_iter / $c_iter | $a_mem / $c_mem | $load_before, $load_after | $free_cell | $verdict |")
 done
-load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 
 section=$work/section.md
 {
   echo "## BAL comparison"
   echo
-  echo "\`bench/run_comparison.sh\`: \`alidade bal FILE --threads $threads\` against"
+  echo "\`bench/run_comparison.sh\` (RUNS=$runs): \`alidade bal FILE --threads $threads\` against"
   echo "\`ceres_bal FILE --threads $threads\` (Ceres $(dpkg-query -W -f='${Version}' libceres-dev 2>/dev/null || echo '?'),"
-  echo "SPARSE_SCHUR, Levenberg-Marquardt, function tolerance 1e-8, at most 50 iterations), both on the"
-  echo "same problem: alidade's BAL residual function, sigma 1 pixel, the same minimal-constraint datum"
-  echo "(io/bal_file.hpp). Times are of the solve alone (reading excluded), median of $runs runs (the solvers taking turns); the"
-  echo "final cost (half the sum of squared residuals), iterations and peak memory are those of the"
-  echo "median run. Target: alidade's cost <= Ceres' (1 + 1e-6) at <= half Ceres' time."
+  echo "SPARSE_SCHUR with SuiteSparse, Levenberg-Marquardt, at most 50 iterations), both on the same"
+  echo "problem: alidade's BAL residual function, sigma 1 pixel, the same minimal-constraint datum"
+  echo "(io/bal_file.hpp). Stopping rules: Ceres stops when the cost changes by less than"
+  echo "1e-8 relative (function tolerance; gradient and parameter tolerances at Ceres'"
+  echo "defaults); alidade stops on an undamped step whose correction is below 1e-4 of its sigma"
+  echo "(correction tolerance, \`--correction-tolerance\`) while v^T P v changes by less than 1e-8"
+  echo "relative (lsq/solver.hpp), also at most 50 iterations."
   echo
-  echo "Machine: $(nproc) cores, $(. /etc/os-release && echo "$PRETTY_NAME"); $(date)."
-  echo "Load average (1, 5, 15 min) before: $load_before; after: $load_after."
+  echo "Times are wall times of the solve alone (reading excluded), medians of $runs runs with the"
+  echo "solvers taking turns; cost (half the sum of squared residuals) and iterations are those of"
+  echo "the median-time run, peak resident memory (reading included) the median. *Reach* is the"
+  echo "time from the start of alidade's adjustment to its first accepted iteration with cost <="
+  echo "Ceres' final cost (1 + 1e-6), from its per-iteration log; *full* is its whole solve up to"
+  echo "its own stopping rule. Target (issue #5): reach <= half of Ceres' time. Iterations:"
+  echo "alidade's at reach / alidade's total / Ceres' (successful plus unsuccessful steps)."
   echo
-  echo "| problem | alidade s | Ceres s | ratio | alidade cost | Ceres cost | (a - c) / c \
-| iterations a / c | peak MB a / c | Ceres free network: s, cost, iterations | target met |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "Machine: $(nproc) cores shared with other work, $(. /etc/os-release && echo "$PRETTY_NAME"); $(date -u '+%Y-%m-%d %H:%M UTC')."
+  echo
+  echo "| problem | cameras / points / observations | alidade reach s | alidade full s | Ceres s \
+| reach / Ceres | full / Ceres | alidade cost | Ceres cost | (a - c) / c | iterations reach / a / c \
+| peak MB a / c | load before, after | Ceres free network: s, cost, iterations | target met |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   printf '%s\n' "${rows[@]}"
 } > "$section"
 

@@ -19,6 +19,7 @@ struct BalArguments {
   int threads = 0;
   int iterations = 50;
   double correction_tolerance = lsq::SolverOptions{}.correction_tolerance;
+  bool covariance = false;
 };
 
 int run_bal(const BalArguments& arguments) {
@@ -34,13 +35,18 @@ int run_bal(const BalArguments& arguments) {
   options.threads = arguments.threads;
   options.max_iterations = arguments.iterations;
   options.correction_tolerance = arguments.correction_tolerance;
-  options.on_iteration = [](const lsq::IterationInfo& info) {
-    fmt::print(stderr, "{:3d}  cost {:.6e}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s{}\n",
-               info.iteration, info.vtpv / 2, info.max_correction_ratio, info.lambda, info.seconds,
-               info.accepted ? "" : "  (rejected)");
-  };
   const auto start = std::chrono::steady_clock::now();
-  const lsq::SolverSummary summary = lsq::Adjustment(problem, options).solve();
+  options.on_iteration = [start](const lsq::IterationInfo& info) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fmt::print(
+        stderr,
+        "{:3d}  cost {:.10e}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s  at {:.3f} s{}\n",
+        info.iteration, info.vtpv / 2, info.max_correction_ratio, info.lambda, info.seconds,
+        elapsed, info.accepted ? "" : "  (rejected)");
+  };
+  lsq::Adjustment adjustment(problem, options);
+  const lsq::SolverSummary summary = adjustment.solve();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("initial cost: {:.10e}\nfinal cost: {:.10e}\niterations: {}\ntime: {:.3f} s\n",
@@ -48,6 +54,13 @@ int run_bal(const BalArguments& arguments) {
   if (!summary.converged()) {
     fmt::print(stderr, "alidade bal: {}\n", summary.message);
     return kNotSolved;
+  }
+  if (arguments.covariance) {
+    const auto covariance_start = std::chrono::steady_clock::now();
+    const lsq::Covariance covariance = adjustment.covariance();
+    fmt::print(
+        "covariance time: {:.3f} s\n",
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - covariance_start).count());
   }
   return kSuccess;
 }
@@ -68,6 +81,8 @@ void add_bal_command(CLI::App& app, Action& action) {
                    "convergence: every |correction| below this times its sigma")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command->add_flag("--covariance", arguments->covariance,
+                    "after convergence, also compute the cofactors (timed)");
   command->callback([&action, arguments] { action = [arguments] { return run_bal(*arguments); }; });
 }
 
