@@ -38,7 +38,8 @@ once() {
   local name=$1 out=$work/$1
   shift
   local status=0 k
-  k=$(($(cat "$out.runs" 2> /dev/null | wc -l) + 1))
+  k=1
+  [ -f "$out.runs" ] && k=$(($(wc -l < "$out.runs") + 1))
   /usr/bin/time -f %M -o "$out.mem" "$@" > "$out.out" 2> "$out.$k.err" || status=$?
   echo "$(field time "$out.out") $(field 'final cost' "$out.out") \
 $(field iterations "$out.out") $(tail -1 "$out.mem") $status" >> "$out.runs"
@@ -75,7 +76,7 @@ for file in "$data"/problem-*.txt.bz2; do
   for ((k = 1; k <= runs; ++k)); do
     once alidade "$alidade" bal "$file" --threads "$threads"
     once ceres "$ceres" "$file" --threads "$threads"
-    [ "$free" = 1 ] && once free "$ceres" "$file" --threads "$threads" --free
+    if [ "$free" = 1 ]; then once free "$ceres" "$file" --threads "$threads" --free; fi
   done
   load_after=$(cut -d' ' -f1 /proc/loadavg)
   read -r a_time a_cost a_iter a_mem a_status < <(summary alidade)
@@ -95,7 +96,7 @@ for file in "$data"/problem-*.txt.bz2; do
     r_time=$(awk '{print $1}' "$work/reach" | median)
     r_iter=$(awk -v t="$r_time" '$1 == t {print $2; exit}' "$work/reach")
   fi
-  sizes=$(bzcat "$file" | head -1 | awk '{print $1 " / " $2 " / " $3}')
+  sizes=$({ bzcat "$file" 2> /dev/null || true; } | head -1 | awk '{print $1 " / " $2 " / " $3}')
   ratio() { awk -v a="$1" -v c="$2" 'BEGIN {if (a == "-") print "-"; else printf "%.2f", a / c}'; }
   excess=$(awk -v a="$a_cost" -v c="$c_cost" 'BEGIN {printf "%+.1e", (a - c) / c}')
   verdict=$(awk -v r="$r_time" -v ct="$c_time" \
