@@ -339,10 +339,15 @@ SolverSummary Adjustment::solve() {
     }
     const double change = cost - info.vtpv;
     const bool settled = std::abs(change) <= options_.cost_tolerance * cost;
+    // A step whose predicted decrease is below the rounding of v^T P v
+    // itself (a sum of many terms, each rounded: ~1e-14 relative) cannot be
+    // judged by v^T P v; the linear model is exact at that scale.
+    constexpr double kCostRounding = 1e-14;
+    const bool below_rounding = factored && predicted_decrease <= kCostRounding * cost;
     // A step is accepted when it decreases v^T P v; a small step whose
     // increase is within rounding (relative 1e-12) counts as no increase.
-    info.accepted =
-        std::isfinite(info.vtpv) && (change > 0 || (small_step && change >= -1e-12 * cost));
+    info.accepted = std::isfinite(info.vtpv) &&
+                    (change > 0 || ((small_step || below_rounding) && change >= -1e-12 * cost));
     if (info.accepted) {
       x = trial;
       cost = info.vtpv;
@@ -364,7 +369,12 @@ SolverSummary Adjustment::solve() {
     const bool at_floor = rounding_check && !info.accepted && std::isfinite(info.vtpv) &&
                           info.max_correction_ratio < 1.0;
     rounding_check = false;
-    if (factored && lambda == 0 && (at_rounding || at_floor || (small_step && settled))) {
+    // An undamped step below the rounding of v^T P v is the last one that
+    // can change anything: the correction is at its rounding floor (the
+    // dense path of an ill-conditioned block stops there at ~1e-6 sigma).
+    const bool at_cost_rounding = below_rounding && info.accepted;
+    if (factored && lambda == 0 &&
+        (at_rounding || at_floor || at_cost_rounding || (small_step && settled))) {
       if (consecutive_deficient > 0) {
         summary.undetermined_parameters = last_deficiency.names;
         return finish(Termination::rank_deficient, last_deficiency.message);

@@ -11,7 +11,9 @@
 // `correction_tolerance`, which bounds every correction by that fraction of
 // its a posteriori standard deviation, and the relative change of v^T P v is
 // below `cost_tolerance`; or every correction is at the rounding level of
-// its parameter. Non-convergence is reported, never hidden.
+// its parameter; or the decrease the undamped step predicts is below the
+// rounding of v^T P v itself (1e-14 relative), the floor of the correction.
+// Non-convergence is reported, never hidden.
 // A rank-deficient system stops with the names of the undetermined parameters.
 #pragma once
 
