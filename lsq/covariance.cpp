@@ -112,6 +112,8 @@ void point_cofactors(const Problem& problem, const NormalEquations& ne,
     columns += impl.size(ps.reduced[a]);
   }
   // G^T = sum_b E_b^T Q_ba (3 x n_a per a), so that E^T Q E = sum_a G_a^T E_a.
+  // The products are a few rows by a few columns: coefficient-based
+  // (lazyProduct), as Eigen's blocked product costs more than it saves here.
   Eigen::Matrix<double, 3, Eigen::Dynamic> Gt =
       Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, columns);
   for (int a = 0; a < nr; ++a) {
@@ -120,18 +122,18 @@ void point_cofactors(const Problem& problem, const NormalEquations& ne,
       const int ra = ps.reduced[a], rb = ps.reduced[b];
       if (const ConstBlock block = impl.stored(std::min(ra, rb), std::max(ra, rb)); block.data()) {
         if (rb <= ra)
-          Gt_a.noalias() += ps.E[b].transpose() * block;
+          Gt_a.noalias() += ps.E[b].transpose().lazyProduct(block);
         else
-          Gt_a.noalias() += ps.E[b].transpose() * block.transpose();
+          Gt_a.noalias() += ps.E[b].transpose().lazyProduct(block.transpose());
       } else {
         impl.reduced_block(rb, ra, scratch);
-        Gt_a.noalias() += ps.E[b].transpose() * scratch;
+        Gt_a.noalias() += ps.E[b].transpose().lazyProduct(scratch);
       }
     }
   }
   Eigen::Matrix3d EtQE = Eigen::Matrix3d::Zero();
   for (int a = 0; a < nr; ++a)
-    EtQE.noalias() += Gt.middleCols(out.column[a], impl.size(ps.reduced[a])) * ps.E[a];
+    EtQE.noalias() += Gt.middleCols(out.column[a], impl.size(ps.reduced[a])).lazyProduct(ps.E[a]);
   Q_pp = ps.C_inverse + ps.C_inverse * EtQE * ps.C_inverse;
   out.Q_pr.noalias() = -ps.C_inverse * Gt;
 }
