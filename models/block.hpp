@@ -46,7 +46,7 @@ struct Camera {
   double k1 = 0, k2 = 0, k3 = 0, p1 = 0, p2 = 0;
   CalibrationModel calibration = CalibrationModel::brown;
   std::array<double, 12> ebner{};  // Ebner b1..b12, m (used when calibration == ebner)
-  double ebner_base = 0;  // Ebner base b, m: spacing of the 3x3 grid of Gruber points
+  double ebner_base = 0;           // Ebner base b, m: spacing of the 3x3 grid of Gruber points
   SourceLocation where;
 };
 
