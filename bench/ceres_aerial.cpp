@@ -26,6 +26,7 @@
 // Prints, like aerial_block: sizes, initial cost, final cost (v^T P v / 2),
 // iterations, time (of Solve) and peak memory.
 #include "bench/aerial_problem.hpp"
+#include "bench/ceres_observation_cost.hpp"
 #include "models/input_error.hpp"
 
 #include <ceres/ceres.h>
@@ -42,42 +43,7 @@ using alidade::lsq::BlockId;
 using alidade::lsq::ComponentState;
 using alidade::lsq::ObservationId;
 
-// One observation of an lsq::Problem as a Ceres cost: e = W r, de/dx = W J.
-class ObservationCost final : public ceres::CostFunction {
- public:
-  ObservationCost(const alidade::lsq::Problem& problem, ObservationId i)
-      : model_(problem.model(problem.observation(i).model)),
-        data_(problem.observation_data(i).data()),
-        whitening_(problem.whitening(i) /
-                   std::sqrt(problem.variance_factor(problem.observation(i).group))) {
-    set_num_residuals(model_.residual_size());
-    for (int size : model_.block_sizes()) mutable_parameter_block_sizes()->push_back(size);
-  }
-
-  bool Evaluate(const double* const* parameters, double* residuals,
-                double** jacobians) const override {
-    const int m = model_.residual_size();
-    double raw[16];
-    if (!model_.evaluate(data_, parameters, raw, jacobians)) return false;
-    Eigen::Map<Eigen::VectorXd>(residuals, m).noalias() =
-        whitening_ * Eigen::Map<const Eigen::VectorXd>(raw, m);
-    if (jacobians) {
-      const auto sizes = model_.block_sizes();
-      for (size_t k = 0; k < sizes.size(); ++k) {
-        if (!jacobians[k]) continue;
-        using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-        Eigen::Map<RowMajor> J(jacobians[k], m, sizes[k]);
-        J = whitening_ * J;
-      }
-    }
-    return true;
-  }
-
- private:
-  const alidade::lsq::ObservationModel& model_;
-  const double* data_;
-  Eigen::MatrixXd whitening_;
-};
+using alidade::bench::ObservationCost;
 
 // A weighted parameter component: e = (x_c - prior) / sigma.
 class PriorCost final : public ceres::CostFunction {

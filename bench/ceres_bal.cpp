@@ -13,6 +13,7 @@
 // Usage: ceres_bal PROBLEM.txt[.bz2] [--threads N] [--iterations N] [--free]
 //   --free: no datum (every parameter free), the setting of Ceres' own bundle_adjuster.
 // Prints, like `alidade bal`: initial cost, final cost, iterations, time (of Solve).
+#include "bench/ceres_observation_cost.hpp"
 #include "io/bal_file.hpp"
 #include "models/input_error.hpp"
 
@@ -30,49 +31,7 @@ using alidade::lsq::BlockId;
 using alidade::lsq::ComponentState;
 using alidade::lsq::ObservationId;
 
-// One observation of an lsq::Problem as a Ceres cost: e = W r, de/dx = W J.
-class ObservationCost final : public ceres::CostFunction {
- public:
-  ObservationCost(const alidade::lsq::Problem& problem, ObservationId i)
-      : model_(problem.model(problem.observation(i).model)),
-        data_(problem.observation_data(i).data()),
-        whitening_(problem.whitening(i)) {
-    set_num_residuals(model_.residual_size());
-    for (int size : model_.block_sizes()) mutable_parameter_block_sizes()->push_back(size);
-  }
-
-  bool Evaluate(const double* const* parameters, double* residuals,
-                double** jacobians) const override {
-    // The BAL residual has 2 components: fixed-size whitening, as alidade's assembly.
-    return model_.residual_size() == 2 ? whiten<2>(parameters, residuals, jacobians)
-                                       : whiten<Eigen::Dynamic>(parameters, residuals, jacobians);
-  }
-
- private:
-  template <int M>
-  bool whiten(const double* const* parameters, double* residuals, double** jacobians) const {
-    const int m = model_.residual_size();
-    double raw[16];
-    if (!model_.evaluate(data_, parameters, raw, jacobians)) return false;
-    const Eigen::Matrix<double, M, M> W = whitening_;
-    Eigen::Map<Eigen::Matrix<double, M, 1>>(residuals, m).noalias() =
-        W * Eigen::Map<const Eigen::Matrix<double, M, 1>>(raw, m);
-    if (jacobians) {
-      const auto sizes = model_.block_sizes();
-      for (size_t k = 0; k < sizes.size(); ++k) {
-        if (!jacobians[k]) continue;
-        using RowMajor = Eigen::Matrix<double, M, Eigen::Dynamic, Eigen::RowMajor>;
-        Eigen::Map<RowMajor> J(jacobians[k], m, sizes[k]);
-        J = (W * J).eval();
-      }
-    }
-    return true;
-  }
-
-  const alidade::lsq::ObservationModel& model_;
-  const double* data_;
-  Eigen::Map<const Eigen::MatrixXd> whitening_;
-};
+using alidade::bench::ObservationCost;
 
 }  // namespace
 
