@@ -8,7 +8,7 @@
 #include "io/adjust_block.hpp"
 #include "io/report_text.hpp"
 #include "io/result_json.hpp"
-#include "models/simulator.hpp"
+#include "simulated_adjustment.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -25,26 +25,11 @@ using namespace alidade::models;
 
 namespace {
 
-constexpr double kArcmin = std::numbers::pi / 180 / 60;
-
-// 2 strips of 6 photos at 1:5000 with GPS and IMU, a boresight of
-// arc-minutes, a lever arm off its nominal value and a heading drift (the
-// reliability tests' block).
+// The reliability tests' small block (testing::small_spec), seed 5, with
+// boresight, lever arm and heading drift rate free.
 SimulatedBlock simulated_block() {
-  SimulationSpec spec;
-  spec.seed = 5;
-  spec.flights.front().strips = 2;
-  spec.flights.front().photos_per_strip = 6;
-  spec.boresight_rad = {3 * kArcmin, -1 * kArcmin, 2 * kArcmin};
-  spec.lever_given_m_camera = {0.0, 0.0, 1.2};
-  spec.lever_m_camera = {0.05, -0.03, 1.25};
-  spec.imu_drift_scope = DriftScope::block;
-  spec.imu_rate_rad_s = {{0, 0, 5e-6}};
-  SimulatedBlock sim = simulate(spec);
-  sim.block.estimates.push_back({"mount.m1.boresight", std::nullopt, {}});
-  sim.block.estimates.push_back({"mount.m1.lever", std::nullopt, {}});
-  sim.block.imu_drift.rate = true;
-  sim.block.imu_drift.angles = {false, false, true};
+  SimulatedBlock sim = simulate(testing::small_spec(5));
+  testing::free_auxiliaries(sim.block);
   return sim;
 }
 

@@ -9,12 +9,39 @@
 #include "models/simulator.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace alidade::testing {
+
+constexpr double kSmallBlockArcmin = std::numbers::pi / 180 / 60;
+
+// A small block: 2 strips of 6 photos at 1:5000, corner control, GPS and IMU,
+// a boresight of a few arc-minutes, a lever arm off its nominal value and a
+// heading drift for the block.
+inline models::SimulationSpec small_spec(std::uint32_t seed) {
+  models::SimulationSpec spec;
+  spec.seed = seed;
+  spec.flights.front().strips = 2;
+  spec.flights.front().photos_per_strip = 6;
+  spec.boresight_rad = {3 * kSmallBlockArcmin, -1 * kSmallBlockArcmin, 2 * kSmallBlockArcmin};
+  spec.lever_given_m_camera = {0.0, 0.0, 1.2};
+  spec.lever_m_camera = {0.05, -0.03, 1.25};
+  spec.imu_drift_scope = models::DriftScope::block;
+  spec.imu_rate_rad_s = {{0, 0, 5e-6}};
+  return spec;
+}
+
+inline void free_auxiliaries(models::Block& block) {
+  block.estimates.push_back({"mount.m1.boresight", std::nullopt, {}});
+  block.estimates.push_back({"mount.m1.lever", std::nullopt, {}});
+  block.imu_drift.rate = true;
+  block.imu_drift.angles = {false, false, true};
+}
 
 struct AdjustedBlock {
   std::unique_ptr<models::BlockProblem> built;  // stable address: the covariance points to it
