@@ -60,12 +60,16 @@ int main(int argc, char** argv) {
 
   lsq::SolverOptions options = bench::adjust_solver_options(aerial.adjust, threads);
   options.on_iteration = [](const lsq::IterationInfo& info) {
-    fmt::print(stderr, "iteration {:3d}  v^T P v {:.10e}  lambda {:.1e}  {}  {:.3f} s\n",
+    fmt::print(stderr,
+               "iteration {:3d}  v^T P v {:.10e}  lambda {:.1e}  {}  {:.3f} s  (assembly {:.3f}, "
+               "factorisation {:.3f}, step {:.3f}, evaluation {:.3f})\n",
                info.iteration, info.vtpv, info.lambda, info.accepted ? "accepted" : "rejected",
-               info.seconds);
+               info.seconds, info.assembly_seconds, info.factorization_seconds, info.step_seconds,
+               info.evaluation_seconds);
   };
   const auto start = std::chrono::steady_clock::now();
   lsq::Adjustment adjustment(problem, options);
+  const double setup_seconds = bench::seconds_since(start);
   const lsq::SolverSummary summary = adjustment.solve();
   const double solve_seconds = bench::seconds_since(start);
   fmt::print("observations: {}\nunknowns: {}\nredundancy: {}\n", summary.observations,
@@ -75,6 +79,18 @@ int main(int argc, char** argv) {
   fmt::print("initial cost: {:.10e}\nfinal cost: {:.10e}\nsigma0: {:.6f}\n",
              summary.initial_vtpv / 2, summary.final_vtpv / 2, summary.sigma0);
   fmt::print("time: {:.3f} s\n", solve_seconds);
+  fmt::print("setup time: {:.3f} s\nordering: {}\n", setup_seconds, summary.ordering);
+  double assembly = 0, factorization = 0, step = 0, evaluation = 0;
+  for (const lsq::IterationInfo& info : summary.log) {
+    assembly += info.assembly_seconds;
+    factorization += info.factorization_seconds;
+    step += info.step_seconds;
+    evaluation += info.evaluation_seconds;
+  }
+  fmt::print(
+      "assembly time: {:.3f} s\nfactorisation time: {:.3f} s\nstep time: {:.3f} s\n"
+      "evaluation time: {:.3f} s\n",
+      assembly, factorization, step, evaluation);
   fmt::print("peak memory after solve: {:.0f} MiB\n", bench::peak_memory_mib());
   if (!summary.converged()) return 2;
 

@@ -131,6 +131,18 @@ void write_iterations(const AdjustmentResult& r, std::ostream& out) {
   out << fmt::format("initial v^T P v {:.6g}, final {:.6g}, {} iterations, {:.3f} s\n",
                      r.summary.initial_vtpv, r.summary.final_vtpv, r.summary.iterations,
                      r.summary.seconds);
+  double assembly = 0, factorization = 0, step = 0, evaluation = 0;
+  for (const auto& it : r.summary.log) {
+    assembly += it.assembly_seconds;
+    factorization += it.factorization_seconds;
+    step += it.step_seconds;
+    evaluation += it.evaluation_seconds;
+  }
+  out << fmt::format(
+      "time in assembly {:.3f} s, factorisation {:.3f} s, solve and back-substitution {:.3f} s, "
+      "evaluation {:.3f} s\n",
+      assembly, factorization, step, evaluation);
+  if (!r.summary.ordering.empty()) out << "ordering: " << r.summary.ordering << "\n";
 }
 
 void write_global_test(const AdjustmentResult& r, std::ostream& out) {

@@ -221,6 +221,7 @@ SolverSummary Adjustment::solve() {
     return summary;
   }
   summary.linear_solver = system_->path;
+  summary.ordering = system_->solver->ordering_description();
   summary.observations = problem_.observation_component_count();
   summary.unknowns = problem_.unknown_count();
   summary.redundancy = summary.observations - summary.unknowns;
@@ -279,7 +280,10 @@ SolverSummary Adjustment::solve() {
     info.lambda = lambda;
     if (!ne.assemble(problem_, lambda))
       return finish(Termination::invalid_state, "an observation model became undefined");
+    info.assembly_seconds = seconds_since(t0);
+    auto phase_start = Clock::now();
     bool factored = solver.factorize(ne.reduced_matrix());
+    info.factorization_seconds = seconds_since(phase_start);
     if (lambda == 0) {
       if (auto unobserved = unobserved_components(problem_, ne); !unobserved.empty()) {
         summary.undetermined_parameters = unobserved;
@@ -308,6 +312,7 @@ SolverSummary Adjustment::solve() {
     double predicted_decrease = 0;
     double damping_share = 0;  // lambda dx^T D dx / predicted decrease: what damping changes
     if (factored) {
+      phase_start = Clock::now();
       Eigen::VectorXd dx_reduced = ne.reduced_rhs();
       solver.solve(dx_reduced);
       double dx_dot_b = 0;
@@ -320,6 +325,7 @@ SolverSummary Adjustment::solve() {
         damping_term += NormalEquations::damping_weight(ne.diagonal()[i]) * dx[i] * dx[i];
       predicted_decrease = dx_dot_b + lambda * damping_term;
       if (predicted_decrease > 0) damping_share = lambda * damping_term / predicted_decrease;
+      info.step_seconds = seconds_since(phase_start);
     }
     bool small_step = false, at_rounding = false;
     if (factored) {
@@ -333,7 +339,9 @@ SolverSummary Adjustment::solve() {
       small_step = info.max_correction_ratio < options_.correction_tolerance;
       at_rounding = ((dx.array().abs() - 1e-12 * x.array().abs()) <= 0).all();
       trial = x + dx;
+      phase_start = Clock::now();
       info.vtpv = weighted_square_sum(problem_, trial.data());
+      info.evaluation_seconds = seconds_since(phase_start);
     } else {
       info.vtpv = std::numeric_limits<double>::infinity();
     }

@@ -2,13 +2,17 @@
 //
 // The matrix handed to CHOLMOD is a cholmod_sparse header over the
 // BlockSparseMatrix arrays (no copy). Analysis (ordering and symbolic
-// factorisation) happens once in the constructor; factorize() is numeric only.
+// factorisation) happens once in the constructor, for two candidate block
+// orderings (block_ordering.hpp) of which the cheaper is kept; factorize()
+// is numeric only.
+#include "lsq/block_ordering.hpp"
 #include "lsq/linear_solver.hpp"
 #include "lsq/selected_inverse.hpp"
 
 #include <cholmod.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -75,15 +79,47 @@ class CholmodSolver final : public LinearSolver {
     common_.final_ll = 1;
     common_.quick_return_if_not_posdef = 1;
     common_.print = 0;  // statuses are handled here, not printed
-    const std::vector<int> permutation = block_ordering(S, order_last);
     common_.nmethods = 1;
     common_.method[0].ordering = CHOLMOD_GIVEN;
     common_.postorder = 1;
+    // Symbolic analysis with each candidate ordering; the one needing fewer
+    // factorisation flops is kept (minimum degree on ties).
     cholmod_sparse A = header_of(S);
-    factor_ = cholmod_analyze_p(&A, const_cast<int*>(permutation.data()), nullptr, 0, &common_);
-    if (factor_ == nullptr || common_.status < CHOLMOD_OK)
+    for (BlockOrderingMethod method :
+         {BlockOrderingMethod::minimum_degree, BlockOrderingMethod::nested_dissection}) {
+      std::vector<int> permutation =
+          scalar_permutation(S, block_ordering(S, order_last, method, common_));
+      cholmod_factor* candidate = cholmod_analyze_p(&A, permutation.data(), nullptr, 0, &common_);
+      if (candidate == nullptr || common_.status < CHOLMOD_OK) {
+        cholmod_free_factor(&candidate, &common_);
+        continue;
+      }
+      if (factor_ == nullptr || common_.fl < flops_) {
+        cholmod_free_factor(&factor_, &common_);
+        factor_ = candidate;
+        flops_ = common_.fl;
+        ordering_ = method;
+      } else {
+        cholmod_free_factor(&candidate, &common_);
+      }
+    }
+    if (factor_ == nullptr)
       throw std::runtime_error("CHOLMOD analysis failed (status " + std::to_string(common_.status) +
                                ")");
+  }
+
+  std::string ordering_description() const override {
+    size_t nonzeros = 0;
+    const int* super = static_cast<const int*>(factor_->super);
+    const int* pi = static_cast<const int*>(factor_->pi);
+    for (size_t s = 0; s < factor_->nsuper; ++s) {
+      const size_t columns = super[s + 1] - super[s], rows = pi[s + 1] - pi[s];
+      nonzeros += columns * rows - columns * (columns - 1) / 2;
+    }
+    char text[160];
+    std::snprintf(text, sizeof text, "%s, %.3g factor nonzeros, %.3g flops per factorisation",
+                  block_ordering_name(ordering_), static_cast<double>(nonzeros), flops_);
+    return text;
   }
 
   ~CholmodSolver() override {
@@ -195,45 +231,10 @@ class CholmodSolver final : public LinearSolver {
     return B;
   }
 
-  // Constrained AMD on the block graph, expanded to a scalar permutation.
-  std::vector<int> block_ordering(const BlockSparseMatrix& S, const std::vector<bool>& order_last) {
-    const int nb = S.block_count();
-    std::vector<int> cp(nb + 1, 0), ri;
-    for (int c = 0; c < nb; ++c) {
-      for (int r : S.column_blocks(c)) ri.push_back(r);
-      cp[c + 1] = static_cast<int>(ri.size());
-    }
-    std::vector<double> dummy(ri.size(), 1.0);
-    cholmod_sparse G{};
-    G.nrow = G.ncol = static_cast<size_t>(nb);
-    G.nzmax = ri.size();
-    G.p = cp.data();
-    G.i = ri.data();
-    G.x = dummy.data();
-    G.stype = 1;
-    G.itype = CHOLMOD_INT;
-    G.xtype = CHOLMOD_PATTERN;
-    G.dtype = CHOLMOD_DOUBLE;
-    G.sorted = 1;
-    G.packed = 1;
-    std::vector<int> constraint(nb), block_perm(nb);
-    bool any_last = false;
-    for (int b = 0; b < nb; ++b) {
-      constraint[b] = order_last[b] ? 1 : 0;
-      any_last = any_last || order_last[b];
-    }
-    const bool ok = cholmod_camd(&G, nullptr, 0, any_last ? constraint.data() : nullptr,
-                                 block_perm.data(), &common_);
-    if (!ok) std::iota(block_perm.begin(), block_perm.end(), 0);
-    std::vector<int> scalar_perm;
-    scalar_perm.reserve(S.scalar_size());
-    for (int b : block_perm)
-      for (int k = 0; k < S.block_size(b); ++k) scalar_perm.push_back(S.block_start(b) + k);
-    return scalar_perm;
-  }
-
   mutable cholmod_common common_{};
   cholmod_factor* factor_ = nullptr;
+  double flops_ = 0;
+  BlockOrderingMethod ordering_ = BlockOrderingMethod::minimum_degree;
 };
 
 }  // namespace

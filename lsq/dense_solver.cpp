@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 
 #include <stdexcept>
+#include <string>
 
 namespace alidade::lsq {
 namespace {
@@ -61,6 +62,10 @@ class DenseSolver final : public LinearSolver {
 
   std::unique_ptr<SelectedInverse> selected_inverse() const override {
     return std::make_unique<DenseInverse>(llt_.solve(Eigen::MatrixXd::Identity(n_, n_)));
+  }
+
+  std::string ordering_description() const override {
+    return "natural order (dense), " + std::to_string(n_ * (n_ + 1) / 2) + " factor entries";
   }
 
  private:

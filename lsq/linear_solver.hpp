@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace alidade::lsq {
@@ -44,12 +45,16 @@ class LinearSolver {
   virtual Eigen::VectorXd null_vector(int factor_column) const = 0;
   // S^-1 on the pattern of the factor (sparse) or whole (dense).
   virtual std::unique_ptr<SelectedInverse> selected_inverse() const = 0;
+  // The fill-reducing ordering in use and the size of the factor, in words.
+  virtual std::string ordering_description() const = 0;
 };
 
 // CHOLMOD supernodal Cholesky. The fill-reducing ordering is computed on the
-// block graph with constrained AMD (CAMD): blocks with `order_last` set
-// (block-global parameters coupled to much of the system) are ordered after
-// all others; the block order is expanded to scalars and given to CHOLMOD.
+// block graph, by constrained minimum degree (CAMD) or nested dissection
+// (METIS), whichever needs fewer flops (block_ordering.hpp): blocks with
+// `order_last` set (block-global parameters coupled to much of the system)
+// are ordered after all others; the block order is expanded to scalars and
+// given to CHOLMOD.
 std::unique_ptr<LinearSolver> make_cholmod_solver(const BlockSparseMatrix& pattern,
                                                   const std::vector<bool>& order_last);
 

@@ -39,7 +39,11 @@ struct IterationInfo {
   double max_correction_ratio = 0;  // sqrt(dx^T N dx) / sigma0^: bounds every |dx_i| / sigma_i
   double lambda = 0;                // Levenberg-Marquardt damping used (0: Gauss-Newton)
   bool accepted = false;
-  double seconds = 0;  // wall time of this iteration
+  double seconds = 0;                // wall time of this iteration, of which:
+  double assembly_seconds = 0;       // normal equations and Schur complement
+  double factorization_seconds = 0;  // numeric Cholesky of the reduced system
+  double step_seconds = 0;           // reduced solve and back-substitution
+  double evaluation_seconds = 0;     // v^T P v at the trial values
 };
 
 struct SolverOptions {
@@ -74,6 +78,7 @@ struct SolverSummary {
   std::string message;  // why it stopped, in words
   bool converged() const { return termination == Termination::converged; }
   LinearSolverType linear_solver = LinearSolverType::automatic;  // the path actually used
+  std::string ordering;  // fill-reducing ordering and factor size of that path, in words
   int iterations = 0;
   std::vector<IterationInfo> log;
   double initial_vtpv = 0;

@@ -19,7 +19,8 @@ function(alidade_test_suite name folder)
   catch_discover_tests(${name} TEST_PREFIX "${folder}: ")
 endfunction()
 
-alidade_test_suite(alidade_lsq_tests lsq alidade::lsq)
+# The ordering tests analyse candidate orderings with CHOLMOD directly.
+alidade_test_suite(alidade_lsq_tests lsq alidade::lsq SuiteSparse::CHOLMOD)
 alidade_test_suite(alidade_models_tests models alidade::models)
 alidade_test_suite(alidade_io_tests io alidade::io)
 alidade_test_suite(alidade_system_tests system alidade::io)

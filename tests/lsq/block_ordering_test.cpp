@@ -1,0 +1,167 @@
+// The two fill-reducing block orderings (minimum degree, nested dissection)
+// are permutations that put the `order_last` blocks last; the CHOLMOD solver
+// keeps the one with fewer factorisation flops (nested dissection on the
+// two-dimensional neighbourhood of a large block, minimum degree on a
+// strip) and solves the system to rounding under either.
+#include "lsq/block_ordering.hpp"
+#include "lsq/linear_solver.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+using namespace alidade;
+
+namespace {
+
+// Blocks of size 2 on a rows x columns grid, each coupled with its eight
+// neighbours (the photo-to-photo pattern of an aerial block after the tie
+// points are eliminated), plus one block of size 3 coupled with all of them
+// (a block-global parameter such as a lever arm), flagged to be ordered last.
+struct Grid {
+  lsq::BlockSparseMatrix matrix;
+  std::vector<bool> order_last;
+};
+
+Grid make_grid(int rows, int columns) {
+  const int cells = rows * columns;
+  std::vector<int> sizes(cells, 2);
+  sizes.push_back(3);
+  std::vector<std::vector<int>> upper(cells + 1);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c)
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc, here = r * columns + c, there = rr * columns + cc;
+          if (rr >= 0 && rr < rows && cc >= 0 && cc < columns && there < here)
+            upper[here].push_back(there);
+        }
+  for (int b = 0; b < cells; ++b) upper[cells].push_back(b);
+  std::vector<bool> last(cells + 1, false);
+  last[cells] = true;
+  Grid grid{lsq::BlockSparseMatrix(sizes, upper), last};
+  // Symmetric off-diagonal entries in [-0.07, -0.01]; diagonals that exceed
+  // their row's sum of them (a cell row has at most 20 off-diagonal entries,
+  // the global rows 2 cells + 2): strictly diagonally dominant, so positive
+  // definite and well conditioned.
+  lsq::BlockSparseMatrix& S = grid.matrix;
+  for (int c = 0; c < S.block_count(); ++c)
+    for (int r : S.column_blocks(c)) {
+      auto block = S.block(r, c);
+      for (int i = 0; i < block.rows(); ++i)
+        for (int j = 0; j < block.cols(); ++j) {
+          const int a = S.block_start(r) + i, b = S.block_start(c) + j;
+          block(i, j) = a == b ? (c == cells ? 0.07 * (2 * cells + 2) + 10 : 10)
+                               : -0.01 * (1 + (a + b + (a * b) % 3) % 7);
+        }
+    }
+  return grid;
+}
+
+// A chain of `length` blocks of size 2, each coupled with the next (a
+// single strip), plus the global block.
+Grid make_strip(int length) {
+  return make_grid(1, length);
+}
+
+cholmod_sparse header_of(const lsq::BlockSparseMatrix& S) {
+  cholmod_sparse A{};
+  A.nrow = A.ncol = static_cast<size_t>(S.scalar_size());
+  A.nzmax = static_cast<size_t>(S.nonzero_count());
+  A.p = const_cast<int*>(S.column_pointers().data());
+  A.i = const_cast<int*>(S.row_indices().data());
+  A.x = const_cast<double*>(S.values().data());
+  A.stype = 1;
+  A.itype = CHOLMOD_INT;
+  A.xtype = CHOLMOD_REAL;
+  A.dtype = CHOLMOD_DOUBLE;
+  A.sorted = 1;
+  A.packed = 1;
+  return A;
+}
+
+struct Analysed {
+  std::vector<int> block_order;
+  double flops = 0;
+};
+
+Analysed analyse(const Grid& grid, lsq::BlockOrderingMethod method) {
+  cholmod_common common;
+  cholmod_start(&common);
+  common.print = 0;
+  Analysed result;
+  result.block_order = lsq::block_ordering(grid.matrix, grid.order_last, method, common);
+  std::vector<int> permutation = lsq::scalar_permutation(grid.matrix, result.block_order);
+  common.nmethods = 1;
+  common.method[0].ordering = CHOLMOD_GIVEN;
+  cholmod_sparse A = header_of(grid.matrix);
+  cholmod_factor* factor = cholmod_analyze_p(&A, permutation.data(), nullptr, 0, &common);
+  REQUIRE(factor != nullptr);
+  result.flops = common.fl;
+  cholmod_free_factor(&factor, &common);
+  cholmod_finish(&common);
+  return result;
+}
+
+void require_solves(const Grid& grid, const lsq::LinearSolver& solver) {
+  const int n = grid.matrix.scalar_size();
+  Eigen::VectorXd x_true(n);
+  for (int i = 0; i < n; ++i) x_true[i] = std::sin(0.37 * i) + 0.1 * (i % 5);
+  Eigen::VectorXd x = grid.matrix.multiply(x_true);
+  solver.solve(x);
+  // Condition number below ~3 (diagonal dominance by a factor ~1.5 or more),
+  // so the solution carries nearly all of double's digits; 1e-12 allows
+  // for the rounding of ~n accumulations.
+  CHECK((x - x_true).lpNorm<Eigen::Infinity>() < 1e-12);
+}
+
+}  // namespace
+
+TEST_CASE("block orderings are permutations with the global blocks last", "[lsq][ordering]") {
+  const Grid grid = make_grid(12, 15);
+  for (auto method :
+       {lsq::BlockOrderingMethod::minimum_degree, lsq::BlockOrderingMethod::nested_dissection}) {
+    INFO(lsq::block_ordering_name(method));
+    const Analysed a = analyse(grid, method);
+    std::vector<int> sorted = a.block_order;
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<int> identity(grid.matrix.block_count());
+    std::iota(identity.begin(), identity.end(), 0);
+    CHECK(sorted == identity);
+    CHECK(a.block_order.back() == grid.matrix.block_count() - 1);
+    const std::vector<int> scalars = lsq::scalar_permutation(grid.matrix, a.block_order);
+    REQUIRE(static_cast<int>(scalars.size()) == grid.matrix.scalar_size());
+    // Each block's scalars stay together and in order.
+    for (size_t k = 0, s = 0; k < a.block_order.size(); ++k)
+      for (int j = 0; j < grid.matrix.block_size(a.block_order[k]); ++j, ++s)
+        CHECK(scalars[s] == grid.matrix.block_start(a.block_order[k]) + j);
+  }
+}
+
+TEST_CASE("the solver keeps nested dissection on a large two-dimensional block",
+          "[lsq][ordering]") {
+  const Grid grid = make_grid(60, 60);
+  const double md = analyse(grid, lsq::BlockOrderingMethod::minimum_degree).flops;
+  const double nd = analyse(grid, lsq::BlockOrderingMethod::nested_dissection).flops;
+  INFO("minimum degree " << md << " flops, nested dissection " << nd);
+  REQUIRE(nd < md);
+  auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last);
+  CHECK(solver->ordering_description().rfind("nested dissection", 0) == 0);
+  REQUIRE(solver->factorize(grid.matrix));
+  require_solves(grid, *solver);
+}
+
+TEST_CASE("the solver keeps minimum degree on a strip", "[lsq][ordering]") {
+  const Grid grid = make_strip(400);
+  const double md = analyse(grid, lsq::BlockOrderingMethod::minimum_degree).flops;
+  const double nd = analyse(grid, lsq::BlockOrderingMethod::nested_dissection).flops;
+  INFO("minimum degree " << md << " flops, nested dissection " << nd);
+  REQUIRE(md < nd);
+  auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last);
+  CHECK(solver->ordering_description().rfind("minimum degree", 0) == 0);
+  REQUIRE(solver->factorize(grid.matrix));
+  require_solves(grid, *solver);
+}
