@@ -46,10 +46,13 @@ cholmod_sparse header_of(const BlockSparseMatrix& S) {
 
 class CholmodInverse final : public SelectedInverse {
  public:
-  CholmodInverse(SimplicialFactor factor, std::vector<int> inverse_permutation)
+  // `factor.values` is read here only; the pattern is kept for the lookups.
+  CholmodInverse(SupernodalFactor factor, std::vector<int> inverse_permutation)
       : factor_(std::move(factor)),
         inverse_permutation_(std::move(inverse_permutation)),
-        z_(takahashi_inverse(factor_)) {}
+        z_(takahashi_inverse(factor_)) {
+    factor_.values = nullptr;
+  }
 
   double operator()(int i, int j) const override {
     const long pos = position(i, j);
@@ -64,7 +67,7 @@ class CholmodInverse final : public SelectedInverse {
     if (a < b) std::swap(a, b);
     return factor_position(factor_, a, b);
   }
-  SimplicialFactor factor_;
+  SupernodalFactor factor_;
   std::vector<int> inverse_permutation_;
   std::vector<double> z_;
 };
@@ -197,37 +200,26 @@ class CholmodSolver final : public LinearSolver {
   }
 
   std::unique_ptr<SelectedInverse> selected_inverse() const override {
-    cholmod_factor* copy = cholmod_copy_factor(factor_, &common_);
-    if (!cholmod_change_factor(CHOLMOD_REAL, /*to_ll=*/0, /*to_super=*/0, /*to_packed=*/1,
-                               /*to_monotonic=*/1, copy, &common_))
-      throw std::runtime_error("CHOLMOD factor conversion failed");
-    const int n = static_cast<int>(copy->n);
-    SimplicialFactor f;
+    if (!factor_->is_super || !factor_->is_ll || factor_->xtype != CHOLMOD_REAL)
+      throw std::logic_error("selected inverse: needs a numeric supernodal L L^T factor");
+    const int n = static_cast<int>(factor_->n), ns = static_cast<int>(factor_->nsuper);
+    const int* super = static_cast<const int*>(factor_->super);
+    const int* pi = static_cast<const int*>(factor_->pi);
+    const int* px = static_cast<const int*>(factor_->px);
+    const int* ls = static_cast<const int*>(factor_->s);
+    SupernodalFactor f;
     f.n = n;
-    f.column_pointer.resize(n + 1);
-    const int* lp = static_cast<const int*>(copy->p);
-    const int* li = static_cast<const int*>(copy->i);
-    const int* lnz = static_cast<const int*>(copy->nz);
-    const double* lx = static_cast<const double*>(copy->x);
-    for (int j = 0; j < n; ++j) f.column_pointer[j + 1] = f.column_pointer[j] + lnz[j];
-    f.row_index.resize(f.column_pointer[n]);
-    f.value.resize(f.column_pointer[n]);
-    std::vector<std::pair<int, double>> entries;
-    for (int j = 0; j < n; ++j) {
-      entries.clear();
-      for (int k = lp[j]; k < lp[j] + lnz[j]; ++k) entries.emplace_back(li[k], lx[k]);
-      std::sort(entries.begin(), entries.end());
-      if (entries.empty() || entries.front().first != j)
-        throw std::logic_error("CHOLMOD factor column without diagonal");
-      for (size_t k = 0; k < entries.size(); ++k) {
-        f.row_index[f.column_pointer[j] + k] = entries[k].first;
-        f.value[f.column_pointer[j] + k] = entries[k].second;
-      }
-    }
+    f.first_column.assign(super, super + ns + 1);
+    f.row_pointer.assign(pi, pi + ns + 1);
+    f.rows.assign(ls, ls + pi[ns]);
+    f.value_pointer.assign(px, px + ns + 1);
+    f.supernode_of.resize(n);
+    for (int s = 0; s < ns; ++s)
+      std::fill(f.supernode_of.begin() + super[s], f.supernode_of.begin() + super[s + 1], s);
+    f.values = static_cast<const double*>(factor_->x);
     std::vector<int> inverse(n);
-    const int* perm = static_cast<const int*>(copy->Perm);
+    const int* perm = static_cast<const int*>(factor_->Perm);
     for (int k = 0; k < n; ++k) inverse[perm[k]] = k;
-    cholmod_free_factor(&copy, &common_);
     return std::make_unique<CholmodInverse>(std::move(f), std::move(inverse));
   }
 

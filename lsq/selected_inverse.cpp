@@ -1,14 +1,4 @@
-// Takahashi sparse inverse subset; see selected_inverse.hpp.
-//
-// The recurrences run supernode by supernode: a run of columns J = f..l in
-// which every column's pattern is the next column's plus that column
-// (R_j = {j + 1} u R_{j+1}) shares the rows R below l. With L_JJ (unit
-// lower), L_RJ and D_J of the supernode and U = L_RJ L_JJ^-1,
-//     Z_RJ = -Z_RR U,      Z_JJ = L_JJ^-T D_J^-1 L_JJ^-1 - U^T Z_RJ,
-// which is the column recurrence of the header written for the block (from
-// the rows R of the columns J of Z L = L^-T D^-1, upper triangular). Z_RR
-// lies on the pattern (the rows R of a column form a clique of the filled
-// graph) and is gathered densely; the products are dense matrix products.
+// Supernodal Takahashi sparse inverse subset; see selected_inverse.hpp.
 #include "lsq/selected_inverse.hpp"
 
 #include <Eigen/Core>
@@ -20,86 +10,118 @@ namespace alidade::lsq {
 namespace {
 
 using Matrix = Eigen::MatrixXd;
+using ConstBlock = Eigen::Map<const Matrix, 0, Eigen::OuterStride<>>;
 
-// Whether column j + 1 continues the supernode of column j.
-bool continues_supernode(const SimplicialFactor& f, int j) {
-  const int below_j = f.column_pointer[j + 1] - f.column_pointer[j] - 1;
-  const int below_next = f.column_pointer[j + 2] - f.column_pointer[j + 1] - 1;
-  return below_j == below_next + 1 && below_j > 0 && f.row_index[f.column_pointer[j] + 1] == j + 1;
+// Z(R, R) (lower triangle and diagonal) from the supernodes already
+// computed. `local` maps a row to its index within the rows of the supernode
+// last scattered into it (`scattered`).
+void gather(const SupernodalFactor& f, const std::vector<double>& z, const int* R, int r,
+            std::vector<int>& local, int& scattered, Matrix& Z_RR) {
+  for (int a = 0; a < r; ++a) {
+    const int column = R[a];
+    const int t = f.supernode_of[column];
+    if (t != scattered) {
+      for (int k = f.row_pointer[t]; k < f.row_pointer[t + 1]; ++k)
+        local[f.rows[k]] = k - f.row_pointer[t];
+      scattered = t;
+    }
+    const int rows_t = f.row_pointer[t + 1] - f.row_pointer[t];
+    const double* z_column =
+        z.data() + f.value_pointer[t] + static_cast<long>(column - f.first_column[t]) * rows_t;
+    for (int b = a; b < r; ++b) Z_RR(b, a) = z_column[local[R[b]]];
+  }
 }
 
-// Z(R, R) (lower triangle and diagonal) from the columns already computed.
-void gather(const SimplicialFactor& f, const std::vector<double>& z, const int* rows, int r,
-            Matrix& Z_RR) {
-  for (int a = 0; a < r; ++a) {
-    const int column = rows[a];
-    int p = f.column_pointer[column];
-    const int end = f.column_pointer[column + 1];
-    Z_RR(a, a) = z[p++];
-    for (int b = a + 1; b < r; ++b) {
-      while (p < end && f.row_index[p] < rows[b]) ++p;
-      if (p == end || f.row_index[p] != rows[b])
-        throw std::logic_error("takahashi_inverse: entry outside the factor pattern");
-      Z_RR(b, a) = z[p];
-    }
+struct Scratch {
+  explicit Scratch(int n) : local(n, -1) {}
+  std::vector<int> local;
+  int scattered = -1;
+  Matrix L_inverse, U, Z_RR, Z_RJ, Z_JJ;
+};
+
+// The columns of supernode s of Z, from those of its ancestors.
+void invert_supernode(const SupernodalFactor& f, int s, std::vector<double>& z, Scratch& m) {
+  const int w = f.first_column[s + 1] - f.first_column[s];
+  const int rows = f.row_pointer[s + 1] - f.row_pointer[s], r = rows - w;
+  const ConstBlock L(f.values + f.value_pointer[s], rows, w, Eigen::OuterStride<>(rows));
+  m.L_inverse = L.topRows(w).triangularView<Eigen::Lower>().solve(Matrix::Identity(w, w));
+  m.Z_JJ.noalias() = m.L_inverse.transpose() * m.L_inverse;
+  if (r > 0) {
+    m.U.noalias() = L.bottomRows(r) * m.L_inverse;
+    m.Z_RR.resize(r, r);
+    gather(f, z, f.rows.data() + f.row_pointer[s] + w, r, m.local, m.scattered, m.Z_RR);
+    m.Z_RJ.noalias() = -(m.Z_RR.selfadjointView<Eigen::Lower>() * m.U);
+    m.Z_JJ.noalias() -= m.U.transpose() * m.Z_RJ;
   }
+  Eigen::Map<Matrix, 0, Eigen::OuterStride<>> Z(z.data() + f.value_pointer[s], rows, w,
+                                                Eigen::OuterStride<>(rows));
+  Z.topRows(w).triangularView<Eigen::Lower>() = m.Z_JJ;
+  if (r > 0) Z.bottomRows(r) = m.Z_RJ;
 }
 
 }  // namespace
 
-long factor_position(const SimplicialFactor& f, int i, int j) {
-  const int begin = f.column_pointer[j], end = f.column_pointer[j + 1];
-  if (i == j) return begin;
-  const auto first = f.row_index.begin() + begin + 1, last = f.row_index.begin() + end;
-  const auto it = std::lower_bound(first, last, i);
-  if (it == last || *it != i) return -1;
-  return static_cast<long>(it - f.row_index.begin());
+long factor_position(const SupernodalFactor& f, int i, int j) {
+  const int s = f.supernode_of[j];
+  const int first = f.first_column[s], width = f.first_column[s + 1] - first;
+  const int begin = f.row_pointer[s], rows = f.row_pointer[s + 1] - begin;
+  int row;
+  if (i < first + width) {
+    row = i - first;
+  } else {
+    const auto below = f.rows.begin() + begin + width, end = f.rows.begin() + begin + rows;
+    const auto it = std::lower_bound(below, end, i);
+    if (it == end || *it != i) return -1;
+    row = static_cast<int>(it - (f.rows.begin() + begin));
+  }
+  return f.value_pointer[s] + static_cast<long>(j - first) * rows + row;
 }
 
-std::vector<double> takahashi_inverse(const SimplicialFactor& f) {
+std::vector<double> takahashi_inverse(const SupernodalFactor& f) {
   // Eigen splits products above 50000 flops over the OpenMP threads; for the
   // many mid-sized products here the team start-up and barriers cost more
-  // than they save (3x slower with 2 threads), so they run on this thread.
-  // nbThreads 0 afterwards is Eigen's default: follow omp_get_max_threads().
+  // than they save (3x slower with 2 threads), so each product runs on one
+  // thread and the threads share the supernodes instead. nbThreads 0
+  // afterwards is Eigen's default: follow omp_get_max_threads().
   struct SerialProducts {
     SerialProducts() { Eigen::setNbThreads(1); }
     ~SerialProducts() { Eigen::setNbThreads(0); }
   } serial_products;
-  std::vector<double> z(f.value.size(), 0.0);
-  Matrix L_JJ, L_RJ, U, Z_RR, Z_RJ, Z_JJ, L_inverse;
-  int last = f.n - 1;
-  while (last >= 0) {
-    int first = last;
-    while (first > 0 && continues_supernode(f, first - 1)) --first;
-    const int w = last - first + 1;
-    // The rows below the supernode: those of its last column.
-    const int last_begin = f.column_pointer[last];
-    const int r = f.column_pointer[last + 1] - last_begin - 1;
-    const int* rows = f.row_index.data() + last_begin + 1;
-    L_JJ.setIdentity(w, w);
-    L_RJ.resize(r, w);
-    Eigen::VectorXd D_inverse(w);
-    for (int c = 0; c < w; ++c) {
-      const int begin = f.column_pointer[first + c];
-      D_inverse[c] = 1.0 / f.value[begin];
-      for (int k = c + 1; k < w; ++k) L_JJ(k, c) = f.value[begin + k - c];
-      for (int a = 0; a < r; ++a) L_RJ(a, c) = f.value[begin + w - c + a];
+  const int ns = f.supernodes();
+  // Level of each supernode in the supernodal elimination tree (roots 0):
+  // the parent holds the first row below the supernode's columns. A
+  // supernode reads only its ancestors, so those of one level are
+  // independent once the levels above are done.
+  std::vector<int> level(ns, 0);
+  int levels = ns > 0 ? 1 : 0;
+  for (int s = ns - 1; s >= 0; --s) {
+    const int width = f.first_column[s + 1] - f.first_column[s];
+    const int below = f.row_pointer[s] + width;
+    for (int k = below + 1; k < f.row_pointer[s + 1]; ++k)
+      if (f.rows[k] <= f.rows[k - 1])
+        throw std::logic_error("takahashi_inverse: rows of a supernode not ascending");
+    if (below < f.row_pointer[s + 1]) {
+      level[s] = level[f.supernode_of[f.rows[below]]] + 1;
+      levels = std::max(levels, level[s] + 1);
     }
-    L_inverse = L_JJ.triangularView<Eigen::UnitLower>().solve(Matrix::Identity(w, w));
-    Z_JJ.noalias() = L_inverse.transpose() * D_inverse.asDiagonal() * L_inverse;
-    if (r > 0) {
-      U.noalias() = L_RJ * L_inverse;
-      Z_RR.resize(r, r);
-      gather(f, z, rows, r, Z_RR);
-      Z_RJ.noalias() = -(Z_RR.selfadjointView<Eigen::Lower>() * U);
-      Z_JJ.noalias() -= U.transpose() * Z_RJ;
+  }
+  std::vector<int> level_start(levels + 1, 0), by_level(ns);
+  for (int s = 0; s < ns; ++s) ++level_start[level[s] + 1];
+  for (int l = 0; l < levels; ++l) level_start[l + 1] += level_start[l];
+  std::vector<int> fill(level_start.begin(), level_start.end() - 1);
+  for (int s = 0; s < ns; ++s) by_level[fill[level[s]]++] = s;
+
+  std::vector<double> z(f.value_pointer.back(), 0.0);
+  // Threads pay off only when the supernodes carry enough work.
+  constexpr long kParallelEntries = 200000;
+#pragma omp parallel if (f.value_pointer.back() > kParallelEntries)
+  {
+    Scratch scratch(f.n);
+    for (int l = 0; l < levels; ++l) {
+#pragma omp for schedule(dynamic, 1)
+      for (int k = level_start[l]; k < level_start[l + 1]; ++k)
+        invert_supernode(f, by_level[k], z, scratch);
     }
-    for (int c = 0; c < w; ++c) {
-      const int begin = f.column_pointer[first + c];
-      for (int k = c; k < w; ++k) z[begin + k - c] = Z_JJ(k, c);
-      for (int a = 0; a < r; ++a) z[begin + w - c + a] = Z_RJ(a, c);
-    }
-    last = first - 1;
   }
   return z;
 }

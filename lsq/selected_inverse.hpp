@@ -1,32 +1,45 @@
-// Takahashi's recurrences for the sparse inverse subset.
+// Takahashi's recurrences for the sparse inverse subset, on a supernodal
+// Cholesky factor.
 //
-// Given S = L D L^T (L unit lower triangular, simplicial, columns with sorted
-// rows, the diagonal first), the entries Z = S^-1 on the pattern of L follow
-// column by column from the last one:
-//     Z_ij = -sum_{k in R_j} L_kj Z_ik        for i in R_j (rows below j)
-//     Z_jj = 1/D_j - sum_{k in R_j} L_kj Z_kj
-// where R_j is the row pattern of column j below the diagonal. Every Z_ik
-// needed lies on the pattern of L (a property of the elimination tree), so
-// the full inverse is never formed. The recurrences run supernode by
-// supernode with dense products (selected_inverse.cpp), so the cost is about
-// that of the factorisation.
+// Given S = L L^T (L lower triangular), the entries Z = S^-1 on the pattern
+// of L follow from Z L = L^-T, whose right-hand side is upper triangular.
+// For a supernode (columns J sharing the rows R below them; L_JJ lower
+// triangular, L_RJ dense) and U = L_RJ L_JJ^-1:
+//     Z_RJ = -Z_RR U,      Z_JJ = L_JJ^-T L_JJ^-1 - U^T Z_RJ,
+// supernode by supernode from the last one. Z_RR lies on the pattern (the
+// rows R of a supernode form a clique of the filled graph, so they are rows
+// of the supernodes that hold the columns R) and is gathered densely; the
+// products are dense. The full inverse is never formed, and the cost is
+// about twice that of the numeric factorisation.
 #pragma once
 
 #include <vector>
 
 namespace alidade::lsq {
 
-struct SimplicialFactor {
+// CHOLMOD's supernodal layout: supernode s holds the columns
+// first_column[s] .. first_column[s + 1] - 1; its rows are
+// rows[row_pointer[s] .. row_pointer[s + 1]), its own columns first and in
+// order, then the rows below in ascending order; its values are a dense
+// column-major block with that many rows, starting at value_pointer[s].
+struct SupernodalFactor {
   int n = 0;
-  std::vector<int> column_pointer;  // n + 1
-  std::vector<int> row_index;       // per column: diagonal first, then sorted rows below
-  std::vector<double> value;        // D_j at the diagonal position, L_ij below
+  std::vector<int> first_column;    // supernodes + 1
+  std::vector<int> row_pointer;     // supernodes + 1
+  std::vector<int> rows;            // row indices of all supernodes
+  std::vector<long> value_pointer;  // supernodes + 1
+  std::vector<int> supernode_of;    // column -> its supernode
+  const double* values = nullptr;   // L, value_pointer.back() entries
+
+  int supernodes() const { return static_cast<int>(first_column.size()) - 1; }
 };
 
-// Returns Z on the pattern of the factor, laid out like `factor.value`.
-std::vector<double> takahashi_inverse(const SimplicialFactor& factor);
+// Z on the pattern of the factor, laid out like its values (entries above
+// the diagonal of a supernode's own columns are left zero).
+std::vector<double> takahashi_inverse(const SupernodalFactor& factor);
 
-// Position of entry (i, j), i >= j, in the factor's arrays, or -1.
-long factor_position(const SimplicialFactor& factor, int i, int j);
+// Position of entry (i, j), i >= j, in the factor's value layout, or -1
+// when it is not on the pattern.
+long factor_position(const SupernodalFactor& factor, int i, int j);
 
 }  // namespace alidade::lsq
