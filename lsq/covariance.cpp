@@ -88,28 +88,22 @@ void gather_reduced_cofactors(Covariance::Impl& impl) {
     }
 }
 
-// Q_pp = C^-1 + C^-1 E^T Q_cc E C^-1 and Q_pr = -C^-1 E^T Q_cc of point p.
-void point_cofactors(const Problem& problem, const NormalEquations& ne,
-                     const Covariance::Impl& impl, int p, Eigen::Matrix3d& Q_pp,
-                     PointCofactors& out, Eigen::MatrixXd& scratch) {
-  PointSystem ps = ne.point_system(problem, p, 0.0);
-  // Reduced blocks seen only through rejected (inactive) observations of
-  // the point have no coupling (E = 0) but still a cofactor with it, which
-  // the test of the rejected observation as a prediction needs.
-  for (ObservationId i : ne.point_observations(p))
-    for (BlockId b : problem.observation_blocks(i)) {
-      const int r = ne.reduced_index(b);
-      if (r < 0 || std::find(ps.reduced.begin(), ps.reduced.end(), r) != ps.reduced.end()) continue;
-      ps.reduced.push_back(r);
-      ps.E.push_back(Eigen::MatrixXd::Zero(problem.block_size(b), 3));
-    }
-  const int nr = static_cast<int>(ps.reduced.size());
-  out.reduced = ps.reduced;
+// Q_pp = C^-1 + C^-1 E^T Q_cc E C^-1 and Q_pr = -C^-1 E^T Q_cc of point p,
+// from the point's C^-1 and couplings E kept by the last assembly. Its slots
+// cover the reduced blocks of all its observations, active or not: those
+// seen only through rejected observations have E = 0 but still a cofactor
+// with the point, which the test of the rejected observation as a
+// prediction needs.
+void point_cofactors(const NormalEquations& ne, const Covariance::Impl& impl, int p,
+                     Eigen::Matrix3d& Q_pp, PointCofactors& out, Eigen::MatrixXd& scratch) {
+  const int nr = ne.point_slot_count(p);
+  out.reduced.resize(nr);
   out.column.resize(nr);
   int columns = 0;
   for (int a = 0; a < nr; ++a) {
+    out.reduced[a] = ne.point_slot_reduced(p, a);
     out.column[a] = columns;
-    columns += impl.size(ps.reduced[a]);
+    columns += impl.size(out.reduced[a]);
   }
   // G^T = sum_b E_b^T Q_ba (3 x n_a per a), so that E^T Q E = sum_a G_a^T E_a.
   // The products are a few rows by a few columns: coefficient-based
@@ -117,25 +111,28 @@ void point_cofactors(const Problem& problem, const NormalEquations& ne,
   Eigen::Matrix<double, 3, Eigen::Dynamic> Gt =
       Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, columns);
   for (int a = 0; a < nr; ++a) {
-    auto Gt_a = Gt.middleCols(out.column[a], impl.size(ps.reduced[a]));
+    auto Gt_a = Gt.middleCols(out.column[a], impl.size(out.reduced[a]));
     for (int b = 0; b < nr; ++b) {
-      const int ra = ps.reduced[a], rb = ps.reduced[b];
+      const int ra = out.reduced[a], rb = out.reduced[b];
+      const auto E_b = ne.point_coupling(p, b);
       if (const ConstBlock block = impl.stored(std::min(ra, rb), std::max(ra, rb)); block.data()) {
         if (rb <= ra)
-          Gt_a.noalias() += ps.E[b].transpose().lazyProduct(block);
+          Gt_a.noalias() += E_b.transpose().lazyProduct(block);
         else
-          Gt_a.noalias() += ps.E[b].transpose().lazyProduct(block.transpose());
+          Gt_a.noalias() += E_b.transpose().lazyProduct(block.transpose());
       } else {
         impl.reduced_block(rb, ra, scratch);
-        Gt_a.noalias() += ps.E[b].transpose().lazyProduct(scratch);
+        Gt_a.noalias() += E_b.transpose().lazyProduct(scratch);
       }
     }
   }
   Eigen::Matrix3d EtQE = Eigen::Matrix3d::Zero();
   for (int a = 0; a < nr; ++a)
-    EtQE.noalias() += Gt.middleCols(out.column[a], impl.size(ps.reduced[a])).lazyProduct(ps.E[a]);
-  Q_pp = ps.C_inverse + ps.C_inverse * EtQE * ps.C_inverse;
-  out.Q_pr.noalias() = -ps.C_inverse * Gt;
+    EtQE.noalias() += Gt.middleCols(out.column[a], impl.size(out.reduced[a]))
+                          .lazyProduct(ne.point_coupling(p, a));
+  const Eigen::Matrix3d& C_inverse = ne.point_C_inverse(p);
+  Q_pp = C_inverse + C_inverse * EtQE * C_inverse;
+  out.Q_pr.noalias() = -C_inverse * Gt;
 }
 
 std::unique_ptr<Covariance::Impl> make_impl(const Problem& problem, LinearizedSystem& system) {
@@ -160,7 +157,7 @@ std::unique_ptr<Covariance::Impl> make_impl(const Problem& problem, LinearizedSy
     Eigen::MatrixXd scratch;
 #pragma omp for schedule(dynamic, 64)
     for (int p = 0; p < np; ++p)
-      point_cofactors(problem, ne, *impl, p, impl->Q_pp[p], impl->points[p], scratch);
+      point_cofactors(ne, *impl, p, impl->Q_pp[p], impl->points[p], scratch);
   }
   for (int p = 0; p < np; ++p) impl->point_index[ne.point_block(p)] = p;
   return impl;

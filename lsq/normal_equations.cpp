@@ -476,22 +476,4 @@ Eigen::VectorXd NormalEquations::back_substitute(const Problem& problem,
   return dx;
 }
 
-PointSystem NormalEquations::point_system(const Problem& problem, int p, double lambda) const {
-  Scratch s;
-  std::vector<double> E(E_begin_[p + 1] - E_begin_[p]);
-  PointCache cache;
-  PointSystem system;
-  linearize_point(problem, p, lambda, s, E.data(), cache, system.undamped_diagonal,
-                  system.min_equilibrated_pivot);
-  system.C_inverse = cache.C_inverse;
-  system.b = cache.b;
-  for (auto k = slot_begin_[p]; k < slot_begin_[p + 1]; ++k) {
-    const int ra = slots_[k].reduced;
-    system.reduced.push_back(ra);
-    system.E.emplace_back(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3>>(
-        E.data() + slots_[k].E_offset, S_.block_size(ra), 3));
-  }
-  return system;
-}
-
 }  // namespace alidade::lsq

@@ -24,8 +24,8 @@
 // Fixed components take an identity row and column (their correction is 0).
 // Each point's C^-1, b and couplings E from the last assembly are kept for
 // the back-substitution (3 n + 12 doubles per point with n its reduced
-// unknowns, growing linearly with the observations); the covariance
-// recomputes them.
+// unknowns, growing linearly with the observations); the covariance reads
+// them too.
 #pragma once
 
 #include "lsq/block_sparse_matrix.hpp"
@@ -37,17 +37,6 @@
 #include <vector>
 
 namespace alidade::lsq {
-
-// One eliminated block's normal-equation pieces at the current state.
-struct PointSystem {
-  Eigen::Matrix3d C_inverse = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  std::vector<int> reduced;                                 // reduced block indices touched, unique
-  std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>> E;  // coupling E_k = A_k^T A_p per entry
-                                                            // (C^-1: damped, priors, fixed rows)
-  Eigen::Vector3d undamped_diagonal = Eigen::Vector3d::Zero();
-  double min_equilibrated_pivot = 1.0;  // of the undamped C
-};
 
 class NormalEquations {
  public:
@@ -88,8 +77,20 @@ class NormalEquations {
   // The damping weight of a diagonal element: lambda * damping_weight(N_ii) is added.
   static double damping_weight(double diagonal);
 
-  // The normal-equation pieces of eliminated point p (lambda = 0 for the covariance).
-  PointSystem point_system(const Problem& problem, int p, double lambda) const;
+  // Eliminated point p's pieces of the last assemble() (with its damping;
+  // lambda = 0 for the covariance), read from the caches the
+  // back-substitution uses: C_p^-1, and the coupling E_k = A_k^T A_p (size
+  // of reduced block k x 3) for each reduced block it touches (its slots, in
+  // ascending reduced index).
+  const Eigen::Matrix3d& point_C_inverse(int p) const { return point_cache_[p].C_inverse; }
+  int point_slot_count(int p) const {
+    return static_cast<int>(slot_begin_[p + 1] - slot_begin_[p]);
+  }
+  int point_slot_reduced(int p, int k) const { return slots_[slot_begin_[p] + k].reduced; }
+  Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3>> point_coupling(int p, int k) const {
+    const Slot& slot = slots_[slot_begin_[p] + k];
+    return {E_values_.data() + E_begin_[p] + slot.E_offset, S_.block_size(slot.reduced), 3};
+  }
 
   double rank_tolerance = 1e-13;
 
