@@ -1,6 +1,8 @@
 // Normal-equation assembly with the Schur complement; see normal_equations.hpp.
 #include "lsq/normal_equations.hpp"
 
+#include "lsq/huge_pages.hpp"
+
 #include <omp.h>
 #include <Eigen/Cholesky>
 
@@ -173,7 +175,9 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
       }
     }
   }
-  E_values_.assign(E_begin_.back(), 0.0);
+  // Hundreds of megabytes for a large block: huge pages spare most of the
+  // page faults of their first touch.
+  assign_advised(E_values_, static_cast<std::size_t>(E_begin_.back()), 0.0);
   point_cache_.resize(points_.size());
   S_buffers_.resize(threads_ - 1);
   rhs_buffers_.resize(threads_ - 1);

@@ -2,7 +2,7 @@
 # The parser's sources are compiled into each target with coverage and
 # sanitizer instrumentation, so the targets need neither lsq nor models'
 # sources (the parser uses only the header-only models/block.hpp and
-# models/input_error.hpp).
+# models/input_error.hpp, and lsq/huge_pages.cpp).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "ALIDADE_FUZZ is ON but ${CMAKE_CXX_COMPILER_ID} is not clang: no fuzz targets")
   return()
@@ -11,12 +11,13 @@ endif()
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
 
 set(project_parser_sources
-  id_index.cpp huge_pages.cpp parameter_components.cpp project_parser.cpp quantity.cpp record.cpp
+  id_index.cpp parameter_components.cpp project_parser.cpp quantity.cpp record.cpp
   records_estimate.cpp records_observations.cpp records_points.cpp records_sensors.cpp
   records_settings.cpp reference_resolver.cpp source_position.cpp text_file.cpp tokenizer.cpp
   utf8.cpp)
 get_filename_component(alidade_root ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 list(TRANSFORM project_parser_sources PREPEND ${alidade_root}/io/)
+list(APPEND project_parser_sources ${alidade_root}/lsq/huge_pages.cpp)
 
 add_executable(project_parser_fuzz project_parser_fuzz.cpp ${project_parser_sources})
 target_include_directories(project_parser_fuzz PRIVATE ${alidade_root})

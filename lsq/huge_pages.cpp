@@ -1,4 +1,5 @@
-#include "io/huge_pages.hpp"
+// Transparent huge pages for large buffers; see huge_pages.hpp.
+#include "lsq/huge_pages.hpp"
 
 #include <cstdint>
 
@@ -6,7 +7,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace alidade::io {
+namespace alidade::lsq {
 
 void advise_huge_pages(const void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -21,4 +22,4 @@ void advise_huge_pages(const void* data, std::size_t bytes) {
 #endif
 }
 
-}  // namespace alidade::io
+}  // namespace alidade::lsq
