@@ -3,6 +3,7 @@
 
 #include "io/approximations.hpp"
 #include "io/direct_georeferencing.hpp"
+#include "io/observation_components.hpp"
 #include "lsq/adjustment.hpp"
 #include "lsq/covariance.hpp"
 #include "lsq/robust_weights.hpp"
@@ -347,6 +348,7 @@ void fill_observations(const models::BlockProblem& built, const models::Block& b
     observation.kind = built.source[i].kind;
     observation.index = built.source[i].index;
     describe_source(block, built.source[i], observation.photo, observation.point);
+    observation.components = observed_components(block, observation.kind, observation.index);
     const auto covariance = problem.covariance(i);
     const double factor = problem.variance_factor(record.group);
     for (int c = 0; c < problem.residual_size(i); ++c) {
@@ -367,6 +369,8 @@ void fill_observations(const models::BlockProblem& built, const models::Block& b
   }
 }
 
+// RMS per component of the full set of the group's kind (a gps group may mix
+// full, planimetric and height-only observations).
 void fill_groups(const lsq::Problem& problem, const std::vector<lsq::GroupStatistics>& statistics,
                  const AdjustmentResult& adjusted, std::vector<GroupResult>& groups) {
   std::vector<std::vector<double>> sum_squares(statistics.size());
@@ -374,16 +378,16 @@ void fill_groups(const lsq::Problem& problem, const std::vector<lsq::GroupStatis
   for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
     const auto& record = problem.observation(i);
     if (!record.active) continue;
-    const auto& residual = adjusted.observations[i].residual;
+    const ObservationResult& observation = adjusted.observations[i];
+    const size_t full = observation.kind == models::ObservationKind::image ? 2 : 3;
     auto& sums = sum_squares[record.group];
     auto& count = counts[record.group];
-    if (sums.size() < residual.size()) {
-      sums.resize(residual.size(), 0.0);
-      count.resize(residual.size(), 0);
-    }
-    for (size_t c = 0; c < residual.size(); ++c) {
-      sums[c] += residual[c] * residual[c];
-      ++count[c];
+    sums.resize(full, 0.0);
+    count.resize(full, 0);
+    for (size_t c = 0; c < observation.residual.size(); ++c) {
+      const auto component = static_cast<size_t>(observation.components[c]);
+      sums[component] += observation.residual[c] * observation.residual[c];
+      ++count[component];
     }
   }
   for (size_t g = 0; g < statistics.size(); ++g) {
@@ -394,7 +398,7 @@ void fill_groups(const lsq::Problem& problem, const std::vector<lsq::GroupStatis
     group.variance_factor = statistics[g].variance_factor;
     group.estimated_factor = statistics[g].estimated_factor;
     for (size_t c = 0; c < sum_squares[g].size(); ++c)
-      group.rms.push_back(counts[g][c] > 0 ? std::sqrt(sum_squares[g][c] / counts[g][c]) : 0.0);
+      group.rms.push_back(counts[g][c] > 0 ? std::sqrt(sum_squares[g][c] / counts[g][c]) : kNaN);
     groups.push_back(std::move(group));
   }
 }

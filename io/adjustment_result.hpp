@@ -35,6 +35,7 @@ struct ObservationResult {
   models::ObservationKind kind = models::ObservationKind::image;
   int index = 0;                 // into the block's images, gps, imu, or points (control)
   std::string photo, point;      // IDs (empty where not applicable)
+  std::vector<int> components;   // per residual row its component (io/observation_components.hpp)
   std::vector<double> residual;  // v = computed - observed, SI
   std::vector<double> sigma;     // a priori sigma incl. the group's variance factor, SI
   std::vector<double> redundancy, w, tau, gross_error, mdb, external;
@@ -49,7 +50,8 @@ struct GroupResult {
   double redundancy = 0;
   double variance_factor = 1;   // in use for the final adjustment
   double estimated_factor = 1;  // Foerstner estimate at the end
-  std::vector<double> rms;      // RMS of residuals per component (x,y / X,Y,Z / r,p,h), SI
+  std::vector<double> rms;      // RMS of residuals per component (x,y / X,Y,Z / r,p,h), SI;
+                                // NaN for a component no active observation of the group has
 };
 
 struct CheckpointResult {

@@ -116,7 +116,7 @@ class Approximator {
         ++done;
       } else {
         photo_failure_[p] =
-            "has no eo= and no GPS position with a full IMU attitude, and " + r.failure;
+            "has no eo= and no full GPS position with a full IMU attitude, and " + r.failure;
       }
     }
     return done;

@@ -2,11 +2,12 @@
 // them: Photo::eo for every photo and Point::approx for every tie point with
 // image observations and every control point with an unobserved coordinate.
 //
-// 1. A photo keeps its `eo=`; otherwise a photo with a GPS position and a
-//    full IMU attitude is oriented from them with the mount's lever arm and
-//    boresight (io/gps_imu_orientation.hpp). Photos with neither (a GPS
-//    position alone, or an IMU attitude without heading, included) are left
-//    to space resection.
+// 1. A photo keeps its `eo=`; otherwise a photo with a GPS position of all
+//    three coordinates and a full IMU attitude is oriented from them with the
+//    mount's lever arm and boresight (io/gps_imu_orientation.hpp). Photos with
+//    neither (a GPS position alone, a planimetric or height-only GPS
+//    position, or an IMU attitude without heading, included) are left to
+//    space resection.
 // 2. Known points: points with an approximation (Point::approx, e.g.
 //    `point ID X Y Z`) and control points with all three coordinates given.
 //    Check points and their image observations are never used.

@@ -2,8 +2,8 @@
 // 3.2 Figure 10): ground coordinates from oriented photos by forward
 // intersection, compared with given coordinates.
 //
-// direct_georeferencing(block): every photo with a GPS position and a full
-// IMU attitude is oriented from them and the block's known auxiliary
+// direct_georeferencing(block): every photo with a GPS position of all three
+// coordinates and a full IMU attitude is oriented from them and the block's known auxiliary
 // parameters only (lever arm, boresight, synchronisation; drifts zero, datum
 // the identity: io/gps_imu_orientation.hpp), without any adjustment; every
 // point is then forward intersected from these photos

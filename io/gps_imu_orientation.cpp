@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 
 namespace alidade::io {
 
@@ -19,8 +20,8 @@ constexpr int kAttitudeMaxSteps = 5;
 constexpr int kPositionSteps = 3;
 
 // Antenna velocity of photo p (frame axes, m/s) as the problem builder takes
-// it: `v=`, else the central difference of the strip neighbours' GPS
-// positions, else zero.
+// it: `v=`, else per component the central difference of the strip
+// neighbours' GPS positions where both observe it, else zero.
 Eigen::Vector3d antenna_velocity_m_s(const models::Block& block, int p,
                                      const std::vector<int>& gps_of_photo) {
   const auto& photo = block.photos[p];
@@ -37,8 +38,17 @@ Eigen::Vector3d antenna_velocity_m_s(const models::Block& block, int p,
   const double dt_s = block.photos[after].t_s - block.photos[before].t_s;
   if (before == after || dt_s == 0 || gps_of_photo[before] < 0 || gps_of_photo[after] < 0)
     return Eigen::Vector3d::Zero();
-  return (block.gps[gps_of_photo[after]].position_m - block.gps[gps_of_photo[before]].position_m) /
-         dt_s;
+  const auto& gps_before = block.gps[gps_of_photo[before]];
+  const auto& gps_after = block.gps[gps_of_photo[after]];
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 3; ++c)
+    if (gps_before.observed[c] && gps_after.observed[c])
+      v[c] = (gps_after.position_m[c] - gps_before.position_m[c]) / dt_s;
+  return v;
+}
+
+bool all_observed(const std::array<bool, 3>& observed) {
+  return observed[0] && observed[1] && observed[2];
 }
 
 // omega, phi, kappa of the camera from one IMU observation of all three angles.
@@ -95,15 +105,14 @@ std::vector<std::optional<ExteriorOrientation>> eo_from_gps_imu(const models::Bl
   const int photos = static_cast<int>(block.photos.size());
   std::vector<int> gps_of_photo(photos, -1), imu_of_photo(photos, -1);
   for (int g = 0; g < static_cast<int>(block.gps.size()); ++g) gps_of_photo[block.gps[g].photo] = g;
-  for (int k = 0; k < static_cast<int>(block.imu.size()); ++k) {
-    const auto& observed = block.imu[k].observed;
-    if (observed[0] && observed[1] && observed[2]) imu_of_photo[block.imu[k].photo] = k;
-  }
+  for (int k = 0; k < static_cast<int>(block.imu.size()); ++k)
+    if (all_observed(block.imu[k].observed)) imu_of_photo[block.imu[k].photo] = k;
   std::vector<std::optional<ExteriorOrientation>> eo(photos);
   for (int p = 0; p < photos; ++p) {
     if (gps_of_photo[p] < 0 || imu_of_photo[p] < 0) continue;
-    const auto& mount = block.mounts[block.photos[p].mount];
     const auto& gps = block.gps[gps_of_photo[p]];
+    if (!all_observed(gps.observed)) continue;  // no full antenna position: no X0
+    const auto& mount = block.mounts[block.photos[p].mount];
     const Eigen::Vector3d opk =
         attitude_rad(block, mount, block.imu[imu_of_photo[p]], gps.position_m);
     const Eigen::Vector3d velocity_m_s =

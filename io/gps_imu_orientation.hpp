@@ -25,9 +25,12 @@
 // the GPS positions of the neighbouring exposures of its strip, as the
 // problem builder takes it (needed only when dt is not zero).
 //
-// A photo is oriented when it has a GPS observation and an IMU observation
-// of all three angles (the last of each when there are several, the GPS
-// position the problem builder also takes as the IMU reference position).
+// A photo is oriented when it has a GPS observation of all three
+// coordinates and an IMU observation of all three angles (the last of each
+// when there are several, the GPS position the problem builder also takes as
+// the IMU reference position). A GPS observation lacking a coordinate
+// (planimetric or height only) does not give the antenna position, so its
+// photo is not oriented here; its unobserved coordinates are never read.
 #pragma once
 
 #include "io/collinearity.hpp"
@@ -39,7 +42,7 @@
 namespace alidade::io {
 
 // Per photo of the block: its exterior orientation from GPS and IMU, absent
-// when the photo lacks a GPS position or a full IMU attitude.
+// when the photo lacks a full GPS position or a full IMU attitude.
 std::vector<std::optional<ExteriorOrientation>> eo_from_gps_imu(const models::Block& block);
 
 }  // namespace alidade::io

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 namespace alidade::io {
@@ -33,6 +34,27 @@ template <typename Vector>
 std::string sigma_key(const Vector& sigma) {
   if ((sigma.array() < 0).any()) return {};
   return " sigma=" + vector(sigma.data(), static_cast<int>(sigma.size()));
+}
+
+// The three values of a gps or imu record, `-` where not observed, and
+// sigma= when every observed component has its own sigma (`-` for the others).
+std::string observed_values(const Eigen::Vector3d& values, const Eigen::Vector3d& sigma,
+                            const std::array<bool, 3>& observed) {
+  std::string text;
+  bool own_sigmas = true;
+  for (int i = 0; i < 3; ++i) {
+    text += ' ';
+    text += observed[i] ? number(values[i]) : "-";
+    if (observed[i] && sigma[i] < 0) own_sigmas = false;
+  }
+  if (own_sigmas) {
+    text += " sigma=";
+    for (int i = 0; i < 3; ++i) {
+      if (i) text += ',';
+      text += observed[i] ? number(sigma[i]) : "-";
+    }
+  }
+  return text;
 }
 
 void write_header(const models::Block& block, std::ostream& out) {
@@ -122,23 +144,11 @@ void write_observations(const models::Block& block, std::ostream& out) {
                        block.points[image.point].id, number(image.xy_m.x()), number(image.xy_m.y()),
                        sigma_key(image.sigma_m));
   for (const models::GpsObservation& gps : block.gps)
-    out << fmt::format("gps {} {} {} {}{}\n", block.photos[gps.photo].id,
-                       number(gps.position_m.x()), number(gps.position_m.y()),
-                       number(gps.position_m.z()), sigma_key(gps.sigma_m));
-  for (const models::ImuObservation& imu : block.imu) {
-    out << "imu " << block.photos[imu.photo].id;
-    bool own_sigmas = true;
-    for (int i = 0; i < 3; ++i) {
-      out << ' ' << (imu.observed[i] ? number(imu.rph_rad[i]) : "-");
-      if (imu.observed[i] && imu.sigma_rad[i] < 0) own_sigmas = false;
-    }
-    if (own_sigmas) {
-      out << " sigma=";
-      for (int i = 0; i < 3; ++i)
-        out << (i ? "," : "") << (imu.observed[i] ? number(imu.sigma_rad[i]) : "-");
-    }
-    out << '\n';
-  }
+    out << "gps " << block.photos[gps.photo].id
+        << observed_values(gps.position_m, gps.sigma_m, gps.observed) << '\n';
+  for (const models::ImuObservation& imu : block.imu)
+    out << "imu " << block.photos[imu.photo].id
+        << observed_values(imu.rph_rad, imu.sigma_rad, imu.observed) << '\n';
 }
 
 std::string scope_name(models::DriftScope scope) {

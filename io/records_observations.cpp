@@ -57,11 +57,18 @@ void read_gps(Record& record, const Units& units, ParseState& state) {
   models::GpsObservation gps;
   const std::string_view photo = record.id(0);
   for (std::size_t i = 0; i < 3; ++i) {
-    gps.position_m[static_cast<Eigen::Index>(i)] =
-        parse_quantity(record.field(i + 1), Kind::length, units, at);
+    const auto coordinate = parse_observed_quantity(record.field(i + 1), Kind::length, units, at);
+    gps.observed[i] = coordinate.has_value();
+    if (coordinate) gps.position_m[static_cast<Eigen::Index>(i)] = *coordinate;
   }
-  const auto sigma = sigma_key<3>(record, Kind::length, units, false);
-  if (sigma[0]) gps.sigma_m = {*sigma[0], *sigma[1], *sigma[2]};
+  const auto sigma = sigma_key<3>(record, Kind::length, units, true);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (record.key("sigma") && !sigma[i]) gps.observed[i] = false;  // sigma `-`: not observed
+    if (sigma[i]) gps.sigma_m[static_cast<Eigen::Index>(i)] = *sigma[i];
+  }
+  if (gps.observed == std::array{false, false, false}) {
+    record.fail("gps observes no coordinate", record.field(0));
+  }
   record.finish();
   gps.where = at.location();
   state.block.gps.push_back(std::move(gps));

@@ -17,8 +17,6 @@ void heading(std::ostream& out, const std::string& title);
 // Writes `text` without trailing blanks, and a newline.
 void write_line(std::ostream& out, const std::string& text);
 
-// Component labels of an observation kind: x y / X Y Z / roll pitch heading.
-const char* component_label(models::ObservationKind kind, int component);
 // A residual-type quantity of `kind` in natural units (um, m, arcsec) and its unit.
 double natural_value(models::ObservationKind kind, double si);
 const char* natural_unit(models::ObservationKind kind);

@@ -3,9 +3,11 @@
 #include "io/report_sections.hpp"
 
 #include "io/angle_format.hpp"
+#include "io/observation_components.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <cmath>
 
 #include <string_view>
 
@@ -41,16 +43,6 @@ void heading(std::ostream& out, const std::string& title) {
 
 void write_line(std::ostream& out, const std::string& text) {
   out << text.substr(0, text.find_last_not_of(' ') + 1) << '\n';
-}
-
-const char* component_label(models::ObservationKind kind, int component) {
-  static const char* const kImage[] = {"x", "y"};
-  static const char* const kXyz[] = {"X", "Y", "Z"};
-  static const char* const kRph[] = {"roll", "pitch", "heading"};
-  if (component < 0) return "?";
-  if (kind == models::ObservationKind::image) return component < 2 ? kImage[component] : "?";
-  if (component > 2) return "?";
-  return kind == models::ObservationKind::imu ? kRph[component] : kXyz[component];
 }
 
 double natural_value(models::ObservationKind kind, double si) {
@@ -183,9 +175,14 @@ void write_residual_rms(const AdjustmentResult& r, std::ostream& out) {
     const auto kind = group_kind(g.name);
     const int decimals = natural_unit(kind) == std::string_view("m") ? 3 : 2;
     std::string line = fmt::format("{:<20}", g.name);
-    for (std::size_t c = 0; c < g.rms.size(); ++c)
-      line += fmt::format(" {:>8} {:>9.{}f} {:<6}", component_label(kind, static_cast<int>(c)),
-                          natural_value(kind, g.rms[c]), decimals, natural_unit(kind));
+    for (std::size_t c = 0; c < g.rms.size(); ++c) {
+      const char* name = component_name(kind, static_cast<int>(c));
+      if (std::isnan(g.rms[c]))  // no observation of the group has this component
+        line += fmt::format(" {:>8} {:>9} {:<6}", name, "-", "");
+      else
+        line += fmt::format(" {:>8} {:>9.{}f} {:<6}", name, natural_value(kind, g.rms[c]), decimals,
+                            natural_unit(kind));
+    }
     write_line(out, line);
   }
 }

@@ -2,6 +2,8 @@
 // paper's Table 1), data-snooping rejections and the largest residuals.
 #include "io/report_sections.hpp"
 
+#include "io/observation_components.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -88,7 +90,7 @@ void write_largest_residuals(const AdjustmentResult& r, std::ostream& out) {
     write_line(
         out, fmt::format("{:<8} {:<12} {:<16} {:<8} {:>12.3f} {:>8.2f} {:>7.3f} {:>12.3f} {:<7} {}",
                          models::observation_kind_name(o.kind), o.photo.empty() ? "-" : o.photo,
-                         o.point.empty() ? "-" : o.point, component_label(o.kind, c),
+                         o.point.empty() ? "-" : o.point, component_name(o.kind, o.components[c]),
                          natural_value(o.kind, o.residual[c]), at(o.w, c), at(o.redundancy, c),
                          natural_value(o.kind, at(o.mdb, c)), natural_unit(o.kind),
                          o.rejected ? "rejected" : ""));

@@ -1,6 +1,8 @@
 // result.json (see result_json.hpp).
 #include "io/result_json.hpp"
 
+#include "io/observation_components.hpp"
+
 namespace alidade::io {
 namespace {
 
@@ -30,12 +32,20 @@ json parameters_json(const AdjustmentResult& result) {
   return parameters;
 }
 
+// Names of the residual rows: "x", "y"; "X", "Y", "Z"; "roll", ... (observed only).
+json component_names(const ObservationResult& observation) {
+  json names = json::array();
+  for (const int c : observation.components) names.push_back(component_name(observation.kind, c));
+  return names;
+}
+
 json observations_json(const AdjustmentResult& result) {
   json observations = json::array();
   for (const auto& observation : result.observations)
     observations.push_back({{"kind", models::observation_kind_name(observation.kind)},
                             {"photo", observation.photo},
                             {"point", observation.point},
+                            {"components", component_names(observation)},
                             {"residual", observation.residual},
                             {"sigma", observation.sigma},
                             {"redundancy", observation.redundancy},

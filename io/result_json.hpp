@@ -3,9 +3,11 @@
 // iterations, sigma0, redundancy, global_test, groups, parameters,
 // correlations, observations (kind, photo, point, residual, redundancy, w,
 // mdb, rejected), checkpoints. Extra keys: project, title, termination and
-// message (why the adjustment stopped), groups' estimated_factor and rms,
-// parameters' t_value and auxiliary, observations' sigma, tau and
-// block_test, checkpoints' rays and failure, rejections, tests (F-tests of
+// message (why the adjustment stopped), groups' estimated_factor and rms
+// (per component of the group's kind, null for one no observation has),
+// parameters' t_value and auxiliary, observations' components (the names of
+// their residual rows: x, y; the observed of X, Y, Z or roll, pitch,
+// heading), sigma, tau and block_test, checkpoints' rays and failure, rejections, tests (F-tests of
 // auxiliary blocks: hypothesis, parameters, statistic, critical, p_value,
 // rejected), and
 // auxiliary_cofactors {names, matrix} (null where a cofactor is not

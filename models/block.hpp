@@ -101,6 +101,7 @@ struct ImageObservation {
 struct GpsObservation {
   int photo = -1;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // antenna, frame coordinates
+  std::array<bool, 3> observed{true, true, true};        // X, Y, Z; unobserved ones not read
   Eigen::Vector3d sigma_m = Eigen::Vector3d::Constant(-1);
   SourceLocation where;
 };

@@ -247,9 +247,10 @@ class Builder {
     return 0.0;
   }
 
-  // Antenna velocity for the synchronisation term: given `v=`, or the
-  // central difference of the GPS positions of the neighbouring exposures of
-  // the same strip.
+  // Antenna velocity for the synchronisation term: given `v=`, or per
+  // component the central difference of the GPS positions of the
+  // neighbouring exposures of the same strip, zero where a neighbour has no
+  // GPS observation of that component.
   Eigen::Vector3d velocity(int photo) const {
     const auto& p = block_.photos[photo];
     if (p.velocity_m_s) return *p.velocity_m_s;
@@ -262,9 +263,28 @@ class Builder {
     const double dt = block_.photos[after].t_s - block_.photos[before].t_s;
     if (before == after || dt == 0 || gps_of_photo_[before] < 0 || gps_of_photo_[after] < 0)
       return Eigen::Vector3d::Zero();
-    return (block_.gps[gps_of_photo_[after]].position_m -
-            block_.gps[gps_of_photo_[before]].position_m) /
-           dt;
+    const auto& gps_before = block_.gps[gps_of_photo_[before]];
+    const auto& gps_after = block_.gps[gps_of_photo_[after]];
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (int c = 0; c < 3; ++c)
+      if (gps_before.observed[c] && gps_after.observed[c])
+        v[c] = (gps_after.position_m[c] - gps_before.position_m[c]) / dt;
+    return v;
+  }
+
+  // The photo's antenna position where its GPS observes it, else (per
+  // component) the approximate projection centre: the reference position of
+  // the utm lever-arm scale (gps_observation.hpp) and of the IMU attitude
+  // axes (imu_observation.hpp), constants of an observation that change
+  // negligibly over the metres between the two.
+  Eigen::Vector3d reference_position(int photo) const {
+    const auto& eo = *block_.photos[photo].eo;
+    Eigen::Vector3d p(eo[0], eo[1], eo[2]);
+    if (gps_of_photo_[photo] < 0) return p;
+    const auto& gps = block_.gps[gps_of_photo_[photo]];
+    for (int c = 0; c < 3; ++c)
+      if (gps.observed[c]) p[c] = gps.position_m[c];
+    return p;
   }
 
   void add_gps_observations() {
@@ -285,12 +305,19 @@ class Builder {
       std::sort(list.begin(), list.end(),
                 [&](int a, int b) { return block_.photos[a].t_s < block_.photos[b].t_s; });
 
-    const auto model = problem.add_model(std::make_shared<GpsObservationModel>(block_.frame));
+    std::map<std::array<bool, 3>, lsq::ModelId> model_of_mask;
     const auto scope = block_.gps_drift.scope;
     out_.gps_observation.assign(block_.gps.size(), -1);
     for (size_t g = 0; g < block_.gps.size(); ++g) {
       const auto& obs = block_.gps[g];
       const auto& photo = block_.photos[obs.photo];
+      auto found = model_of_mask.find(obs.observed);
+      if (found == model_of_mask.end())
+        found =
+            model_of_mask
+                .emplace(obs.observed,
+                         problem.add_model(make_gps_observation_model(block_.frame, obs.observed)))
+                .first;
       const int s = scope_index(scope, photo, obs.where);
       const lsq::BlockId blocks[6] = {out_.photo[obs.photo],
                                       out_.lever[photo.mount],
@@ -299,18 +326,15 @@ class Builder {
                                       out_.datum,
                                       out_.sync[photo.mount]};
       const Eigen::Vector3d v = velocity(obs.photo);
-      const double data[7] = {obs.position_m.x(),
-                              obs.position_m.y(),
-                              obs.position_m.z(),
-                              photo.t_s - reference_time(scope, photo),
-                              v.x(),
-                              v.y(),
-                              v.z()};
-      const double sigmas[3] = {or_default(obs.sigma_m.x(), block_.sigmas.gps_m),
-                                or_default(obs.sigma_m.y(), block_.sigmas.gps_m),
-                                or_default(obs.sigma_m.z(), block_.sigmas.gps_m)};
+      const Eigen::Vector3d antenna = reference_position(obs.photo);
+      const double data[7] = {
+          antenna.x(), antenna.y(), antenna.z(), photo.t_s - reference_time(scope, photo),
+          v.x(),       v.y(),       v.z()};
+      std::vector<double> sigmas;
+      for (int c = 0; c < 3; ++c)
+        if (obs.observed[c]) sigmas.push_back(or_default(obs.sigma_m[c], block_.sigmas.gps_m));
       out_.gps_observation[g] =
-          problem.add_observation_sigmas(model, blocks, data, sigmas, out_.gps_group);
+          problem.add_observation_sigmas(found->second, blocks, data, sigmas, out_.gps_group);
       record(ObservationKind::gps, static_cast<int>(g));
     }
   }
@@ -332,10 +356,7 @@ class Builder {
       const int s = scope_index(scope, photo, obs.where);
       const lsq::BlockId blocks[4] = {out_.photo[obs.photo], out_.boresight[photo.mount],
                                       out_.imu_offset[s], out_.imu_rate[s]};
-      const Eigen::Vector3d p_ref =
-          gps_of_photo_[obs.photo] >= 0
-              ? block_.gps[gps_of_photo_[obs.photo]].position_m
-              : Eigen::Vector3d((*photo.eo)[0], (*photo.eo)[1], (*photo.eo)[2]);
+      const Eigen::Vector3d p_ref = reference_position(obs.photo);
       const double data[7] = {obs.rph_rad.x(), obs.rph_rad.y(),
                               obs.rph_rad.z(), photo.t_s - reference_time(scope, photo),
                               p_ref.x(),       p_ref.y(),

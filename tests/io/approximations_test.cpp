@@ -234,3 +234,31 @@ TEST_CASE("approximations: a height-only control point without image points is a
     CHECK(what.find("no image points") != std::string::npos);
   }
 }
+
+TEST_CASE(
+    "approximations: a photo with height-only GPS is resected, its unobserved GPS "
+    "coordinates never read",
+    "[approximations]") {
+  // The block of the round-by-round case, with photos 2 and 3 keeping their
+  // IMU and a height-only GPS whose unobserved E, N hold values 1e6 m off:
+  // used as a full position they would put the photos 1e6 m away. Without a
+  // full antenna position they are resected exactly as without GPS/IMU, to
+  // the same tolerances.
+  const FrameKind kind = GENERATE(FrameKind::local, FrameKind::utm);
+  INFO("frame " << frame_name(kind));
+  BlockSpec spec;
+  spec.frame = kind;
+  SyntheticBlock s = make_block(spec);
+  for (auto& gps : s.block.gps)
+    if (gps.photo == 2 || gps.photo == 3) {
+      gps.observed = {false, false, true};
+      gps.position_m.x() += 1e6;
+      gps.position_m.y() -= 1e6;
+    }
+  compute_approximations(s.block);
+  const EoError e = largest_eo_error(s);
+  INFO("eo error " << std::scientific << e.position_m << " m, " << e.angle_rad << " rad");
+  CHECK(e.position_m < 2e-6);
+  CHECK(e.angle_rad < 2e-9);
+  CHECK_NOTHROW(models::build_problem(s.block));
+}

@@ -222,3 +222,19 @@ TEST_CASE("check points after an adjustment: intersected with the photos' eo and
     }
   }
 }
+
+TEST_CASE("direct georeferencing: a photo whose GPS lacks a coordinate is not oriented",
+          "[direct_georeferencing]") {
+  BlockSpec spec;
+  spec.frame = FrameKind::local;
+  SyntheticBlock s = make_block(spec);
+  REQUIRE(s.block.gps.size() > 2);
+  s.block.gps[1].observed = {true, true, false};   // planimetric only
+  s.block.gps[2].observed = {false, false, true};  // height only
+  const DirectGeoreferencing dg = direct_georeferencing(s.block);
+  for (int p = 0; p < static_cast<int>(s.block.photos.size()); ++p) {
+    INFO("photo " << p);
+    const bool partial = p == s.block.gps[1].photo || p == s.block.gps[2].photo;
+    CHECK(dg.eo[p].has_value() == !partial);
+  }
+}

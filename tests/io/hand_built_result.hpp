@@ -130,6 +130,7 @@ inline io::AdjustmentResult hand_built_result() {
     o.kind = ObservationKind::imu;
     o.index = i;
     o.photo = b.photos[i].id;
+    o.components = {0, 1, 2};
     const double heading = (i == 4 ? 95.0 : 20.0 * (i - 2.5));
     o.residual = {rad_from_arcsec(3.0 * (i - 2)), rad_from_arcsec(-2.0 * (i - 3)),
                   rad_from_arcsec(heading)};
@@ -144,6 +145,7 @@ inline io::AdjustmentResult hand_built_result() {
   image.index = 7;
   image.photo = "p3";
   image.point = "t2";
+  image.components = {0, 1};
   image.residual = {12.5e-6, -1.5e-6};
   image.sigma = {5e-6, 5e-6};
   image.redundancy = {0.62, 0.55};

@@ -350,6 +350,30 @@ TEST_CASE("not observed: '-' in coordinates and sigmas") {
              Catch::Contains("test.adj:5: imu observes no angle"));
 }
 
+TEST_CASE("not observed: '-' in gps coordinates and sigmas") {
+  const Block block = parse(kPrelude +
+                            "photo 1002 mount=m1 t=1\n"
+                            "photo 1003 mount=m1 t=2\n"
+                            "gps 1001 - - 1000.5\n"
+                            "gps 1002 10 20 30 sigma=0.02,0.02,-\n"
+                            "gps 1003 10 - 30 sigma=0.03,-,0.05\n");
+  REQUIRE(block.gps.size() == 3);
+  CHECK(block.gps[0].observed == std::array{false, false, true});
+  CHECK(block.gps[0].position_m.z() == exactly(1000.5));
+  CHECK(block.gps[0].sigma_m.z() < 0);  // no sigma=: the group default applies
+  CHECK(block.gps[1].observed == std::array{true, true, false});
+  CHECK(block.gps[1].sigma_m.y() == exactly(0.02));
+  CHECK(block.gps[2].observed == std::array{true, false, true});
+  CHECK(block.gps[2].sigma_m.x() == exactly(0.03));
+  CHECK(block.gps[2].sigma_m.z() == exactly(0.05));
+  CHECK_THAT(error_of(kPrelude + "gps 1001 - - -\n"),
+             Catch::Contains("test.adj:5: gps observes no coordinate"));
+  CHECK_THAT(error_of(kPrelude + "gps 1001 1 2 - sigma=-,-,0.1\n"),
+             Catch::Contains("test.adj:5: gps observes no coordinate"));
+  CHECK_THAT(error_of(kPrelude + "gps 1001 1 2 3 sigma=-\n"),
+             Catch::Contains("test.adj:5: gps observes no coordinate"));
+}
+
 TEST_CASE("quoted strings, comments, blanks, CRLF and a byte order mark") {
   const Block block = parse(
       "\xEF\xBB\xBF# comment line\r\n"

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -73,6 +74,35 @@ TEST_CASE("report gives RMS of residuals in natural units") {
   CHECK(has(text, "3.70 um"));
   CHECK(has(text, "0.082 m"));
   CHECK(has(text, "27.40 arcsec"));
+}
+
+TEST_CASE("report labels the components of height-only GPS observations") {
+  AdjustmentResult result = alidade::test::hand_built_result();
+  for (auto& group : result.groups)
+    if (group.name == "gps") group.rms = {std::nan(""), std::nan(""), 0.125};
+  ObservationResult height;
+  height.kind = alidade::models::ObservationKind::gps;
+  height.photo = "p2";
+  height.components = {2};
+  height.residual = {0.375};
+  height.sigma = {0.05};
+  height.redundancy = {0.8};
+  height.w = {9.5};  // the largest |w|: first in the list
+  height.mdb = {0.23};
+  result.observations.push_back(height);
+  const auto text = report_of(result);
+  const auto rms = text.find("RMS of residuals");
+  REQUIRE(rms != std::string::npos);
+  const auto line_start = text.find("\ngps ", rms);
+  REQUIRE(line_start != std::string::npos);
+  const std::string line =
+      text.substr(line_start + 1, text.find('\n', line_start + 1) - line_start);
+  CHECK(has(line, "X         -"));
+  CHECK(has(line, "Y         -"));
+  CHECK(has(line, "Z     0.125 m"));
+  const auto largest = text.find("Largest residuals");
+  REQUIRE(largest != std::string::npos);
+  CHECK(has(text.substr(largest), "gps      p2           -                Z"));
 }
 
 TEST_CASE("report lists check points with their RMS, correlations, rejections, largest residuals") {

@@ -2,7 +2,9 @@
 // io/project_writer on a small simulated block: the result converges, its
 // JSON has the keys of FORMAT.md section 3 with consistent values, the
 // residual file has one line per component, and a written project parses
-// back to a block that adjusts to the same sigma0.
+// back to a block that adjusts to the same sigma0, also with GPS records
+// that leave coordinates unobserved (`-`), whose residuals, redundancy and
+// outputs hold only the observed components.
 #include "io/result_json.hpp"
 #include "io/adjust_block.hpp"
 #include "io/project_parser.hpp"
@@ -29,6 +31,18 @@ models::SimulatedBlock small_block() {
   spec.check_points = 3;
   models::SimulatedBlock simulated = models::simulate(spec);
   simulated.block.estimates.push_back({"mount.m1.boresight", std::nullopt, {}});
+  return simulated;
+}
+
+// The small block with the GPS of photos 0..3 height only and of photos 4, 5
+// planimetric with their own sigmas (`-` for Z).
+models::SimulatedBlock partial_gps_block() {
+  models::SimulatedBlock simulated = small_block();
+  for (int i = 0; i < 4; ++i) simulated.block.gps[i].observed = {false, false, true};
+  for (int i = 4; i < 6; ++i) {
+    simulated.block.gps[i].observed = {true, true, false};
+    simulated.block.gps[i].sigma_m = {0.04, 0.04, -1};
+  }
   return simulated;
 }
 
@@ -135,6 +149,85 @@ TEST_CASE("a written project parses back and adjusts to the same sigma0", "[io][
   REQUIRE(read_back.summary.converged());
   CHECK(read_back.summary.sigma0 == Approx(direct.summary.sigma0).epsilon(1e-9));
   CHECK(read_back.summary.redundancy == direct.summary.redundancy);
+}
+
+TEST_CASE("gps with unobserved coordinates round-trips through the writer",
+          "[io][project_writer]") {
+  const models::Block block = partial_gps_block().block;
+  std::ostringstream project;
+  io::write_project(block, project);
+  CHECK_THAT(project.str(), Catch::Contains("gps " + block.photos[0].id + " - - "));
+  CHECK_THAT(project.str(), Catch::Contains(" sigma=0.04,0.04,-\n"));
+  const models::Block parsed = io::parse_project_text(project.str(), "written.adj");
+  REQUIRE(parsed.gps.size() == block.gps.size());
+  for (std::size_t i = 0; i < block.gps.size(); ++i) {
+    INFO("gps " << i);
+    CHECK(parsed.gps[i].observed == block.gps[i].observed);
+    for (int c = 0; c < 3; ++c)
+      if (block.gps[i].observed[c]) {
+        CHECK(parsed.gps[i].position_m[c] == block.gps[i].position_m[c]);
+        CHECK(parsed.gps[i].sigma_m[c] == block.gps[i].sigma_m[c]);
+      }
+  }
+  std::ostringstream again;
+  io::write_project(parsed, again);
+  CHECK(again.str() == project.str());
+}
+
+TEST_CASE("height-only and planimetric GPS: only the observed components count",
+          "[io][adjust_block]") {
+  const models::SimulatedBlock simulated = small_block();
+  const models::SimulatedBlock partial = partial_gps_block();
+  const io::AdjustmentResult full = io::adjust_block(simulated.block, options());
+  const io::AdjustmentResult result = io::adjust_block(partial.block, options());
+  INFO(result.summary.message);
+  REQUIRE(full.summary.converged());
+  REQUIRE(result.summary.converged());
+  // The same unknowns; 4 height-only GPS lose 2 components each, 2
+  // planimetric ones 1 each.
+  const std::int64_t dropped = 4 * 2 + 2 * 1;
+  CHECK(result.summary.redundancy == full.summary.redundancy - dropped);
+  CHECK(result.summary.observations == full.summary.observations - dropped);
+  const auto gps_group = std::find_if(result.groups.begin(), result.groups.end(),
+                                      [](const io::GroupResult& g) { return g.name == "gps"; });
+  REQUIRE(gps_group != result.groups.end());
+  CHECK(gps_group->count == static_cast<std::int64_t>(3 * partial.block.gps.size()) - dropped);
+  REQUIRE(gps_group->rms.size() == 3);
+  for (const double rms : gps_group->rms) CHECK(std::isfinite(rms));
+
+  const auto gps_observation = [&](int index) {
+    const auto found =
+        std::find_if(result.observations.begin(), result.observations.end(),
+                     [&](const io::ObservationResult& o) {
+                       return o.kind == models::ObservationKind::gps && o.index == index;
+                     });
+    REQUIRE(found != result.observations.end());
+    return *found;
+  };
+  const io::ObservationResult height = gps_observation(0);
+  CHECK(height.components == std::vector<int>{2});
+  REQUIRE(height.residual.size() == 1);
+  // The redundancy number of a height-only GPS observation is a share of
+  // one component: within (0, 1].
+  CHECK(height.redundancy[0] > 0);
+  CHECK(height.redundancy[0] <= 1);
+  CHECK(gps_observation(4).components == std::vector<int>{0, 1});
+  CHECK(gps_observation(9).components == std::vector<int>{0, 1, 2});
+
+  const nlohmann::ordered_json json = io::result_json(result);
+  bool found_height = false;
+  for (const auto& o : json["observations"])
+    if (o["kind"] == "gps" && o["photo"] == partial.block.photos[0].id) {
+      CHECK(o["components"] == nlohmann::ordered_json::array({"Z"}));
+      CHECK(o["residual"].size() == 1);
+      found_height = true;
+    }
+  CHECK(found_height);
+  std::ostringstream csv;
+  io::write_residuals_csv(result, csv);
+  const std::string prefix = "gps," + partial.block.photos[0].id + ",,";
+  CHECK_THAT(csv.str(), Catch::Contains(prefix + "Z,"));
+  CHECK_THAT(csv.str(), !Catch::Contains(prefix + "X,"));
 }
 
 TEST_CASE("data snooping rejects a gross GPS error", "[io][adjust_block]") {

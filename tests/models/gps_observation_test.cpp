@@ -188,3 +188,85 @@ TEST_CASE("gps observation: Jacobians equal central differences", "[gps_observat
     check_jacobians(c, tolerances);
   }
 }
+
+TEST_CASE("gps observation: a partial mask keeps the observed rows of the full observation",
+          "[gps_observation]") {
+  // Same data and state as the hand-computed case: residual (0.001, 0.00201, 0.01).
+  const GpsState s{{100, 200, 1000, 0, 0, std::numbers::pi / 2},
+                   {1, 0, 0},
+                   {0.1, 0, 0},
+                   {0, 0.01, 0},
+                   {0, 0, 0, 1e-5, 0, 0, 0},
+                   {0.001}};
+  const std::vector<double> data{100.15, 201.1, 1000, 10, 50, 0, 0};
+  const auto blocks = s.blocks();
+  std::array<const double*, 6> pointers;
+  for (int i = 0; i < 6; ++i) pointers[i] = blocks[i].data();
+  const Frame frame = make_frame(FrameKind::local);
+
+  const auto height = make_gps_observation_model(frame, {false, false, true});
+  const auto planimetric = make_gps_observation_model(frame, {true, true, false});
+  const auto full = make_gps_observation_model(frame, {true, true, true});
+  CHECK(height->residual_size() == 1);
+  CHECK(planimetric->residual_size() == 2);
+  CHECK(full->residual_size() == 3);
+  // All three observed: the model the engine always had (fixed size 3).
+  CHECK(dynamic_cast<const GpsObservationModel*>(full.get()) != nullptr);
+
+  double r_height[1], r_planimetric[2];
+  REQUIRE(height->evaluate(data.data(), pointers.data(), r_height, nullptr));
+  REQUIRE(planimetric->evaluate(data.data(), pointers.data(), r_planimetric, nullptr));
+  // The rows are computed by the same expression as the full residual: equal
+  // to rounding (1e-13 m); tolerance 1e-11 m as above.
+  CHECK(std::abs(r_height[0] - 0.01) < 1e-11);
+  CHECK(std::abs(r_planimetric[0] - 0.001) < 1e-11);
+  CHECK(std::abs(r_planimetric[1] - 0.00201) < 1e-11);
+}
+
+TEST_CASE(
+    "gps observation: Jacobians of height-only and planimetric observations equal central "
+    "differences",
+    "[gps_observation]") {
+  using alidade::models::test::check_jacobians;
+  using alidade::models::test::compare_jacobians;
+  // Steps and tolerances as for the full observation above: the rows kept
+  // are rows of the full residual, so their truncation and rounding errors
+  // are bounded by the same terms (position 1 m, angles 1e-5 rad: 1e-9;
+  // linear blocks: rounding only, 1e-9; datum scale and rotation times
+  // 6.4e6 m: 5e-3).
+  const std::vector<std::vector<double>> steps{{1, 1, 1, 1e-5, 1e-5, 1e-5},
+                                               {1e-3, 1e-3, 1e-3},
+                                               {1e-3, 1e-3, 1e-3},
+                                               {1e-3, 1e-3, 1e-3},
+                                               {1e-3, 1e-3, 1e-3, 1e-6, 1e-6, 1e-6, 1e-6},
+                                               {1e-4}};
+  const std::vector<double> tolerances{1e-9, 1e-9, 1e-9, 1e-9, 5e-3, 1e-9};
+  const auto state = [](const Eigen::Vector3d& x0) {
+    return GpsState{{x0(0), x0(1), x0(2), 0.02, -0.015, 1.3},
+                    {3.0, -1.0, 2.0},
+                    {0.05, -0.03, 0.12},
+                    {1e-3, 2e-3, -1e-3},
+                    {1.0, -2.0, 0.5, 2e-6, 1e-6, -2e-6, 3e-6},
+                    {8e-4}};
+  };
+  // Unobserved components of the data hold an approximate antenna position
+  // (gps_observation.hpp); here the same numbers as for the full observation.
+  const auto data_near = [](const Eigen::Vector3d& x0) {
+    return std::vector<double>{x0(0) + 0.8, x0(1) - 1.1, x0(2) + 2.2, 12.5, 45.0, -52.0, 0.8};
+  };
+  const std::array<std::array<bool, 3>, 2> masks{{{false, false, true}, {true, true, false}}};
+  const auto check_masks = [&](FrameKind kind, const Eigen::Vector3d& x0) {
+    for (const auto& mask : masks) {
+      INFO("mask " << mask[0] << mask[1] << mask[2]);
+      const auto model = make_gps_observation_model(make_frame(kind), mask);
+      check_jacobians(compare_jacobians(*model, data_near(x0), state(x0).blocks(), steps),
+                      tolerances);
+    }
+  };
+  SECTION("geocentric") {
+    check_masks(FrameKind::geocentric, ecef_from_geodetic({41.6 * kDeg, 1.9 * kDeg, 3000.0}));
+  }
+  SECTION("utm") {
+    check_masks(FrameKind::utm, Eigen::Vector3d(431000.0, 4605000.0, 3000.0));
+  }
+}
