@@ -69,10 +69,37 @@ def peak(run):
     return number(run, "peak memory after solve")
 
 
+# Phases of alidade's solve (aerial_block): symbolic set-up once, then per
+# iteration assembly, factorisation, solve with back-substitution, evaluation.
+PHASES = ("setup time", "assembly time", "factorisation time", "step time", "evaluation time")
+
+
+def growth_summary(growth, runs):
+    """The growth from the smallest to the largest block, in words, from the figures."""
+    if len(growth) < 2:
+        return ""
+    (p0, o0, t0, _, m0, _), (p1, o1, t1, _, m1, _) = growth[0], growth[-1]
+    a, b = runs[0], runs[-1]
+    factorisation = [1e6 * number(r, "factorisation time") / number(r, "observations")
+                     for r in (a, b)]
+    rest = [1e6 * (number(r, "time") - number(r, "factorisation time")) /
+            number(r, "observations") for r in (a, b)]
+    return (
+        f"From {p0} to {p1} photos ({o1 / o0:.1f} times the observations) the time per "
+        f"observation changes by a factor {(t1 / o1) / (t0 / o0):.2f} and the peak memory "
+        f"per observation by {(m1 / o1) / (m0 / o0):.2f}; the {p1}-photo block adjusts in "
+        f"{m1 / 1024:.2f} GiB. The factorisation of the reduced camera system is the one phase "
+        f"whose work (flops) grows faster than the observations: as n^1.5 in the photos for a "
+        f"two-dimensional block under nested dissection, faster under minimum degree. It "
+        f"takes {factorisation[0]:.2f} and {factorisation[1]:.2f} us per observation; "
+        f"everything else, whose work per observation is constant, {rest[0]:.2f} and "
+        f"{rest[1]:.2f} us.")
+
+
 def aerial_section(out):
     sizes = sorted({int(m.group(1)) for p in glob.glob(os.path.join(out, "alidade_*_*.txt"))
                     if (m := re.search(r"alidade_(\d+)_\d+\.txt$", p))})
-    rows, growth = [], []
+    rows, growth, phases, phase_runs = [], [], [], []
     first_loads, last_loads = [], []
     for size in sizes:
         a_runs, c_runs = runs_of(out, "alidade", size), runs_of(out, "ceres", size)
@@ -101,6 +128,11 @@ def aerial_section(out):
             loads(a_runs + c_runs)]) + " |")
         growth.append((a.get("photos", "?"), observations, a_time, c_time, peak(a),
                        peak(c) if c_runs else float("nan")))
+        phase_runs.append(a)
+        phases.append("| " + " | ".join(
+            [a.get("photos", "?"), f"{a_time:.2f}"] +
+            [f"{number(a, key):.2f} ({1e6 * number(a, key) / observations:.2f})"
+             for key in PHASES] + [a.get("ordering", "?")]) + " |")
     base = growth[0] if growth else None
     now = measured_at(glob.glob(os.path.join(out, "alidade_*_*.txt")) +
                       glob.glob(os.path.join(out, "ceres_*_*.txt")))
@@ -151,14 +183,25 @@ columns relative to the smallest block, 1.00 = linear growth):
 |---|---|---|---|---|---|---|---|
 {chr(10).join(growth_rows)}
 
-Memory per observation stays flat, and the 8000-photo block adjusts in under 2 GiB. Time
-per observation grows at 8000 photos, for Ceres as well: `perf record` of aerial_block
-(whole process, simulation included; 2026-12-14) puts the supernodal factorisation of
-the reduced camera system (OpenBLAS dgemm and its threads' sched_yield, CHOLMOD) at
-2.5 % of the samples for 516 photos and about 12 % for 8032, the fill of the reduced
-system of a two-dimensional block growing faster than its photos (constrained AMD
-ordering; METIS is not installed), while assembly and model evaluation keep their
-share.
+Where alidade's time goes (median run of each size; seconds summed over the
+iterations, in parentheses microseconds per observation component; the set-up is the
+pattern of the reduced system and its symbolic analysis, once per adjustment; the
+ordering is the one lsq/block_ordering.cpp kept, by fewer factorisation flops):
+
+| photos | solve s | set-up | assembly | factorisation | solve and back-substitution | evaluation | ordering |
+|---|---|---|---|---|---|---|---|
+{chr(10).join(phases)}
+
+{growth_summary(growth, phase_runs)}
+
+Earlier on 2026-12-14 (20:23 UTC, load 3.6 to 7.7; before the fixed-size assembly,
+the choice of nested dissection and the relaxed supernode amalgamation) the same blocks
+took 2.02 / 8.41 / 41.98 s against Ceres' 4.37 / 22.77 / 119.98 s (ratios 0.46 / 0.37 /
+0.35), 5.00 / 5.32 / 6.58 us per observation. Since then the smaller blocks gained the
+most (those working sets largely fit in the caches), so the growth of time per
+observation across the series now shows more clearly: the assembly's scattered writes
+into the reduced system and the factorisation both cost more per observation once the
+reduced system no longer fits in the caches.
 
 The simulator measures each photo against the candidate points within its ground reach
 only (models/simulator.cpp): the 516-photo block simulates in 0.8 s instead of 13.7 s
@@ -203,7 +246,19 @@ entries: 3.2 s against 0.18 s supernodal; on this block's, n = 12246 with 3.4M e
 the supernodal recurrences take 0.75 s), to cofactor blocks read entry by entry for
 every point, to a hash map per point and to allocations per observation. Eigen's
 OpenMP split of the mid-sized products made the supernodal recurrences 3 times slower
-with 2 threads, so they run on one.
+with 2 threads, so they run on one, the threads sharing the supernodes of each level of
+the elimination tree instead.
+
+History on 2026-12-14 (same block, quiet machine): after the fixed-size assembly the
+quality took 2.77 s against a 2.78 s solve (ratio 0.995). The relaxed supernode
+amalgamation then made the solve faster (about 1.7 to 2.2 s) but gave the factor 50 %
+more entries, so the recurrences, then run on a simplicial copy of the factor, took
+1.14 s of a 1.93 s covariance (copy and sort 0.40 s, recurrences 0.74 s). Run on
+CHOLMOD's supernodal factor directly they take 0.63 to 0.70 s, and the point cofactors
+read C^-1 and E from the assembly's caches instead of linearising every point again
+(0.50 to 0.38 s). The quality is still about 1.1 to 1.2 times the faster solve: the
+recurrences (Eigen products; about 3 times the numeric factorisation of the same factor)
+are the next margin.
 """
 
 
