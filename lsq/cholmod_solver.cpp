@@ -6,6 +6,7 @@
 // orderings (block_ordering.hpp) of which the cheaper is kept; factorize()
 // is numeric only.
 #include "lsq/block_ordering.hpp"
+#include "lsq/cholmod_header.hpp"
 #include "lsq/linear_solver.hpp"
 #include "lsq/selected_inverse.hpp"
 
@@ -27,22 +28,6 @@ namespace {
 // Below this size the reduced system factors in milliseconds and BLAS
 // threads only compete with the assembly threads for the cores.
 constexpr int kSingleThreadedBlasBelow = 4000;
-
-cholmod_sparse header_of(const BlockSparseMatrix& S) {
-  cholmod_sparse A{};
-  A.nrow = A.ncol = static_cast<size_t>(S.scalar_size());
-  A.nzmax = static_cast<size_t>(S.nonzero_count());
-  A.p = const_cast<int*>(S.column_pointers().data());
-  A.i = const_cast<int*>(S.row_indices().data());
-  A.x = const_cast<double*>(S.values().data());
-  A.stype = 1;
-  A.itype = CHOLMOD_INT;
-  A.xtype = CHOLMOD_REAL;
-  A.dtype = CHOLMOD_DOUBLE;
-  A.sorted = 1;
-  A.packed = 1;
-  return A;
-}
 
 class CholmodInverse final : public SelectedInverse {
  public:
@@ -100,7 +85,7 @@ class CholmodSolver final : public LinearSolver {
     common_.postorder = 1;
     // Symbolic analysis with each candidate ordering; the one needing fewer
     // factorisation flops is kept (minimum degree on ties).
-    cholmod_sparse A = header_of(S);
+    cholmod_sparse A = cholmod_header(S);
     for (BlockOrderingMethod method :
          {BlockOrderingMethod::minimum_degree, BlockOrderingMethod::nested_dissection}) {
       std::vector<int> permutation =
@@ -144,7 +129,7 @@ class CholmodSolver final : public LinearSolver {
   }
 
   bool factorize(const BlockSparseMatrix& S) override {
-    cholmod_sparse A = header_of(S);
+    cholmod_sparse A = cholmod_header(S);
     cholmod_factorize(&A, factor_, &common_);
     if (common_.status == CHOLMOD_NOT_POSDEF) return false;
     if (common_.status < CHOLMOD_OK)

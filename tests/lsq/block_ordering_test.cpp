@@ -5,6 +5,7 @@
 // strip) and solves the system to rounding under either.
 #include "lsq/block_ordering.hpp"
 #include "grid_system.hpp"
+#include "lsq/cholmod_header.hpp"
 #include "lsq/linear_solver.hpp"
 
 #include <catch2/catch.hpp>
@@ -21,22 +22,6 @@ using testing::make_strip;
 
 namespace {
 
-cholmod_sparse header_of(const lsq::BlockSparseMatrix& S) {
-  cholmod_sparse A{};
-  A.nrow = A.ncol = static_cast<size_t>(S.scalar_size());
-  A.nzmax = static_cast<size_t>(S.nonzero_count());
-  A.p = const_cast<int*>(S.column_pointers().data());
-  A.i = const_cast<int*>(S.row_indices().data());
-  A.x = const_cast<double*>(S.values().data());
-  A.stype = 1;
-  A.itype = CHOLMOD_INT;
-  A.xtype = CHOLMOD_REAL;
-  A.dtype = CHOLMOD_DOUBLE;
-  A.sorted = 1;
-  A.packed = 1;
-  return A;
-}
-
 struct Analysed {
   std::vector<int> block_order;
   double flops = 0;
@@ -51,7 +36,7 @@ Analysed analyse(const Grid& grid, lsq::BlockOrderingMethod method) {
   std::vector<int> permutation = lsq::scalar_permutation(grid.matrix, result.block_order);
   common.nmethods = 1;
   common.method[0].ordering = CHOLMOD_GIVEN;
-  cholmod_sparse A = header_of(grid.matrix);
+  cholmod_sparse A = lsq::cholmod_header(grid.matrix);
   cholmod_factor* factor = cholmod_analyze_p(&A, permutation.data(), nullptr, 0, &common);
   REQUIRE(factor != nullptr);
   result.flops = common.fl;
