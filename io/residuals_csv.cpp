@@ -21,15 +21,15 @@ std::string csv_field(const std::string& text) {
 }  // namespace
 
 void write_residuals_csv(const AdjustmentResult& result, std::ostream& out) {
-  out << "kind,photo,point,component,residual,sigma,redundancy,w,mdb,rejected\n";
+  out << "kind,photo,point,component,residual,sigma,redundancy,w,mdb,rejected,weight\n";
   for (const auto& observation : result.observations) {
     for (size_t c = 0; c < observation.residual.size(); ++c)
-      out << fmt::format("{},{},{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.9g},{}\n",
-                         models::observation_kind_name(observation.kind),
-                         csv_field(observation.photo), csv_field(observation.point),
-                         component_name(observation.kind, observation.components[c]),
-                         observation.residual[c], observation.sigma[c], observation.redundancy[c],
-                         observation.w[c], observation.mdb[c], observation.rejected ? 1 : 0);
+      out << fmt::format(
+          "{},{},{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.9g},{},{:.6g}\n",
+          models::observation_kind_name(observation.kind), csv_field(observation.photo),
+          csv_field(observation.point), component_name(observation.kind, observation.components[c]),
+          observation.residual[c], observation.sigma[c], observation.redundancy[c],
+          observation.w[c], observation.mdb[c], observation.rejected ? 1 : 0, observation.weight);
   }
 }
 

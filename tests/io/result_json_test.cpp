@@ -4,13 +4,15 @@
 // residual file has one line per component, and a written project parses
 // back to a block that adjusts to the same sigma0, also with GPS records
 // that leave coordinates unobserved (`-`), whose residuals, redundancy and
-// outputs hold only the observed components.
+// outputs hold only the observed components; with robust reweighting every
+// residual line carries the weight of its observation.
 #include "io/result_json.hpp"
 #include "io/adjust_block.hpp"
 #include "io/project_parser.hpp"
 #include "io/project_writer.hpp"
 #include "io/residuals_csv.hpp"
 #include "models/simulator.hpp"
+#include "system/planted_blunders.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -18,6 +20,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace alidade;
 
@@ -130,9 +133,42 @@ TEST_CASE("result.json of an adjusted block has the FORMAT keys and values", "[i
   std::ostringstream csv;
   io::write_residuals_csv(result, csv);
   const std::string text = csv.str();
-  CHECK(text.rfind("kind,photo,point,component,residual,sigma,redundancy,w,mdb,rejected\n", 0) ==
-        0);
+  CHECK(text.rfind("kind,photo,point,component,residual,sigma,redundancy,w,mdb,rejected,weight\n",
+                   0) == 0);
   CHECK(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) == components + 1);
+}
+
+TEST_CASE("residuals.csv gives every component the robust weight of its observation",
+          "[io][residuals_csv]") {
+  models::Block block = testing::robust_test_block().block;
+  const std::vector<testing::Blunder> blunders = testing::plant_blunders(block);
+  block.adjust.robust = models::Robust::danish;
+  const io::AdjustmentResult result = io::adjust_block(block, options());
+  INFO(result.summary.message);
+  REQUIRE(result.summary.converged());
+  REQUIRE(result.robust.weights_in_final);
+  for (const testing::Blunder& b : blunders) CHECK(testing::observation_of(result, b).weight < 1);
+
+  std::ostringstream csv;
+  io::write_residuals_csv(result, csv);
+  std::istringstream lines(csv.str());
+  std::string line;
+  std::getline(lines, line);
+  CHECK(line == "kind,photo,point,component,residual,sigma,redundancy,w,mdb,rejected,weight");
+  // The lines follow the observations, one per component; the weight is the
+  // last field, written with 6 significant digits (relative rounding error
+  // at most 5e-6, so 1e-5 is the tolerance).
+  for (const io::ObservationResult& observation : result.observations)
+    for (std::size_t c = 0; c < observation.residual.size(); ++c) {
+      REQUIRE(std::getline(lines, line));
+      INFO(line);
+      const std::string prefix = std::string(models::observation_kind_name(observation.kind)) +
+                                 "," + observation.photo + "," + observation.point + ",";
+      REQUIRE(line.rfind(prefix, 0) == 0);
+      CHECK(std::stod(line.substr(line.rfind(',') + 1)) ==
+            Approx(observation.weight).epsilon(1e-5));
+    }
+  CHECK_FALSE(std::getline(lines, line));
 }
 
 TEST_CASE("a written project parses back and adjusts to the same sigma0", "[io][project_writer]") {

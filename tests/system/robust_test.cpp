@@ -8,7 +8,7 @@
 #include "io/adjust_block.hpp"
 #include "io/report_text.hpp"
 #include "io/result_json.hpp"
-#include "simulated_adjustment.hpp"
+#include "planted_blunders.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -22,68 +22,9 @@
 
 using namespace alidade;
 using namespace alidade::models;
+using namespace alidade::testing;
 
 namespace {
-
-// The reliability tests' small block (testing::small_spec), seed 5, with
-// boresight, lever arm and heading drift rate free.
-SimulatedBlock simulated_block() {
-  SimulatedBlock sim = simulate(testing::small_spec(5));
-  testing::free_auxiliaries(sim.block);
-  return sim;
-}
-
-struct Blunder {
-  ObservationKind kind;
-  int index;
-  double sigmas;  // size in a priori sigmas
-};
-
-// Three image blunders (20, 25, 30 sigma) on points of the most rays, on
-// different photos and points; two GPS (10 and 20 sigma, along X) and two
-// IMU blunders (15 and 25 sigma, roll) on photos of the first strip, so that
-// they pull the lever arm and the boresight the same way.
-std::vector<Blunder> plant_blunders(Block& block) {
-  std::vector<Blunder> out;
-  std::vector<int> rays(block.points.size(), 0);
-  for (const auto& image : block.images) ++rays[image.point];
-  std::vector<int> order(block.images.size());
-  for (int i = 0; i < static_cast<int>(order.size()); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return rays[block.images[a].point] > rays[block.images[b].point];
-  });
-  std::vector<int> photos, points;
-  const double image_sigmas[] = {20, 25, 30};
-  for (const int i : order) {
-    if (out.size() == 3) break;
-    auto& image = block.images[i];
-    if (std::count(photos.begin(), photos.end(), image.photo) ||
-        std::count(points.begin(), points.end(), image.point))
-      continue;
-    const double size = image_sigmas[out.size()];
-    image.xy_m[out.size() % 2] += size * block.sigmas.image_m;
-    photos.push_back(image.photo);
-    points.push_back(image.point);
-    out.push_back({ObservationKind::image, i, size});
-  }
-  std::vector<int> first_strip;
-  for (int k = 0; k < static_cast<int>(block.gps.size()); ++k)
-    if (block.photos[block.gps[k].photo].strip == 0) first_strip.push_back(k);
-  REQUIRE(first_strip.size() >= 5);
-  block.gps[first_strip[1]].position_m.x() += 10 * block.sigmas.gps_m;
-  block.gps[first_strip[3]].position_m.x() += 20 * block.sigmas.gps_m;
-  out.push_back({ObservationKind::gps, first_strip[1], 10});
-  out.push_back({ObservationKind::gps, first_strip[3], 20});
-  std::vector<int> first_strip_imu;
-  for (int k = 0; k < static_cast<int>(block.imu.size()); ++k)
-    if (block.photos[block.imu[k].photo].strip == 0) first_strip_imu.push_back(k);
-  REQUIRE(first_strip_imu.size() >= 5);
-  block.imu[first_strip_imu[2]].rph_rad.x() += 15 * block.sigmas.imu_rad;
-  block.imu[first_strip_imu[4]].rph_rad.x() += 25 * block.sigmas.imu_rad;
-  out.push_back({ObservationKind::imu, first_strip_imu[2], 15});
-  out.push_back({ObservationKind::imu, first_strip_imu[4], 25});
-  return out;
-}
 
 io::AdjustOptions adjust_options() {
   io::AdjustOptions o;
@@ -104,14 +45,6 @@ io::AdjustmentResult adjusted(Block block, Robust robust, bool snooping = false)
 bool is_blunder(const io::ObservationResult& o, const std::vector<Blunder>& blunders) {
   return std::any_of(blunders.begin(), blunders.end(),
                      [&](const Blunder& b) { return b.kind == o.kind && b.index == o.index; });
-}
-
-const io::ObservationResult& observation_of(const io::AdjustmentResult& result, const Blunder& b) {
-  const auto it = std::find_if(
-      result.observations.begin(), result.observations.end(),
-      [&](const io::ObservationResult& o) { return o.kind == b.kind && o.index == b.index; });
-  REQUIRE(it != result.observations.end());
-  return *it;
 }
 
 // Truth of the free auxiliary components.
@@ -161,7 +94,7 @@ std::string describe(const std::map<std::string, double>& errors) {
 }
 
 struct Runs {
-  SimulatedBlock sim = simulated_block();
+  SimulatedBlock sim = robust_test_block();
   Block blundered = sim.block;
   std::vector<Blunder> blunders = plant_blunders(blundered);
   io::AdjustmentResult clean = adjusted(sim.block, Robust::off);
@@ -329,7 +262,7 @@ TEST_CASE(
 // such a point is down-weighted and listed, but never rejected.
 TEST_CASE("robust with snooping: a blunder on a 2-ray point is listed, not rejected",
           "[system][robust]") {
-  SimulatedBlock sim = simulated_block();
+  SimulatedBlock sim = robust_test_block();
   Block& block = sim.block;
   std::vector<int> rays(block.points.size(), 0);
   for (const auto& image : block.images) ++rays[image.point];
