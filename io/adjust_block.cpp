@@ -265,10 +265,14 @@ void fill_block_tests(const lsq::Problem& problem, const Eigen::VectorXd& given,
   }
 }
 
-lsq::RobustSettings robust_settings(models::Robust robust) {
+// The weight function of robust=huber|danish with the project's constant
+// (lsq's default where the project gives none).
+lsq::RobustSettings robust_settings(const models::AdjustSettings& adjust) {
   lsq::RobustSettings settings;
-  settings.function =
-      robust == models::Robust::huber ? lsq::RobustFunction::huber : lsq::RobustFunction::danish;
+  const bool huber = adjust.robust == models::Robust::huber;
+  settings.function = huber ? lsq::RobustFunction::huber : lsq::RobustFunction::danish;
+  if (adjust.robust_constant)
+    (huber ? settings.huber_k : settings.danish_c) = *adjust.robust_constant;
   return settings;
 }
 
@@ -463,7 +467,7 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
 
   std::vector<double> weight(problem.observation_count(), 1.0);
   if (given.adjust.robust != models::Robust::off) {
-    const lsq::RobustSettings settings = robust_settings(given.adjust.robust);
+    const lsq::RobustSettings settings = robust_settings(given.adjust);
     RobustResult& robust = result.robust;
     robust.function = given.adjust.robust;
     robust.constant = settings.constant();

@@ -7,7 +7,8 @@
 //     cannot be adjusted;
 //  2. solves with one lsq::Adjustment (solver settings from Block::adjust:
 //     iterations, tolerance = correction tolerance);
-//  3. robust=huber|danish: iteratively reweighted least squares. From the
+//  3. robust=huber|danish (Block::adjust.robust_constant, when given, as
+//     Huber's k or the Danish c): iteratively reweighted least squares. From the
 //     current adjustment every active observation gets the weight factor
 //     w = f(t) of its standardised residual t (lsq/robust_weights.hpp: a
 //     priori scale, one weight per observation from its largest

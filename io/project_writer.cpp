@@ -189,12 +189,14 @@ void write_settings(const models::Block& block, std::ostream& out) {
   }
   const models::AdjustSettings& adjust = block.adjust;
   static constexpr const char* kRobust[] = {"off", "huber", "danish"};
+  std::string robust = kRobust[static_cast<int>(adjust.robust)];
+  if (adjust.robust != models::Robust::off && adjust.robust_constant)
+    robust += ":" + number(*adjust.robust_constant);
   out << fmt::format(
       "adjust iterations={} tolerance={} vce={} snooping={} alpha={} beta={} "
       "robust={}\n",
       adjust.iterations, number(adjust.tolerance), adjust.vce ? "on" : "off",
-      adjust.snooping ? "on" : "off", number(adjust.alpha), number(adjust.beta),
-      kRobust[static_cast<int>(adjust.robust)]);
+      adjust.snooping ? "on" : "off", number(adjust.alpha), number(adjust.beta), robust);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "io/record_parsers.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -73,6 +74,35 @@ const Token& required_key(Record& record, std::string_view key) {
 double positive(double value, const Token& token, const Record& record) {
   if (!(value > 0)) record.fail("expected " + std::string(token.key) + " > 0", token.text);
   return value;
+}
+
+// robust=off|huber|danish, or huber:K / danish:C with a plain number
+// K, C > 0 (finite) as the function's constant.
+void read_robust(const Token& token, const Record& record, models::AdjustSettings& adjust) {
+  const std::size_t colon = token.value.find(':');
+  const std::string_view name = token.value.substr(0, colon);
+  if (name == "off") {
+    adjust.robust = models::Robust::off;
+  } else if (name == "huber") {
+    adjust.robust = models::Robust::huber;
+  } else if (name == "danish") {
+    adjust.robust = models::Robust::danish;
+  } else {
+    record.fail("expected robust=off, huber or danish", token.text);
+  }
+  adjust.robust_constant.reset();
+  if (colon == std::string_view::npos) return;
+  if (adjust.robust == models::Robust::off) record.fail("robust=off takes no constant", token.text);
+  const std::string_view text = token.value.substr(colon + 1);
+  double constant = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), constant);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(constant) ||
+      !(constant > 0)) {
+    record.fail(adjust.robust == models::Robust::huber ? "expected robust=huber:K with K > 0"
+                                                       : "expected robust=danish:C with C > 0",
+                token.text);
+  }
+  adjust.robust_constant = constant;
 }
 
 }  // namespace
@@ -188,17 +218,7 @@ void read_adjust(Record& record, ParseState& state) {
       }
     }
   }
-  if (const Token* token = record.key("robust")) {
-    if (token->value == "off") {
-      adjust.robust = models::Robust::off;
-    } else if (token->value == "huber") {
-      adjust.robust = models::Robust::huber;
-    } else if (token->value == "danish") {
-      adjust.robust = models::Robust::danish;
-    } else {
-      record.fail("expected robust=off, huber or danish", token->text);
-    }
-  }
+  if (const Token* token = record.key("robust")) read_robust(*token, record, adjust);
   record.finish();
 }
 

@@ -13,8 +13,8 @@ namespace {
 
 std::string weight_function(const RobustResult& robust) {
   if (robust.function == models::Robust::huber)
-    return fmt::format("Huber: w = 1 for t <= k, k / t beyond, k = {:.2f}", robust.constant);
-  return fmt::format("Danish: w = 1 for t <= c, exp(1 - (t/c)^2) beyond, c = {:.2f}",
+    return fmt::format("Huber: w = 1 for t <= k, k / t beyond, k = {:g}", robust.constant);
+  return fmt::format("Danish: w = 1 for t <= c, exp(1 - (t/c)^2) beyond, c = {:g}",
                      robust.constant);
 }
 

@@ -159,6 +159,9 @@ struct AdjustSettings {
   double alpha = 0.001;
   double beta = 0.20;
   Robust robust = Robust::off;
+  // Huber's k or the Danish c (robust=huber:K, danish:C; > 0 and finite);
+  // absent: the function's default (lsq/robust_weights.hpp: k = 1.5, c = 3).
+  std::optional<double> robust_constant;
 };
 
 struct Block {

@@ -246,6 +246,35 @@ TEST_CASE("defaults: units, sigmas and adjust settings when the project gives no
   CHECK(block.gps_drift.scope == alidade::models::DriftScope::none);
 }
 
+TEST_CASE("adjust robust=huber:K and danish:C set the weight function's constant") {
+  const Block huber = parse(kPrelude + "adjust robust=huber:2.5\n");
+  CHECK(huber.adjust.robust == alidade::models::Robust::huber);
+  REQUIRE(huber.adjust.robust_constant);
+  CHECK(*huber.adjust.robust_constant == exactly(2.5));
+  const Block danish = parse(kPrelude + "adjust robust=danish:2\n");
+  CHECK(danish.adjust.robust == alidade::models::Robust::danish);
+  REQUIRE(danish.adjust.robust_constant);
+  CHECK(*danish.adjust.robust_constant == exactly(2.0));
+  // Without a constant the function keeps its default (none stored).
+  CHECK_FALSE(parse(kPrelude + "adjust robust=danish\n").adjust.robust_constant);
+  CHECK_FALSE(parse(kPrelude + "adjust robust=huber\n").adjust.robust_constant);
+}
+
+TEST_CASE("adjust robust= with a bad constant fails at file:line naming the token") {
+  for (const std::string token :
+       {"robust=huber:0", "robust=huber:x", "robust=huber:", "robust=danish:-3", "robust=danish:2x",
+        "robust=danish:inf", "robust=off:2"}) {
+    INFO(token);
+    const std::string message = error_of(kPrelude + "adjust " + token + "\n");
+    CHECK_THAT(message, Catch::StartsWith("test.adj:5: "));
+    CHECK_THAT(message, Catch::Contains("(got '" + token + "')"));
+  }
+  CHECK_THAT(error_of(kPrelude + "adjust robust=huber:0\n"),
+             Catch::Contains("expected robust=huber:K with K > 0"));
+  CHECK_THAT(error_of(kPrelude + "adjust robust=danish:x\n"),
+             Catch::Contains("expected robust=danish:C with C > 0"));
+}
+
 TEST_CASE("units: every unit of every kind, explicit units over defaults") {
   const Block block = parse(
       "units length=cm image=um angle=gon\n"

@@ -187,6 +187,30 @@ TEST_CASE("a written project parses back and adjusts to the same sigma0", "[io][
   CHECK(read_back.summary.redundancy == direct.summary.redundancy);
 }
 
+TEST_CASE("a robust constant round-trips through the writer", "[io][project_writer]") {
+  models::Block block = small_block().block;
+  block.adjust.robust = models::Robust::danish;
+  block.adjust.robust_constant = 2.25;
+  std::ostringstream project;
+  io::write_project(block, project);
+  CHECK_THAT(project.str(), Catch::Contains(" robust=danish:2.25\n"));
+  const models::Block parsed = io::parse_project_text(project.str(), "written.adj");
+  CHECK(parsed.adjust.robust == models::Robust::danish);
+  REQUIRE(parsed.adjust.robust_constant);
+  CHECK(*parsed.adjust.robust_constant == 2.25);
+  std::ostringstream again;
+  io::write_project(parsed, again);
+  CHECK(again.str() == project.str());
+
+  // Without a constant, the plain name (the default k or c).
+  block.adjust.robust = models::Robust::huber;
+  block.adjust.robust_constant.reset();
+  std::ostringstream plain;
+  io::write_project(block, plain);
+  CHECK_THAT(plain.str(), Catch::Contains(" robust=huber\n"));
+  CHECK_FALSE(io::parse_project_text(plain.str(), "written.adj").adjust.robust_constant);
+}
+
 TEST_CASE("gps with unobserved coordinates round-trips through the writer",
           "[io][project_writer]") {
   const models::Block block = partial_gps_block().block;

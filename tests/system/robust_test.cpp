@@ -4,10 +4,12 @@
 // the auxiliary parameters back to the truth where the plain adjustment is
 // pulled off; Huber's weights reduce the pull; result.json and report.txt
 // list every down-weighted observation; with snooping=on the located
-// blunders are rejected and the final adjustment is unweighted.
+// blunders are rejected and the final adjustment is unweighted; danish:C
+// computes the weights with that c.
 #include "io/adjust_block.hpp"
 #include "io/report_text.hpp"
 #include "io/result_json.hpp"
+#include "lsq/robust_weights.hpp"
 #include "planted_blunders.hpp"
 
 #include <catch2/catch.hpp>
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,8 +36,10 @@ io::AdjustOptions adjust_options() {
   return o;
 }
 
-io::AdjustmentResult adjusted(Block block, Robust robust, bool snooping = false) {
+io::AdjustmentResult adjusted(Block block, Robust robust, bool snooping = false,
+                              std::optional<double> constant = std::nullopt) {
   block.adjust.robust = robust;
+  block.adjust.robust_constant = constant;
   block.adjust.snooping = snooping;
   io::AdjustmentResult result = io::adjust_block(std::move(block), adjust_options());
   INFO(result.summary.message);
@@ -294,4 +299,49 @@ TEST_CASE("robust with snooping: a blunder on a 2-ray point is listed, not rejec
   const io::AdjustmentResult snooped = adjusted(block, Robust::off, true);
   for (const int i : pair)
     CHECK_FALSE(observation_of(snooped, {ObservationKind::image, i, 20}).rejected);
+}
+
+TEST_CASE("robust: danish:2 reweights with c = 2", "[system][robust]") {
+  // The planted blunders and a further 8-sigma GPS blunder (along Y, on the
+  // last epoch, which the planted ones leave clean).
+  const Runs runs;
+  Block block = runs.blundered;
+  const int last = static_cast<int>(block.gps.size()) - 1;
+  REQUIRE(std::none_of(runs.blunders.begin(), runs.blunders.end(), [&](const Blunder& b) {
+    return b.kind == ObservationKind::gps && b.index == last;
+  }));
+  block.gps[last].position_m.y() += 8 * block.sigmas.gps_m;
+  const io::AdjustmentResult c3 = adjusted(block, Robust::danish);
+  const io::AdjustmentResult c2 = adjusted(block, Robust::danish, false, 2.0);
+  CHECK(c3.robust.constant == 3.0);
+  CHECK(c2.robust.constant == 2.0);
+  CHECK(io::result_json(c2)["robust"]["constant"].get<double>() == 2.0);
+  std::ostringstream report;
+  io::write_report(c2, report);
+  CHECK_THAT(report.str(), Catch::Contains("c = 2;"));
+
+  // Every listed weight is the Danish weight of its t with c = 2. The final
+  // weights come from the round before the one that gave t, and the rounds
+  // stop once no weight changes by 0.01 or more, so they agree within 0.01.
+  REQUIRE(c2.robust.settled);
+  lsq::RobustSettings two;
+  two.function = lsq::RobustFunction::danish;
+  two.danish_c = 2;
+  REQUIRE_FALSE(c2.robust.downweighted.empty());
+  for (const io::RobustObservation& o : c2.robust.downweighted) {
+    INFO(observation_kind_name(o.kind) << " " << o.index << " t " << o.test);
+    CHECK(std::abs(o.weight - lsq::robust_weight(o.test, two)) < 0.01);
+  }
+  // The 8-sigma blunder ends with t of about 6 (its redundancy number stays
+  // below 1), between both thresholds and the floor: w = exp(1 - (t/3)^2),
+  // 0.05 at t = 6, with c = 3 and exp(1 - (t/2)^2), 3e-4, with c = 2. For
+  // every t in (3, 11.6), where the c = 3 weight lies in (1e-6, 1), the
+  // c = 2 one is lower.
+  const Blunder eight{ObservationKind::gps, last, 8};
+  const double w3 = observation_of(c3, eight).weight;
+  const double w2 = observation_of(c2, eight).weight;
+  INFO("weight with c = 3: " << w3 << ", with c = 2: " << w2);
+  CHECK(w3 < 1);
+  CHECK(w3 > 1e-6);
+  CHECK(w2 < w3);
 }
