@@ -53,6 +53,40 @@ Geodetic offset_geodetic(const Geodetic& at, const Eigen::Vector3d& enu) {
   return {lat * kDeg, lon * kDeg, h};
 }
 
+// The Jacobian tests' finite-difference steps, tolerances, state and data.
+// Steps: position 1 m, angles 1e-5 rad, lever, shift, velocity, datum shift
+// 1e-3, datum scale and rotation 1e-6, sync 1e-4 s.
+// EO: position columns (entries ~1) carry the rounding of the 6.4e6 m
+// terms, 1.4e-9 / 2 m, and a truncation of |a|/R^2 * 1/6 < 1e-13
+// (geocentric dT/dX0); angle columns (entries ~|a| = 3.7 m/rad):
+// truncation 1e-10/6 * 3.7 = 6e-11, rounding eps * 4 / 2e-5 = 4e-11.
+// Tolerance 1e-9 for the whole block (the dT/dX0 term is 1.6e-7 * 3.7 = 6e-7 m/m).
+// Lever, shift, velocity, sync enter linearly: rounding only, tolerance 1e-9.
+// Datum: scale and rotation multiply 6.4e6 m; rounding 1.4e-9 / 2e-6 =
+// 7e-4, truncation 1e-12/6 * 6.4e6 = 1e-6; tolerance 5e-3 (8e-10 relative).
+const std::vector<std::vector<double>> kJacobianSteps{{1, 1, 1, 1e-5, 1e-5, 1e-5},
+                                                      {1e-3, 1e-3, 1e-3},
+                                                      {1e-3, 1e-3, 1e-3},
+                                                      {1e-3, 1e-3, 1e-3},
+                                                      {1e-3, 1e-3, 1e-3, 1e-6, 1e-6, 1e-6, 1e-6},
+                                                      {1e-4}};
+const std::vector<double> kJacobianTolerances{1e-9, 1e-9, 1e-9, 1e-9, 5e-3, 1e-9};
+
+GpsState jacobian_state(const Eigen::Vector3d& x0) {
+  return GpsState{{x0(0), x0(1), x0(2), 0.02, -0.015, 1.3},
+                  {3.0, -1.0, 2.0},
+                  {0.05, -0.03, 0.12},
+                  {1e-3, 2e-3, -1e-3},
+                  {1.0, -2.0, 0.5, 2e-6, 1e-6, -2e-6, 3e-6},
+                  {8e-4}};
+}
+
+// An antenna position near the projection centre x0; for a partial mask the
+// unobserved components hold the approximation (gps_observation.hpp).
+std::vector<double> jacobian_data(const Eigen::Vector3d& x0) {
+  return {x0(0) + 0.8, x0(1) - 1.1, x0(2) + 2.2, 12.5, 45.0, -52.0, 0.8};
+}
+
 }  // namespace
 
 TEST_CASE("gps observation: zero residual at a simulated true state", "[gps_observation]") {
@@ -141,51 +175,26 @@ TEST_CASE("gps observation: hand-computed residual", "[gps_observation]") {
 TEST_CASE("gps observation: Jacobians equal central differences", "[gps_observation]") {
   using alidade::models::test::check_jacobians;
   using alidade::models::test::compare_jacobians;
-  // Steps: position 1 m, angles 1e-5 rad, lever, shift, velocity, datum shift
-  // 1e-3, datum scale and rotation 1e-6, sync 1e-4 s.
-  // EO: position columns (entries ~1) carry the rounding of the 6.4e6 m
-  // terms, 1.4e-9 / 2 m, and a truncation of |a|/R^2 * 1/6 < 1e-13
-  // (geocentric dT/dX0); angle columns (entries ~|a| = 3.7 m/rad):
-  // truncation 1e-10/6 * 3.7 = 6e-11, rounding eps * 4 / 2e-5 = 4e-11.
-  // Tolerance 1e-9 for the whole block (the dT/dX0 term is 1.6e-7 * 3.7 = 6e-7 m/m).
-  // Lever, shift, velocity, sync enter linearly: rounding only, tolerance 1e-9.
-  // Datum: scale and rotation multiply 6.4e6 m; rounding 1.4e-9 / 2e-6 =
-  // 7e-4, truncation 1e-12/6 * 6.4e6 = 1e-6; tolerance 5e-3 (8e-10 relative).
-  const std::vector<std::vector<double>> steps{{1, 1, 1, 1e-5, 1e-5, 1e-5},
-                                               {1e-3, 1e-3, 1e-3},
-                                               {1e-3, 1e-3, 1e-3},
-                                               {1e-3, 1e-3, 1e-3},
-                                               {1e-3, 1e-3, 1e-3, 1e-6, 1e-6, 1e-6, 1e-6},
-                                               {1e-4}};
-  const std::vector<double> tolerances{1e-9, 1e-9, 1e-9, 1e-9, 5e-3, 1e-9};
-  const auto state = [](const Eigen::Vector3d& x0) {
-    return GpsState{{x0(0), x0(1), x0(2), 0.02, -0.015, 1.3},
-                    {3.0, -1.0, 2.0},
-                    {0.05, -0.03, 0.12},
-                    {1e-3, 2e-3, -1e-3},
-                    {1.0, -2.0, 0.5, 2e-6, 1e-6, -2e-6, 3e-6},
-                    {8e-4}};
-  };
-  const auto data_near = [](const Eigen::Vector3d& x0) {
-    return std::vector<double>{x0(0) + 0.8, x0(1) - 1.1, x0(2) + 2.2, 12.5, 45.0, -52.0, 0.8};
-  };
   SECTION("geocentric") {
     const Eigen::Vector3d x0 = ecef_from_geodetic({41.6 * kDeg, 1.9 * kDeg, 3000.0});
-    const auto c = compare_jacobians(GpsObservationModel(make_frame(FrameKind::geocentric)),
-                                     data_near(x0), state(x0).blocks(), steps);
-    check_jacobians(c, tolerances);
+    const auto c =
+        compare_jacobians(GpsObservationModel(make_frame(FrameKind::geocentric)), jacobian_data(x0),
+                          jacobian_state(x0).blocks(), kJacobianSteps);
+    check_jacobians(c, kJacobianTolerances);
   }
   SECTION("utm") {
     const Eigen::Vector3d x0(431000.0, 4605000.0, 3000.0);
-    const auto c = compare_jacobians(GpsObservationModel(make_frame(FrameKind::utm)), data_near(x0),
-                                     state(x0).blocks(), steps);
-    check_jacobians(c, tolerances);
+    const auto c =
+        compare_jacobians(GpsObservationModel(make_frame(FrameKind::utm)), jacobian_data(x0),
+                          jacobian_state(x0).blocks(), kJacobianSteps);
+    check_jacobians(c, kJacobianTolerances);
   }
   SECTION("local") {
     const Eigen::Vector3d x0(120.0, -340.0, 3000.0);
-    const auto c = compare_jacobians(GpsObservationModel(make_frame(FrameKind::local)),
-                                     data_near(x0), state(x0).blocks(), steps);
-    check_jacobians(c, tolerances);
+    const auto c =
+        compare_jacobians(GpsObservationModel(make_frame(FrameKind::local)), jacobian_data(x0),
+                          jacobian_state(x0).blocks(), kJacobianSteps);
+    check_jacobians(c, kJacobianTolerances);
   }
 }
 
@@ -229,38 +238,17 @@ TEST_CASE(
     "[gps_observation]") {
   using alidade::models::test::check_jacobians;
   using alidade::models::test::compare_jacobians;
-  // Steps and tolerances as for the full observation above: the rows kept
-  // are rows of the full residual, so their truncation and rounding errors
-  // are bounded by the same terms (position 1 m, angles 1e-5 rad: 1e-9;
-  // linear blocks: rounding only, 1e-9; datum scale and rotation times
-  // 6.4e6 m: 5e-3).
-  const std::vector<std::vector<double>> steps{{1, 1, 1, 1e-5, 1e-5, 1e-5},
-                                               {1e-3, 1e-3, 1e-3},
-                                               {1e-3, 1e-3, 1e-3},
-                                               {1e-3, 1e-3, 1e-3},
-                                               {1e-3, 1e-3, 1e-3, 1e-6, 1e-6, 1e-6, 1e-6},
-                                               {1e-4}};
-  const std::vector<double> tolerances{1e-9, 1e-9, 1e-9, 1e-9, 5e-3, 1e-9};
-  const auto state = [](const Eigen::Vector3d& x0) {
-    return GpsState{{x0(0), x0(1), x0(2), 0.02, -0.015, 1.3},
-                    {3.0, -1.0, 2.0},
-                    {0.05, -0.03, 0.12},
-                    {1e-3, 2e-3, -1e-3},
-                    {1.0, -2.0, 0.5, 2e-6, 1e-6, -2e-6, 3e-6},
-                    {8e-4}};
-  };
-  // Unobserved components of the data hold an approximate antenna position
-  // (gps_observation.hpp); here the same numbers as for the full observation.
-  const auto data_near = [](const Eigen::Vector3d& x0) {
-    return std::vector<double>{x0(0) + 0.8, x0(1) - 1.1, x0(2) + 2.2, 12.5, 45.0, -52.0, 0.8};
-  };
+  // Steps and tolerances as for the full observation: the rows kept are
+  // rows of the full residual, so their truncation and rounding errors are
+  // bounded by the same terms.
   const std::array<std::array<bool, 3>, 2> masks{{{false, false, true}, {true, true, false}}};
   const auto check_masks = [&](FrameKind kind, const Eigen::Vector3d& x0) {
     for (const auto& mask : masks) {
       INFO("mask " << mask[0] << mask[1] << mask[2]);
       const auto model = make_gps_observation_model(make_frame(kind), mask);
-      check_jacobians(compare_jacobians(*model, data_near(x0), state(x0).blocks(), steps),
-                      tolerances);
+      check_jacobians(
+          compare_jacobians(*model, jacobian_data(x0), jacobian_state(x0).blocks(), kJacobianSteps),
+          kJacobianTolerances);
     }
   };
   SECTION("geocentric") {
