@@ -80,27 +80,28 @@ TEST_CASE("block orderings are permutations with the global blocks last", "[lsq]
   }
 }
 
-TEST_CASE("the solver keeps nested dissection on a large two-dimensional block",
-          "[lsq][ordering]") {
-  const Grid grid = make_grid(60, 60);
+namespace {
+
+// The ordering with fewer flops is `cheaper`, the solver names it, and the
+// system solves under it.
+void require_solver_keeps(const Grid& grid, lsq::BlockOrderingMethod cheaper) {
   const double md = analyse(grid, lsq::BlockOrderingMethod::minimum_degree).flops;
   const double nd = analyse(grid, lsq::BlockOrderingMethod::nested_dissection).flops;
   INFO("minimum degree " << md << " flops, nested dissection " << nd);
-  REQUIRE(nd < md);
+  REQUIRE((cheaper == lsq::BlockOrderingMethod::nested_dissection ? nd < md : md < nd));
   auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last);
-  CHECK(solver->ordering_description().rfind("nested dissection", 0) == 0);
+  CHECK(solver->ordering_description().rfind(lsq::block_ordering_name(cheaper), 0) == 0);
   REQUIRE(solver->factorize(grid.matrix));
   require_solves(grid, *solver);
 }
 
+}  // namespace
+
+TEST_CASE("the solver keeps nested dissection on a large two-dimensional block",
+          "[lsq][ordering]") {
+  require_solver_keeps(make_grid(60, 60), lsq::BlockOrderingMethod::nested_dissection);
+}
+
 TEST_CASE("the solver keeps minimum degree on a strip", "[lsq][ordering]") {
-  const Grid grid = make_strip(400);
-  const double md = analyse(grid, lsq::BlockOrderingMethod::minimum_degree).flops;
-  const double nd = analyse(grid, lsq::BlockOrderingMethod::nested_dissection).flops;
-  INFO("minimum degree " << md << " flops, nested dissection " << nd);
-  REQUIRE(md < nd);
-  auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last);
-  CHECK(solver->ordering_description().rfind("minimum degree", 0) == 0);
-  REQUIRE(solver->factorize(grid.matrix));
-  require_solves(grid, *solver);
+  require_solver_keeps(make_strip(400), lsq::BlockOrderingMethod::minimum_degree);
 }

@@ -53,6 +53,19 @@ Geodetic offset_geodetic(const Geodetic& at, const Eigen::Vector3d& enu) {
   return {lat * kDeg, lon * kDeg, h};
 }
 
+// The state and data of the hand-computed residual (0.001, 0.00201, 0.01) m.
+GpsState hand_computed_state() {
+  return GpsState{{100, 200, 1000, 0, 0, std::numbers::pi / 2},
+                  {1, 0, 0},
+                  {0.1, 0, 0},
+                  {0, 0.01, 0},
+                  {0, 0, 0, 1e-5, 0, 0, 0},
+                  {0.001}};
+}
+std::vector<double> hand_computed_data() {
+  return {100.15, 201.1, 1000, 10, 50, 0, 0};
+}
+
 // The Jacobian tests' finite-difference steps, tolerances, state and data.
 // Steps: position 1 m, angles 1e-5 rad, lever, shift, velocity, datum shift
 // 1e-3, datum scale and rotation 1e-6, sync 1e-4 s.
@@ -158,13 +171,8 @@ TEST_CASE("gps observation: hand-computed residual", "[gps_observation]") {
   // Sync: v = (50, 0, 0) m/s, dt = 0.001 s: (0.05, 0, 0).
   // f = (100.151, 201.10201, 1000.01); observed (100.15, 201.1, 1000)
   // residual = (0.001, 0.00201, 0.01).
-  const GpsState s{{100, 200, 1000, 0, 0, std::numbers::pi / 2},
-                   {1, 0, 0},
-                   {0.1, 0, 0},
-                   {0, 0.01, 0},
-                   {0, 0, 0, 1e-5, 0, 0, 0},
-                   {0.001}};
-  const std::vector<double> data{100.15, 201.1, 1000, 10, 50, 0, 0};
+  const GpsState s = hand_computed_state();
+  const std::vector<double> data = hand_computed_data();
   const Eigen::Vector3d r = residual_of(GpsObservationModel(make_frame(FrameKind::local)), data, s);
   // Rounding of 1000 m coordinates: 1e-13 m; tolerance 1e-11 m.
   CHECK(std::abs(r(0) - 0.001) < 1e-11);
@@ -201,13 +209,8 @@ TEST_CASE("gps observation: Jacobians equal central differences", "[gps_observat
 TEST_CASE("gps observation: a partial mask keeps the observed rows of the full observation",
           "[gps_observation]") {
   // Same data and state as the hand-computed case: residual (0.001, 0.00201, 0.01).
-  const GpsState s{{100, 200, 1000, 0, 0, std::numbers::pi / 2},
-                   {1, 0, 0},
-                   {0.1, 0, 0},
-                   {0, 0.01, 0},
-                   {0, 0, 0, 1e-5, 0, 0, 0},
-                   {0.001}};
-  const std::vector<double> data{100.15, 201.1, 1000, 10, 50, 0, 0};
+  const GpsState s = hand_computed_state();
+  const std::vector<double> data = hand_computed_data();
   const auto blocks = s.blocks();
   std::array<const double*, 6> pointers;
   for (int i = 0; i < 6; ++i) pointers[i] = blocks[i].data();
