@@ -16,6 +16,7 @@
 // Exit status 0 converged, 1 bad spec, 2 not converged.
 #include "bench/aerial_problem.hpp"
 #include "lsq/adjustment.hpp"
+#include "lsq/memory_policy.hpp"
 #include "lsq/statistics.hpp"
 #include "models/input_error.hpp"
 
@@ -26,6 +27,7 @@
 
 int main(int argc, char** argv) {
   using namespace alidade;
+  lsq::keep_freed_memory();  // as the alidade command does
   std::string spec;
   int threads = 2;
   bool reliability = false;
@@ -67,11 +69,14 @@ int main(int argc, char** argv) {
                info.seconds, info.assembly_seconds, info.factorization_seconds, info.step_seconds,
                info.evaluation_seconds);
   };
+  const long faults_before = bench::minor_page_faults();
   const auto start = std::chrono::steady_clock::now();
   lsq::Adjustment adjustment(problem, options);
   const double setup_seconds = bench::seconds_since(start);
+  const long faults_setup = bench::minor_page_faults();
   const lsq::SolverSummary summary = adjustment.solve();
   const double solve_seconds = bench::seconds_since(start);
+  const long faults_solve = bench::minor_page_faults();
   fmt::print("observations: {}\nunknowns: {}\nredundancy: {}\n", summary.observations,
              summary.unknowns, summary.redundancy);
   fmt::print("termination: {} ({})\niterations: {}\n", lsq::termination_name(summary.termination),
@@ -91,6 +96,8 @@ int main(int argc, char** argv) {
       "assembly time: {:.3f} s\nfactorisation time: {:.3f} s\nstep time: {:.3f} s\n"
       "evaluation time: {:.3f} s\n",
       assembly, factorization, step, evaluation);
+  fmt::print("page faults in set-up / iterations: {} / {}\n", faults_setup - faults_before,
+             faults_solve - faults_setup);
   fmt::print("peak memory after solve: {:.0f} MiB\n", bench::peak_memory_mib());
   if (!summary.converged()) return 2;
 

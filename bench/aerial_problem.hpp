@@ -46,6 +46,14 @@ inline double peak_memory_mib() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kibibytes
 }
 
+// Page faults of this process so far that needed no I/O (ru_minflt): each
+// maps fresh memory, 4 KiB or, for advised buffers, 2 MiB at a time.
+inline long minor_page_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
 // Throws models::InputError for a bad spec or a block that cannot be built.
 // The block itself is released once the problem is built.
 inline AerialProblem make_aerial_problem(const std::filesystem::path& spec_file) {

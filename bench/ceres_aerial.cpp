@@ -27,6 +27,7 @@
 // iterations, time (of Solve) and peak memory.
 #include "bench/aerial_problem.hpp"
 #include "bench/ceres_observation_cost.hpp"
+#include "lsq/memory_policy.hpp"
 #include "models/input_error.hpp"
 
 #include <ceres/ceres.h>
@@ -73,6 +74,7 @@ class PriorCost final : public ceres::CostFunction {
 
 int main(int argc, char** argv) {
   using namespace alidade;
+  lsq::keep_freed_memory();  // the allocation policy of aerial_block, for both solvers
   std::string spec;
   int threads = 2;
   for (int a = 1; a < argc; ++a) {

@@ -15,6 +15,7 @@
 // Prints, like `alidade bal`: initial cost, final cost, iterations, time (of Solve).
 #include "bench/ceres_observation_cost.hpp"
 #include "io/bal_file.hpp"
+#include "lsq/memory_policy.hpp"
 #include "models/input_error.hpp"
 
 #include <ceres/ceres.h>
@@ -36,6 +37,7 @@ using alidade::bench::ObservationCost;
 }  // namespace
 
 int main(int argc, char** argv) {
+  alidade::lsq::keep_freed_memory();  // the allocation policy of `alidade bal`, for both solvers
   std::string file;
   int threads = 1, iterations = 50;
   bool free_network = false;

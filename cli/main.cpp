@@ -2,10 +2,12 @@
 // Exit status: 0 success, 1 bad input, 2 not solvable / not converged.
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
+#include "lsq/memory_policy.hpp"
 
 #include <iostream>
 
 int main(int argc, char** argv) {
+  alidade::lsq::keep_freed_memory();
   CLI::App app{"alidade: sparse least-squares adjustment for photogrammetry and geodesy"};
   app.set_version_flag("--version", "alidade 0.1.0");
   app.require_subcommand(1);

@@ -4,9 +4,11 @@
 // BlockSparseMatrix arrays (no copy). Analysis (ordering and symbolic
 // factorisation) happens once in the constructor, for two candidate block
 // orderings (block_ordering.hpp) of which the cheaper is kept; factorize()
-// is numeric only.
+// is numeric only. CHOLMOD allocates through large_malloc (huge_pages.hpp):
+// the factor of a large block is hundreds of megabytes.
 #include "lsq/block_ordering.hpp"
 #include "lsq/cholmod_header.hpp"
+#include "lsq/huge_pages.hpp"
 #include "lsq/linear_solver.hpp"
 #include "lsq/selected_inverse.hpp"
 
@@ -14,6 +16,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +31,18 @@ namespace {
 // Below this size the reduced system factors in milliseconds and BLAS
 // threads only compete with the assembly threads for the cores.
 constexpr int kSingleThreadedBlasBelow = 4000;
+
+// SuiteSparse's allocator is process-wide; set once, before the first
+// cholmod_start.
+void use_large_allocator_in_cholmod() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    SuiteSparse_config.malloc_func = large_malloc;
+    SuiteSparse_config.calloc_func = large_calloc;
+    SuiteSparse_config.realloc_func = std::realloc;
+    SuiteSparse_config.free_func = large_free;
+  });
+}
 
 class CholmodInverse final : public SelectedInverse {
  public:
@@ -61,6 +77,7 @@ class CholmodSolver final : public LinearSolver {
   CholmodSolver(const BlockSparseMatrix& S, const std::vector<bool>& order_last) {
     if (S.scalar_size() < kSingleThreadedBlasBelow && openblas_set_num_threads != nullptr)
       openblas_set_num_threads(1);
+    use_large_allocator_in_cholmod();
     cholmod_start(&common_);
     common_.supernodal = CHOLMOD_SUPERNODAL;
     common_.final_ll = 1;

@@ -84,7 +84,7 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
 
   // Observations per point (CSR) and the direct ones.
   const auto n_obs = problem.observation_count();
-  std::vector<int> obs_point(n_obs, -1);
+  LargeVector<int> obs_point(n_obs, -1);
   point_obs_begin_.assign(points_.size() + 1, 0);
   for (ObservationId i = 0; i < n_obs; ++i) {
     for (BlockId b : problem.observation_blocks(i))
@@ -97,7 +97,7 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
   for (size_t p = 0; p < points_.size(); ++p) point_obs_begin_[p + 1] += point_obs_begin_[p];
   point_obs_.resize(point_obs_begin_.back());
   {
-    std::vector<std::int64_t> fill(point_obs_begin_.begin(), point_obs_begin_.end() - 1);
+    LargeVector<std::int64_t> fill(point_obs_begin_.begin(), point_obs_begin_.end() - 1);
     for (ObservationId i = 0; i < n_obs; ++i)
       if (obs_point[i] >= 0) point_obs_[fill[obs_point[i]]++] = i;
   }
@@ -156,7 +156,9 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
                  : problem.observation(n_obs - 1).blocks_offset +
                        static_cast<std::int64_t>(problem.observation_blocks(n_obs - 1).size());
   obs_slot_.assign(refs, -1);
-  for (size_t p = 0; p < points_.size(); ++p) {
+  const auto point_count = static_cast<std::int64_t>(points_.size());
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::int64_t p = 0; p < point_count; ++p) {
     const Slot* slots = slots_.data() + slot_begin_[p];
     const int n = static_cast<int>(slot_begin_[p + 1] - slot_begin_[p]);
     for (int c = 0; c < n; ++c)
@@ -175,9 +177,7 @@ NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, 
       }
     }
   }
-  // Hundreds of megabytes for a large block: huge pages spare most of the
-  // page faults of their first touch.
-  assign_advised(E_values_, static_cast<std::size_t>(E_begin_.back()), 0.0);
+  E_values_.resize(static_cast<std::size_t>(E_begin_.back()));  // written by each assembly
   point_cache_.resize(points_.size());
   S_buffers_.resize(threads_ - 1);
   rhs_buffers_.resize(threads_ - 1);

@@ -29,6 +29,7 @@
 #pragma once
 
 #include "lsq/block_sparse_matrix.hpp"
+#include "lsq/huge_pages.hpp"
 #include "lsq/normal_terms.hpp"
 #include "lsq/problem.hpp"
 
@@ -114,27 +115,27 @@ class NormalEquations {
 
   int threads_;
   std::vector<BlockId> reduced_blocks_;
-  std::vector<int> reduced_index_;
-  std::vector<BlockId> points_;
-  std::vector<int> point_index_;               // block -> point index or -1
-  std::vector<std::int64_t> point_obs_begin_;  // CSR: observations of each point
-  std::vector<ObservationId> point_obs_;
+  LargeVector<int> reduced_index_;
+  LargeVector<BlockId> points_;
+  LargeVector<int> point_index_;               // block -> point index or -1
+  LargeVector<std::int64_t> point_obs_begin_;  // CSR: observations of each point
+  LargeVector<ObservationId> point_obs_;
   std::vector<ObservationId> direct_obs_;      // observations touching no eliminated block
   std::vector<std::uint8_t> fixed_;            // per parameter component: 1 when fixed
   std::vector<std::uint8_t> block_has_fixed_;  // per block
-  std::vector<std::int64_t> slot_begin_;       // CSR per point into slots_
-  std::vector<Slot> slots_;
-  std::vector<std::int64_t> pair_begin_;  // CSR per point: S offsets of its slot pairs (a <= c),
-  std::vector<int> pair_offset_;          //   in the order c (c + 1) / 2 + a
-  std::vector<int> obs_slot_;             // per observation block (flat like the problem's): slot
-  std::vector<std::int64_t> E_begin_;     // CSR per point into E_values_
-  std::vector<double> E_values_;          // from the last assemble()
-  std::vector<PointCache> point_cache_;   // from the last assemble()
+  LargeVector<std::int64_t> slot_begin_;       // CSR per point into slots_
+  LargeVector<Slot> slots_;
+  LargeVector<std::int64_t> pair_begin_;  // CSR per point: S offsets of its slot pairs (a <= c),
+  LargeVector<int> pair_offset_;          //   in the order c (c + 1) / 2 + a
+  LargeVector<int> obs_slot_;             // per observation block (flat like the problem's): slot
+  LargeVector<std::int64_t> E_begin_;     // CSR per point into E_values_
+  LargeVector<double> E_values_;          // from the last assemble()
+  LargeVector<PointCache> point_cache_;   // from the last assemble()
   BlockSparseMatrix S_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd diagonal_;
   std::vector<int> undetermined_points_;
-  std::vector<std::vector<double>> S_buffers_, rhs_buffers_, diag_buffers_;  // threads 1..
+  std::vector<LargeVector<double>> S_buffers_, rhs_buffers_, diag_buffers_;  // threads 1..
 };
 
 }  // namespace alidade::lsq
