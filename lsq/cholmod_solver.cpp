@@ -83,19 +83,21 @@ class CholmodSolver final : public LinearSolver {
     common_.final_ll = 1;
     common_.quick_return_if_not_posdef = 1;
     common_.print = 0;  // statuses are handled here, not printed
-    // Relaxed supernode amalgamation: merge supernodes of up to 16 columns
-    // always, and larger ones while they hold at most 90 % / 50 % / 20 %
+    // Relaxed supernode amalgamation: merge supernodes of up to 8 columns
+    // always, and larger ones while they hold at most 80 % / 30 % / 10 %
     // explicit zeros (CHOLMOD's defaults: 4 columns, 80 % / 10 % / 5 %). The
     // reduced system's blocks (6 columns per photo) make many small
-    // supernodes; merging them costs ~50 % more factor entries and gives BLAS
-    // calls large enough to run at speed: 0.6 to 0.7 times the factorisation
-    // time on the aerial blocks of bench/ (516 to 8032 photos).
-    common_.nrelax[0] = 16;
-    common_.nrelax[1] = 128;
-    common_.nrelax[2] = 256;
-    common_.zrelax[0] = 0.9;
-    common_.zrelax[1] = 0.5;
-    common_.zrelax[2] = 0.2;
+    // supernodes; merging them costs ~20 % more factor entries and gives BLAS
+    // calls large enough to run at speed: 0.6 times the factorisation time
+    // on the 2002-photo aerial block of bench/ (0.47 s against 0.76 s).
+    // Merging more (16 columns, 90 % / 50 % / 20 %) is no faster there or
+    // at 8032 photos and takes 25 % more entries.
+    common_.nrelax[0] = 8;
+    common_.nrelax[1] = 64;
+    common_.nrelax[2] = 128;
+    common_.zrelax[0] = 0.8;
+    common_.zrelax[1] = 0.3;
+    common_.zrelax[2] = 0.1;
     common_.nmethods = 1;
     common_.method[0].ordering = CHOLMOD_GIVEN;
     common_.postorder = 1;
