@@ -44,7 +44,7 @@ long compare_columns(const testing::Grid& grid, int stride) {
 }  // namespace
 
 TEST_CASE("selected inverse equals S^-1 e_j on a large grid system", "[lsq][selected]") {
-  const testing::Grid grid = testing::make_grid(50, 50);
+  const testing::Grid grid = testing::make_grid(60, 60);
   const long compared = compare_columns(grid, 97);
   INFO(compared << " entries compared");
   CHECK(compared > 10000);  // far more than the diagonal: the fill is checked too
