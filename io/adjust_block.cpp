@@ -308,6 +308,7 @@ std::vector<RobustObservation> downweighted(const models::BlockProblem& built,
     describe_source(block, built.source[i], observation.photo, observation.point);
     for (int c = 0; c < built.problem.residual_size(i); ++c)
       observation.residual.push_back(reliability.residual[reliability.first[i] + c]);
+    observation.components = observed_components(block, observation.kind, observation.index);
     observation.test = test[i];
     observation.weight = weight[i];
     observation.rejected = !built.problem.observation(i).active;

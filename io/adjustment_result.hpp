@@ -76,6 +76,7 @@ struct RobustObservation {
   int index = 0;
   std::string photo, point;
   std::vector<double> residual;  // v at the end of the reweighting, SI
+  std::vector<int> components;   // of each residual row (io/observation_components.hpp)
   double test = 0;               // standardised residual t (lsq/robust_weights.hpp)
   double weight = 1;             // its final robust weight factor
   bool rejected = false;         // snooping=on: rejected as t > the w-test's critical value

@@ -1,6 +1,7 @@
 // Report section of the robust reweighting (adjust robust=huber|danish):
 // the weight function, the rounds, and every down-weighted observation with
-// its residual, standardised residual and final weight.
+// its residual components by name, standardised residual and final weight.
+#include "io/observation_components.hpp"
 #include "io/report_sections.hpp"
 
 #include <fmt/format.h>
@@ -18,10 +19,13 @@ std::string weight_function(const RobustResult& robust) {
                      robust.constant);
 }
 
+// "X=0.512 Z=-0.031": each residual row by its component's name.
 std::string residuals(const RobustObservation& o) {
   std::string text;
-  for (const double v : o.residual)
-    text += fmt::format("{}{:.3f}", text.empty() ? "" : " ", natural_value(o.kind, v));
+  for (std::size_t c = 0; c < o.residual.size(); ++c)
+    text += fmt::format("{}{}={:.3f}", text.empty() ? "" : " ",
+                        c < o.components.size() ? component_name(o.kind, o.components[c]) : "?",
+                        natural_value(o.kind, o.residual[c]));
   return text;
 }
 

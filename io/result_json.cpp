@@ -33,28 +33,29 @@ json parameters_json(const AdjustmentResult& result) {
 }
 
 // Names of the residual rows: "x", "y"; "X", "Y", "Z"; "roll", ... (observed only).
-json component_names(const ObservationResult& observation) {
+json component_names(models::ObservationKind kind, const std::vector<int>& components) {
   json names = json::array();
-  for (const int c : observation.components) names.push_back(component_name(observation.kind, c));
+  for (const int c : components) names.push_back(component_name(kind, c));
   return names;
 }
 
 json observations_json(const AdjustmentResult& result) {
   json observations = json::array();
   for (const auto& observation : result.observations)
-    observations.push_back({{"kind", models::observation_kind_name(observation.kind)},
-                            {"photo", observation.photo},
-                            {"point", observation.point},
-                            {"components", component_names(observation)},
-                            {"residual", observation.residual},
-                            {"sigma", observation.sigma},
-                            {"redundancy", observation.redundancy},
-                            {"w", observation.w},
-                            {"tau", observation.tau},
-                            {"mdb", observation.mdb},
-                            {"block_test", observation.block_test},
-                            {"rejected", observation.rejected},
-                            {"weight", observation.weight}});
+    observations.push_back(
+        {{"kind", models::observation_kind_name(observation.kind)},
+         {"photo", observation.photo},
+         {"point", observation.point},
+         {"components", component_names(observation.kind, observation.components)},
+         {"residual", observation.residual},
+         {"sigma", observation.sigma},
+         {"redundancy", observation.redundancy},
+         {"w", observation.w},
+         {"tau", observation.tau},
+         {"mdb", observation.mdb},
+         {"block_test", observation.block_test},
+         {"rejected", observation.rejected},
+         {"weight", observation.weight}});
   return observations;
 }
 
@@ -62,13 +63,15 @@ json robust_json(const AdjustmentResult& result) {
   const RobustResult& robust = result.robust;
   json downweighted = json::array();
   for (const auto& observation : robust.downweighted)
-    downweighted.push_back({{"kind", models::observation_kind_name(observation.kind)},
-                            {"photo", observation.photo},
-                            {"point", observation.point},
-                            {"residual", observation.residual},
-                            {"test", observation.test},
-                            {"weight", observation.weight},
-                            {"rejected", observation.rejected}});
+    downweighted.push_back(
+        {{"kind", models::observation_kind_name(observation.kind)},
+         {"photo", observation.photo},
+         {"point", observation.point},
+         {"components", component_names(observation.kind, observation.components)},
+         {"residual", observation.residual},
+         {"test", observation.test},
+         {"weight", observation.weight},
+         {"rejected", observation.rejected}});
   return {{"function", robust_name(robust.function)},
           {"constant", robust.constant},
           {"rounds", robust.rounds},

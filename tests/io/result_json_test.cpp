@@ -5,11 +5,13 @@
 // back to a block that adjusts to the same sigma0, also with GPS records
 // that leave coordinates unobserved (`-`), whose residuals, redundancy and
 // outputs hold only the observed components; with robust reweighting every
-// residual line carries the weight of its observation.
+// residual line carries the weight of its observation, and the robust
+// section names the residual components of every down-weighted one.
 #include "io/result_json.hpp"
 #include "io/adjust_block.hpp"
 #include "io/project_parser.hpp"
 #include "io/project_writer.hpp"
+#include "io/report_text.hpp"
 #include "io/residuals_csv.hpp"
 #include "models/simulator.hpp"
 #include "system/planted_blunders.hpp"
@@ -169,6 +171,40 @@ TEST_CASE("residuals.csv gives every component the robust weight of its observat
             Approx(observation.weight).epsilon(1e-5));
     }
   CHECK_FALSE(std::getline(lines, line));
+}
+
+TEST_CASE("the robust section names the components of each down-weighted observation",
+          "[io][result_json][report]") {
+  models::Block block = testing::robust_test_block().block;
+  const std::vector<testing::Blunder> blunders = testing::plant_blunders(block);
+  block.adjust.robust = models::Robust::danish;
+  const io::AdjustmentResult result = io::adjust_block(block, options());
+  REQUIRE(result.summary.converged());
+  REQUIRE(result.robust.downweighted.size() >= blunders.size());
+  const nlohmann::ordered_json json = io::result_json(result);
+  const auto& listed = json["robust"]["downweighted"];
+  REQUIRE(listed.size() == result.robust.downweighted.size());
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    const io::RobustObservation& o = result.robust.downweighted[k];
+    // The same rows as the observation's entry in "observations".
+    const auto entry =
+        std::find_if(result.observations.begin(), result.observations.end(), [&](const auto& r) {
+          return r.kind == o.kind && r.photo == o.photo && r.point == o.point;
+        });
+    REQUIRE(entry != result.observations.end());
+    CHECK(o.components == entry->components);
+    REQUIRE(o.components.size() == o.residual.size());
+    CHECK(listed[k]["components"] ==
+          json["observations"][entry - result.observations.begin()]["components"]);
+  }
+  std::ostringstream report;
+  io::write_report(result, report);
+  const std::string text = report.str();
+  const std::string section = text.substr(text.find("Robust reweighting"));
+  // The GPS blunders are along X, the IMU ones in roll; each row is named.
+  CHECK_THAT(section, Catch::Contains(" X=") && Catch::Contains(" Z=") &&
+                          Catch::Contains(" roll=") && Catch::Contains(" heading=") &&
+                          Catch::Contains(" x=") && Catch::Contains(" y="));
 }
 
 TEST_CASE("a written project parses back and adjusts to the same sigma0", "[io][project_writer]") {
