@@ -16,7 +16,10 @@ std::string number(double value) {
 
 std::string vector(const double* values, int n) {
   std::string text;
-  for (int i = 0; i < n; ++i) text += (i ? "," : "") + number(values[i]);
+  for (int i = 0; i < n; ++i) {
+    if (i) text += ',';
+    text += number(values[i]);
+  }
   return text;
 }
 
@@ -114,7 +117,10 @@ void write_sensors(const models::Block& block, std::ostream& out) {
 
 std::string given_coordinates(const models::Point& point) {
   std::string text;
-  for (int i = 0; i < 3; ++i) text += " " + (point.observed[i] ? number(point.given[i]) : "-");
+  for (int i = 0; i < 3; ++i) {
+    text += ' ';
+    text += point.observed[i] ? number(point.given[i]) : "-";
+  }
   return text;
 }
 
@@ -171,8 +177,11 @@ void write_settings(const models::Block& block, std::ostream& out) {
   if (imu.scope != models::DriftScope::none && (imu.offset || imu.rate)) {
     static constexpr const char* kAngles[] = {"roll", "pitch", "heading"};
     std::string angles;
-    for (int i = 0; i < 3; ++i)
-      if (imu.angles[i]) angles += (angles.empty() ? "" : ",") + std::string(kAngles[i]);
+    for (int i = 0; i < 3; ++i) {
+      if (!imu.angles[i]) continue;
+      if (!angles.empty()) angles += ',';
+      angles += kAngles[i];
+    }
     out << fmt::format("imu_drift scope={} estimate={} angles={}\n", scope_name(imu.scope),
                        imu.offset && imu.rate ? "offset,rate"
                        : imu.offset           ? "offset"
@@ -191,7 +200,7 @@ void write_settings(const models::Block& block, std::ostream& out) {
   static constexpr const char* kRobust[] = {"off", "huber", "danish"};
   std::string robust = kRobust[static_cast<int>(adjust.robust)];
   if (adjust.robust != models::Robust::off && adjust.robust_constant)
-    robust += ":" + number(*adjust.robust_constant);
+    robust.append(":").append(number(*adjust.robust_constant));
   out << fmt::format(
       "adjust iterations={} tolerance={} vce={} snooping={} alpha={} beta={} "
       "robust={}\n",

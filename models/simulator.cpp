@@ -159,7 +159,7 @@ std::vector<PlannedStrip> plan_strips(const SimulationSpec& spec) {
   for (size_t f = 0; f < spec.flights.size(); ++f) {
     const FlightSpec& flight = spec.flights[f];
     const FlightGeometry g = flight_geometry(spec, flight);
-    const std::string prefix = "f" + std::to_string(f + 1);
+    const std::string prefix = std::string("f").append(std::to_string(f + 1));
     int order = 0;
     auto add = [&](std::string id, double azimuth_rad, std::vector<Eigen::Vector2d> en_m) {
       PlannedStrip s;

@@ -225,8 +225,10 @@ TEST_CASE("robust: result.json and report.txt list every down-weighted observati
     std::istringstream lines(text);
     for (std::string l; std::getline(lines, l);)
       if (l.rfind(observation_kind_name(b.kind), 0) == 0 &&
-          l.find(" " + std::to_string(b.index) + " ") != std::string::npos &&
-          l.find(" " + photo + " ") != std::string::npos && l.find("e-") != std::string::npos)
+          l.find(std::string(" ").append(std::to_string(b.index)).append(" ")) !=
+              std::string::npos &&
+          l.find(std::string(" ").append(photo).append(" ")) != std::string::npos &&
+          l.find("e-") != std::string::npos)
         listed = true;
     CHECK(listed);
   }
