@@ -132,7 +132,8 @@ def aerial_section(out):
         phases.append("| " + " | ".join(
             [a.get("photos", "?"), f"{a_time:.2f}"] +
             [f"{number(a, key):.2f} ({1e6 * number(a, key) / observations:.2f})"
-             for key in PHASES] + [a.get("ordering", "?")]) + " |")
+             for key in PHASES] +
+            [a.get("page faults in set-up / iterations", "?"), a.get("ordering", "?")]) + " |")
     base = growth[0] if growth else None
     now = measured_at(glob.glob(os.path.join(out, "alidade_*_*.txt")) +
                       glob.glob(os.path.join(out, "ceres_*_*.txt")))
@@ -162,10 +163,13 @@ whitened as lsq whitens them, so both minimise the same v^T P v. Stopping rules:
 gradient tolerance at its default, parameter tolerance off (its default of 1e-8
 relative to the norm of all parameters, UTM coordinates included, stops Ceres with
 decimetre corrections to come). Times are of the solve alone
-(simulation and problem building excluded), medians over the runs (the solvers taking
-turns); cost (v^T P v / 2), iterations and peak memory (getrusage ru_maxrss of the whole
+(simulation and problem building excluded), medians over the runs, made in rounds of one
+run of every size (the solvers taking turns), so that all sizes meet the same machine
+conditions; cost (v^T P v / 2), iterations and peak memory (getrusage ru_maxrss of the whole
 process, simulation included) are those of the median run. Observations count residual
-components (two per image point).
+components (two per image point). Both executables call lsq::keep_freed_memory
+(lsq/memory_policy.hpp) first, as `alidade` does: freed memory stays with the process
+for reuse instead of being mapped fresh.
 
 Machine: {os.cpu_count()} cores, {os_name()}, shared with other jobs; {now}.
 Load average (1 min) before each run is in the last column;
@@ -186,10 +190,11 @@ columns relative to the smallest block, 1.00 = linear growth):
 Where alidade's time goes (median run of each size; seconds summed over the
 iterations, in parentheses microseconds per observation component; the set-up is the
 pattern of the reduced system and its symbolic analysis, once per adjustment; the
-ordering is the one lsq/block_ordering.cpp kept, by fewer factorisation flops):
+ordering is the one lsq/block_ordering.cpp kept, by fewer factorisation flops; page
+faults are the minor faults of the process, 4 KiB or 2 MiB each):
 
-| photos | solve s | set-up | assembly | factorisation | solve and back-substitution | evaluation | ordering |
-|---|---|---|---|---|---|---|---|
+| photos | solve s | set-up | assembly | factorisation | solve and back-substitution | evaluation | page faults set-up / iterations | ordering |
+|---|---|---|---|---|---|---|---|---|
 {chr(10).join(phases)}
 
 {growth_summary(growth, phase_runs)}

@@ -1,8 +1,8 @@
 #!/bin/sh
 # Aerial-block comparison: alidade (aerial_block) against Ceres (ceres_aerial)
 # on simulated ISO blocks of about 500, 2000 and 8000 photos
-# (bench/aerial.spec plus one flight line each), 2 threads each, the two
-# solvers taking turns; then the reliability cost on the 2000-photo block
+# (bench/aerial.spec plus one flight line each), 2 threads each, in rounds
+# of one run of every size, the two solvers taking turns; then the reliability cost on the 2000-photo block
 # (aerial_block --reliability). Writes the tables of the "Aerial blocks" and
 # "Reliability cost" sections of bench/README.md (bench/aerial_tables.py).
 #
@@ -54,16 +54,22 @@ run() {
 
 mkdir -p "$OUT"
 echo "outputs in $OUT"
-for size in $SIZES; do
-  spec=$(spec_of "$size")
-  runs=$RUNS
-  [ "$size" = 8000 ] && runs=$RUNS_LARGE
-  k=1
-  while [ "$k" -le "$runs" ]; do
+# Rounds: each round runs every size once (the two solvers taking turns), so
+# that the sizes meet the same machine conditions and the growth across the
+# series is not that of the machine's load between them.
+rounds=$RUNS
+[ "$RUNS_LARGE" -gt "$rounds" ] && rounds=$RUNS_LARGE
+k=1
+while [ "$k" -le "$rounds" ]; do
+  for size in $SIZES; do
+    runs=$RUNS
+    [ "$size" = 8000 ] && runs=$RUNS_LARGE
+    [ "$k" -le "$runs" ] || continue
+    spec=$(spec_of "$size")
     run "alidade $size #$k" "$OUT/alidade_${size}_$k.txt" "$ALIDADE" "$spec" --threads 2
     [ -n "$CERES" ] && run "ceres $size #$k" "$OUT/ceres_${size}_$k.txt" "$CERES" "$spec" --threads 2
-    k=$((k + 1))
   done
+  k=$((k + 1))
 done
 case " $SIZES " in
   *" 2000 "*)
