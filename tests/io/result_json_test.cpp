@@ -58,6 +58,22 @@ io::AdjustOptions options() {
   return o;
 }
 
+// The robust test block with its planted blunders, adjusted with Danish
+// reweighting.
+struct RobustRun {
+  std::vector<testing::Blunder> blunders;
+  io::AdjustmentResult result;
+};
+
+RobustRun danish_run() {
+  models::Block block = testing::robust_test_block().block;
+  RobustRun run;
+  run.blunders = testing::plant_blunders(block);
+  block.adjust.robust = models::Robust::danish;
+  run.result = io::adjust_block(block, options());
+  return run;
+}
+
 }  // namespace
 
 TEST_CASE("result.json of an adjusted block has the FORMAT keys and values", "[io][result_json]") {
@@ -142,10 +158,9 @@ TEST_CASE("result.json of an adjusted block has the FORMAT keys and values", "[i
 
 TEST_CASE("residuals.csv gives every component the robust weight of its observation",
           "[io][residuals_csv]") {
-  models::Block block = testing::robust_test_block().block;
-  const std::vector<testing::Blunder> blunders = testing::plant_blunders(block);
-  block.adjust.robust = models::Robust::danish;
-  const io::AdjustmentResult result = io::adjust_block(block, options());
+  const RobustRun run = danish_run();
+  const io::AdjustmentResult& result = run.result;
+  const std::vector<testing::Blunder>& blunders = run.blunders;
   INFO(result.summary.message);
   REQUIRE(result.summary.converged());
   REQUIRE(result.robust.weights_in_final);
@@ -175,12 +190,10 @@ TEST_CASE("residuals.csv gives every component the robust weight of its observat
 
 TEST_CASE("the robust section names the components of each down-weighted observation",
           "[io][result_json][report]") {
-  models::Block block = testing::robust_test_block().block;
-  const std::vector<testing::Blunder> blunders = testing::plant_blunders(block);
-  block.adjust.robust = models::Robust::danish;
-  const io::AdjustmentResult result = io::adjust_block(block, options());
+  const RobustRun run = danish_run();
+  const io::AdjustmentResult& result = run.result;
   REQUIRE(result.summary.converged());
-  REQUIRE(result.robust.downweighted.size() >= blunders.size());
+  REQUIRE(result.robust.downweighted.size() >= run.blunders.size());
   const nlohmann::ordered_json json = io::result_json(result);
   const auto& listed = json["robust"]["downweighted"];
   REQUIRE(listed.size() == result.robust.downweighted.size());
