@@ -199,6 +199,24 @@ faults are the minor faults of the process, 4 KiB or 2 MiB each):
 
 {growth_summary(growth, phase_runs)}
 
+The run before, on 2026-12-15 at 00:05 UTC (before the large-buffer allocator, the
+freed memory kept for reuse and the tighter supernode merging), took 0.51 / 2.09 /
+10.04 s against Ceres' 2.14 / 8.24 / 44.70 s: 1.25 / 1.32 / 1.57 us per observation,
+growth 1.26. Since then the set-up of the 8032-photo block went from 2.32 s to 0.67 s
+(the coupling cache is no longer zero-filled there: each assembly writes it, and the
+first one touches it on both threads), and its peak memory from 1801 to 1946 MiB (the
+heap kept for reuse). On this VM memory mapped fresh costs about 1.3 s per GiB (the
+host backs each page again after Linux reports it free), memory the process kept 0.04
+s per GiB. Every size became faster, the smallest the most (0.51 to 0.35 s), so the
+growth across the series reads larger. What grows is the factorisation's work (n^1.5)
+and the assembly's time per observation with its working set (the coupling cache of
+456 MB at 8032 photos, written and read once per iteration; the reduced system, 24 MB,
+written in scattered order): 0.41 / 0.51 / 0.56 us per observation here. In a quieter
+series at 01:30 UTC (516 and 8032 photos alternating, 6 and 3 runs) the assembly took
+0.36 / 0.38 us and the whole solve 0.84 / 1.07 us per observation (0.340 / 6.81 s),
+growth 1.27. Ordering the points by the first photo they touch, to keep the
+assembly's writes together, did not make it faster.
+
 Earlier on 2026-12-14 (20:23 UTC, load 3.6 to 7.7; before the fixed-size assembly,
 the choice of nested dissection and the relaxed supernode amalgamation) the same blocks
 took 2.02 / 8.41 / 41.98 s against Ceres' 4.37 / 22.77 / 119.98 s (ratios 0.46 / 0.37 /
@@ -261,9 +279,15 @@ more entries, so the recurrences, then run on a simplicial copy of the factor, t
 1.14 s of a 1.93 s covariance (copy and sort 0.40 s, recurrences 0.74 s). Run on
 CHOLMOD's supernodal factor directly they take 0.63 to 0.70 s, and the point cofactors
 read C^-1 and E from the assembly's caches instead of linearising every point again
-(0.50 to 0.38 s). The quality is still about 1.1 to 1.2 times the faster solve: the
-recurrences (Eigen products; about 3 times the numeric factorisation of the same factor)
-are the next margin.
+(0.50 to 0.38 s). The quality was then about 1.1 to 1.2 times the faster solve.
+
+On 2026-12-15 the tighter supernode merging (lsq/cholmod_solver.cpp: 20 % fewer
+factor entries, the factorisation as fast) brought the covariance from 1.11 to 1.19 s
+to 1.0 s; the quality / solve ratios above straddle 1. A version of the reliability
+kernel with fixed-capacity matrices for observations of up to 3 residual rows gave no
+gain (0.68 to 0.73 s against 0.69 s): the time is in the Jacobians and the cofactor
+look-ups, not in the small dense algebra. The recurrences (Eigen products, about 3
+times the numeric factorisation of the same factor) remain the next margin.
 """
 
 
