@@ -29,7 +29,7 @@ struct AdjustArguments {
 void print_iteration(const lsq::IterationInfo& info) {
   fmt::print(stderr, "{:3d}  sigma0 {:.4f}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s{}\n",
              info.iteration, info.sigma0, info.max_correction_ratio, info.lambda, info.seconds,
-             info.accepted ? "" : "  (rejected)");
+             lsq::iteration_remark(info));
 }
 
 void write_outputs(const io::AdjustmentResult& result, const std::filesystem::path& directory) {

@@ -43,7 +43,7 @@ int run_bal(const BalArguments& arguments) {
         stderr,
         "{:3d}  cost {:.10e}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s  at {:.3f} s{}\n",
         info.iteration, info.vtpv / 2, info.max_correction_ratio, info.lambda, info.seconds,
-        elapsed, info.accepted ? "" : "  (rejected)");
+        elapsed, lsq::iteration_remark(info));
   };
   lsq::Adjustment adjustment(problem, options);
   const lsq::SolverSummary summary = adjustment.solve();

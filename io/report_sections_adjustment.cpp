@@ -119,7 +119,9 @@ void write_iterations(const AdjustmentResult& r, std::ostream& out) {
   for (const auto& it : r.summary.log)
     out << fmt::format("{:>4} {:>16.6g} {:>10.4f} {:>14.3e} {:>10.2e} {:>9.3f}  {}\n", it.iteration,
                        it.vtpv, it.sigma0, it.max_correction_ratio, it.lambda, it.seconds,
-                       it.accepted ? "accepted" : "rejected");
+                       it.accepted
+                           ? (it.reused_factorization ? "accepted, factor reused" : "accepted")
+                           : (it.reused_factorization ? "rejected, factor reused" : "rejected"));
   out << fmt::format("initial v^T P v {:.6g}, final {:.6g}, {} iterations, {:.3f} s\n",
                      r.summary.initial_vtpv, r.summary.final_vtpv, r.summary.iterations,
                      r.summary.seconds);

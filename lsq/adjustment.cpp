@@ -272,19 +272,33 @@ SolverSummary Adjustment::solve() {
   double last_lambda = 0;  // the damping in use before it was last dropped
   constexpr double kNegligibleDampingShare = 1e-3;
   bool rounding_check = false;  // this undamped step follows a rounding-level damped one
+  // Chord step: an undamped step that follows an accepted undamped step of
+  // less than one sigma (max_correction_ratio < 1) solves with that step's
+  // factor instead of a new one. The normal matrix has moved by the change
+  // of the Jacobian over less than one sigma of every parameter, so the
+  // step differs from the Gauss-Newton step by that relative amount of an
+  // already small correction; the confirming step of a converged adjustment
+  // then costs no factorisation. Only on the sparse Schur path (where the
+  // factorisation is a large share of an iteration), never twice in a row,
+  // and a chord step that does not decrease v^T P v is taken again with a
+  // new factor.
+  bool factor_reusable = false;
   Eigen::VectorXd trial(x.size());
   for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
     const auto t0 = Clock::now();
     IterationInfo info;
     info.iteration = iteration;
     info.lambda = lambda;
+    const bool chord = factor_reusable && lambda == 0;
+    factor_reusable = false;
+    info.reused_factorization = chord;
     if (!ne.assemble(problem_, lambda))
       return finish(Termination::invalid_state, "an observation model became undefined");
     info.assembly_seconds = seconds_since(t0);
     auto phase_start = Clock::now();
-    bool factored = solver.factorize(ne.reduced_matrix());
+    bool factored = chord || solver.factorize(ne.reduced_matrix());
     info.factorization_seconds = seconds_since(phase_start);
-    if (lambda == 0) {
+    if (lambda == 0 && !chord) {
       if (auto unobserved = unobserved_components(problem_, ne); !unobserved.empty()) {
         summary.undetermined_parameters = unobserved;
         return finish(Termination::rank_deficient,
@@ -360,6 +374,9 @@ SolverSummary Adjustment::solve() {
       x = trial;
       cost = info.vtpv;
     }
+    factor_reusable = system_->path == LinearSolverType::sparse_schur && !chord && factored &&
+                      lambda == 0 && info.accepted && consecutive_deficient == 0 &&
+                      info.max_correction_ratio < 1.0;
     info.sigma0 = summary.redundancy > 0 ? std::sqrt(cost / summary.redundancy) : 0.0;
     info.seconds = seconds_since(t0);
     summary.iterations = iteration;
@@ -389,6 +406,7 @@ SolverSummary Adjustment::solve() {
       }
       return finish(Termination::converged, "converged");
     }
+    if (chord && !info.accepted) continue;  // the same undamped step with a new factor
     // Damping follows the gain ratio rho = actual / predicted decrease
     // (Nielsen): relaxed by up to 3 after a good step, raised by a growing
     // factor after a bad one, and dropped once it no longer matters.

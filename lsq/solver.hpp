@@ -39,12 +39,20 @@ struct IterationInfo {
   double max_correction_ratio = 0;  // sqrt(dx^T N dx) / sigma0^: bounds every |dx_i| / sigma_i
   double lambda = 0;                // Levenberg-Marquardt damping used (0: Gauss-Newton)
   bool accepted = false;
-  double seconds = 0;                // wall time of this iteration, of which:
-  double assembly_seconds = 0;       // normal equations and Schur complement
-  double factorization_seconds = 0;  // numeric Cholesky of the reduced system
-  double step_seconds = 0;           // reduced solve and back-substitution
-  double evaluation_seconds = 0;     // v^T P v at the trial values
+  double seconds = 0;                 // wall time of this iteration, of which:
+  double assembly_seconds = 0;        // normal equations and Schur complement
+  double factorization_seconds = 0;   // numeric Cholesky of the reduced system
+  double step_seconds = 0;            // reduced solve and back-substitution
+  double evaluation_seconds = 0;      // v^T P v at the trial values
+  bool reused_factorization = false;  // a chord step: solved with the previous step's factor
 };
+
+// "", "  (rejected)", "  (factor reused)" or both: the remark of a progress line.
+inline const char* iteration_remark(const IterationInfo& info) {
+  if (info.reused_factorization)
+    return info.accepted ? "  (factor reused)" : "  (factor reused, rejected)";
+  return info.accepted ? "" : "  (rejected)";
+}
 
 struct SolverOptions {
   int max_iterations = 20;             // accepted plus rejected steps

@@ -1,6 +1,8 @@
 // The three linear-solver paths (Schur + CHOLMOD, plain CHOLMOD, dense
-// Cholesky) solve the same synthetic bundle to the same estimates and sigma0;
-// a datum-free bundle is rejected with the undetermined parameters named.
+// Cholesky) solve the same synthetic bundle to the same estimates and sigma0,
+// the Schur path with chord steps (the previous factor reused after a step
+// below one sigma); a datum-free bundle is rejected with the undetermined
+// parameters named.
 #include "lsq/adjustment.hpp"
 #include "lsq/solver.hpp"
 #include "pinhole_bundle.hpp"
@@ -51,6 +53,23 @@ TEST_CASE("Schur/CHOLMOD, plain CHOLMOD and dense paths agree", "[lsq][solver]")
   CHECK(schur.summary.sigma0 == Approx(dense.summary.sigma0).epsilon(1e-9));
   // The noise is 1 sigma, so sigma0 must be near 1 (redundancy ~ 500: +-0.1 is > 3 sd).
   CHECK(schur.summary.sigma0 == Approx(1.0).margin(0.1));
+  // The Schur path's confirming step solves with the factor of the step
+  // before it; a chord step follows only an accepted undamped factored step
+  // below one sigma. The other paths factor every step.
+  const auto& log = schur.summary.log;
+  CHECK(log.back().reused_factorization);
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    if (!log[k].reused_factorization) continue;
+    INFO("iteration " << log[k].iteration);
+    CHECK(log[k].lambda == 0);
+    REQUIRE(k > 0);
+    CHECK_FALSE(log[k - 1].reused_factorization);
+    CHECK(log[k - 1].accepted);
+    CHECK(log[k - 1].lambda == 0);
+    CHECK(log[k - 1].max_correction_ratio < 1);
+  }
+  for (const auto* other : {&plain, &dense})
+    for (const auto& it : other->summary.log) CHECK_FALSE(it.reused_factorization);
 }
 
 TEST_CASE("results do not depend on the thread count", "[lsq][solver]") {
