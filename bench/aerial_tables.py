@@ -202,20 +202,25 @@ faults are the minor faults of the process, 4 KiB or 2 MiB each):
 The run before, on 2026-12-15 at 00:05 UTC (before the large-buffer allocator, the
 freed memory kept for reuse and the tighter supernode merging), took 0.51 / 2.09 /
 10.04 s against Ceres' 2.14 / 8.24 / 44.70 s: 1.25 / 1.32 / 1.57 us per observation,
-growth 1.26. Since then the set-up of the 8032-photo block went from 2.32 s to 0.67 s
+growth 1.26. Since then the set-up of the 8032-photo block went from 2.32 s to 0.65 s
 (the coupling cache is no longer zero-filled there: each assembly writes it, and the
-first one touches it on both threads), and its peak memory from 1801 to 1946 MiB (the
+first one touches it on both threads), and its peak memory from 1801 to 1905 MiB (the
 heap kept for reuse). On this VM memory mapped fresh costs about 1.3 s per GiB (the
 host backs each page again after Linux reports it free), memory the process kept 0.04
-s per GiB. Every size became faster, the smallest the most (0.51 to 0.35 s), so the
+s per GiB. Every size became faster, the smallest the most (0.51 to 0.36 s), so the
 growth across the series reads larger. What grows is the factorisation's work (n^1.5)
 and the assembly's time per observation with its working set (the coupling cache of
 456 MB at 8032 photos, written and read once per iteration; the reduced system, 24 MB,
-written in scattered order): 0.41 / 0.51 / 0.56 us per observation here. In a quieter
+written in scattered order): 0.46 / 0.35 / 0.56 us per observation in the table above. In a quieter
 series at 01:30 UTC (516 and 8032 photos alternating, 6 and 3 runs) the assembly took
 0.36 / 0.38 us and the whole solve 0.84 / 1.07 us per observation (0.340 / 6.81 s),
 growth 1.27. Ordering the points by the first photo they touch, to keep the
-assembly's writes together, did not make it faster.
+assembly's writes together, did not make it faster. The chord step (docs/adjustment.md,
+section 4: the confirming fourth iteration solves with the third's factor) saves one
+factorisation in four at every size; the run at 01:47 UTC without it gave 0.35 / 1.86 /
+8.28 s (0.88 / 1.17 / 1.30 us per observation). In both runs the 8032-photo block's
+assembly took 0.56 us per observation against 0.38 in the quieter series: that phase,
+bound by memory bandwidth, is the one that slows most when the host is busy.
 
 Earlier on 2026-12-14 (20:23 UTC, load 3.6 to 7.7; before the fixed-size assembly,
 the choice of nested dissection and the relaxed supernode amalgamation) the same blocks
@@ -283,7 +288,10 @@ read C^-1 and E from the assembly's caches instead of linearising every point ag
 
 On 2026-12-15 the tighter supernode merging (lsq/cholmod_solver.cpp: 20 % fewer
 factor entries, the factorisation as fast) brought the covariance from 1.11 to 1.19 s
-to 1.0 s; the quality / solve ratios above straddle 1. A version of the reliability
+to 1.0 s: quality / solve 0.91 to 1.11 against a 1.65 s solve (run at 01:47 UTC). The
+chord step then made the solve faster again (1.46 s, one factorisation fewer), while
+the covariance still assembles and factors the normal equations at the estimates, so
+the ratio above is back at 1.1 to 1.2. A version of the reliability
 kernel with fixed-capacity matrices for observations of up to 3 residual rows gave no
 gain (0.68 to 0.73 s against 0.69 s): the time is in the Jacobians and the cofactor
 look-ups, not in the small dense algebra. The recurrences (Eigen products, about 3
