@@ -1,5 +1,6 @@
 // The `adjust` sub-command (see adjust_command.hpp).
 #include "cli/adjust_command.hpp"
+#include "cli/iteration_remark.hpp"
 
 #include "io/adjust_block.hpp"
 #include "io/atomic_file.hpp"
@@ -29,7 +30,7 @@ struct AdjustArguments {
 void print_iteration(const lsq::IterationInfo& info) {
   fmt::print(stderr, "{:3d}  sigma0 {:.4f}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s{}\n",
              info.iteration, info.sigma0, info.max_correction_ratio, info.lambda, info.seconds,
-             lsq::iteration_remark(info));
+             iteration_remark(info));
 }
 
 void write_outputs(const io::AdjustmentResult& result, const std::filesystem::path& directory) {

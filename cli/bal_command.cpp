@@ -1,5 +1,6 @@
 // The `bal` sub-command (see bal_command.hpp).
 #include "cli/bal_command.hpp"
+#include "cli/iteration_remark.hpp"
 
 #include "io/bal_file.hpp"
 #include "lsq/adjustment.hpp"
@@ -43,7 +44,7 @@ int run_bal(const BalArguments& arguments) {
         stderr,
         "{:3d}  cost {:.10e}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s  at {:.3f} s{}\n",
         info.iteration, info.vtpv / 2, info.max_correction_ratio, info.lambda, info.seconds,
-        elapsed, lsq::iteration_remark(info));
+        elapsed, iteration_remark(info));
   };
   lsq::Adjustment adjustment(problem, options);
   const lsq::SolverSummary summary = adjustment.solve();

@@ -6,9 +6,10 @@
 #include "io/observation_components.hpp"
 
 #include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
+#include <string>
 #include <string_view>
 
 namespace alidade::io::report {
@@ -119,9 +120,8 @@ void write_iterations(const AdjustmentResult& r, std::ostream& out) {
   for (const auto& it : r.summary.log)
     out << fmt::format("{:>4} {:>16.6g} {:>10.4f} {:>14.3e} {:>10.2e} {:>9.3f}  {}\n", it.iteration,
                        it.vtpv, it.sigma0, it.max_correction_ratio, it.lambda, it.seconds,
-                       it.accepted
-                           ? (it.reused_factorization ? "accepted, factor reused" : "accepted")
-                           : (it.reused_factorization ? "rejected, factor reused" : "rejected"));
+                       std::string(it.accepted ? "accepted" : "rejected") +
+                           (it.reused_factorization ? ", factor reused" : ""));
   out << fmt::format("initial v^T P v {:.6g}, final {:.6g}, {} iterations, {:.3f} s\n",
                      r.summary.initial_vtpv, r.summary.final_vtpv, r.summary.iterations,
                      r.summary.seconds);

@@ -47,13 +47,6 @@ struct IterationInfo {
   bool reused_factorization = false;  // a chord step: solved with the previous step's factor
 };
 
-// "", "  (rejected)", "  (factor reused)" or both: the remark of a progress line.
-inline const char* iteration_remark(const IterationInfo& info) {
-  if (info.reused_factorization)
-    return info.accepted ? "  (factor reused)" : "  (factor reused, rejected)";
-  return info.accepted ? "" : "  (rejected)";
-}
-
 struct SolverOptions {
   int max_iterations = 20;             // accepted plus rejected steps
   double correction_tolerance = 1e-4;  // max |dx_i| / sigma_i at convergence
