@@ -21,6 +21,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(LAPACK REQUIRED)  # dpotrf, with BLAS, for the supernodal factorisation
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GeographicLib REQUIRED IMPORTED_TARGET geographiclib)
 find_package(fmt REQUIRED)

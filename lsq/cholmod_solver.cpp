@@ -4,13 +4,16 @@
 // BlockSparseMatrix arrays (no copy). Analysis (ordering and symbolic
 // factorisation) happens once in the constructor, for two candidate block
 // orderings (block_ordering.hpp) of which the cheaper is kept; factorize()
-// is numeric only. CHOLMOD allocates through large_malloc (huge_pages.hpp):
-// the factor of a large block is hundreds of megabytes.
+// is numeric only, by the tree-parallel supernodal factorisation of
+// supernodal_numeric.hpp on CHOLMOD's symbolic factor; CHOLMOD solves with
+// it. CHOLMOD allocates through large_malloc (huge_pages.hpp): the factor of
+// a large block is hundreds of megabytes.
 #include "lsq/block_ordering.hpp"
 #include "lsq/cholmod_header.hpp"
 #include "lsq/huge_pages.hpp"
 #include "lsq/linear_solver.hpp"
 #include "lsq/selected_inverse.hpp"
+#include "lsq/supernodal_numeric.hpp"
 
 #include <cholmod.h>
 
@@ -27,10 +30,6 @@ extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
 
 namespace alidade::lsq {
 namespace {
-
-// Below this size the reduced system factors in milliseconds and BLAS
-// threads only compete with the assembly threads for the cores.
-constexpr int kSingleThreadedBlasBelow = 4000;
 
 // SuiteSparse's allocator is process-wide; set once, before the first
 // cholmod_start.
@@ -74,9 +73,10 @@ class CholmodInverse final : public SelectedInverse {
 
 class CholmodSolver final : public LinearSolver {
  public:
-  CholmodSolver(const BlockSparseMatrix& S, const std::vector<bool>& order_last) {
-    if (S.scalar_size() < kSingleThreadedBlasBelow && openblas_set_num_threads != nullptr)
-      openblas_set_num_threads(1);
+  CholmodSolver(const BlockSparseMatrix& S, const std::vector<bool>& order_last, int threads) {
+    // The factorisation's threads call BLAS themselves, each on its own
+    // subtree; BLAS threads of their own would only compete for the cores.
+    if (openblas_set_num_threads != nullptr) openblas_set_num_threads(1);
     use_large_allocator_in_cholmod();
     cholmod_start(&common_);
     common_.supernodal = CHOLMOD_SUPERNODAL;
@@ -125,6 +125,13 @@ class CholmodSolver final : public LinearSolver {
     if (factor_ == nullptr)
       throw std::runtime_error("CHOLMOD analysis failed (status " + std::to_string(common_.status) +
                                ")");
+    // A numeric L L^T supernodal factor, its values allocated and written by
+    // factorize().
+    if (!cholmod_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, factor_, &common_) ||
+        factor_->x == nullptr)
+      throw std::runtime_error("CHOLMOD: no memory for the factor (status " +
+                               std::to_string(common_.status) + ")");
+    numeric_ = std::make_unique<SupernodalNumeric>(*factor_, S, threads);
   }
 
   std::string ordering_description() const override {
@@ -135,9 +142,12 @@ class CholmodSolver final : public LinearSolver {
       const size_t columns = super[s + 1] - super[s], rows = pi[s + 1] - pi[s];
       nonzeros += columns * rows - columns * (columns - 1) / 2;
     }
-    char text[160];
-    std::snprintf(text, sizeof text, "%s, %.3g factor entries, %.3g flops per factorisation",
-                  block_ordering_name(ordering_), static_cast<double>(nonzeros), flops_);
+    char text[224];
+    std::snprintf(text, sizeof text,
+                  "%s, %.3g factor entries, %.3g flops per factorisation, %.0f %% of them above "
+                  "the tree cut for %d threads",
+                  block_ordering_name(ordering_), static_cast<double>(nonzeros), flops_,
+                  100 * numeric_->top_share(), numeric_->threads());
     return text;
   }
 
@@ -147,13 +157,9 @@ class CholmodSolver final : public LinearSolver {
   }
 
   bool factorize(const BlockSparseMatrix& S) override {
-    cholmod_sparse A = cholmod_header(S);
-    cholmod_factorize(&A, factor_, &common_);
-    if (common_.status == CHOLMOD_NOT_POSDEF) return false;
-    if (common_.status < CHOLMOD_OK)
-      throw std::runtime_error("CHOLMOD factorisation failed (status " +
-                               std::to_string(common_.status) + ")");
-    return factor_->minor == factor_->n;
+    const bool positive_definite = numeric_->factorize(S, static_cast<double*>(factor_->x));
+    factor_->minor = positive_definite ? factor_->n : 0;
+    return positive_definite;
   }
 
   void solve(Eigen::VectorXd& b) const override {
@@ -241,6 +247,7 @@ class CholmodSolver final : public LinearSolver {
 
   mutable cholmod_common common_{};
   cholmod_factor* factor_ = nullptr;
+  std::unique_ptr<SupernodalNumeric> numeric_;
   double flops_ = 0;
   BlockOrderingMethod ordering_ = BlockOrderingMethod::minimum_degree;
 };
@@ -248,8 +255,9 @@ class CholmodSolver final : public LinearSolver {
 }  // namespace
 
 std::unique_ptr<LinearSolver> make_cholmod_solver(const BlockSparseMatrix& pattern,
-                                                  const std::vector<bool>& order_last) {
-  return std::make_unique<CholmodSolver>(pattern, order_last);
+                                                  const std::vector<bool>& order_last,
+                                                  int threads) {
+  return std::make_unique<CholmodSolver>(pattern, order_last, threads);
 }
 
 }  // namespace alidade::lsq

@@ -54,9 +54,10 @@ class LinearSolver {
 // (METIS), whichever needs fewer flops (block_ordering.hpp): blocks with
 // `order_last` set (block-global parameters coupled to much of the system)
 // are ordered after all others; the block order is expanded to scalars and
-// given to CHOLMOD.
+// given to CHOLMOD. The numeric factorisation runs on `threads` threads
+// (supernodal_numeric.hpp); CHOLMOD solves with the factor.
 std::unique_ptr<LinearSolver> make_cholmod_solver(const BlockSparseMatrix& pattern,
-                                                  const std::vector<bool>& order_last);
+                                                  const std::vector<bool>& order_last, int threads);
 
 // Dense Cholesky (Eigen) of the same matrix, for small systems.
 std::unique_ptr<LinearSolver> make_dense_solver(const BlockSparseMatrix& pattern);

@@ -89,7 +89,7 @@ void require_solver_keeps(const Grid& grid, lsq::BlockOrderingMethod cheaper) {
   const double nd = analyse(grid, lsq::BlockOrderingMethod::nested_dissection).flops;
   INFO("minimum degree " << md << " flops, nested dissection " << nd);
   REQUIRE((cheaper == lsq::BlockOrderingMethod::nested_dissection ? nd < md : md < nd));
-  auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last);
+  auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last, 2);
   CHECK(solver->ordering_description().rfind(lsq::block_ordering_name(cheaper), 0) == 0);
   REQUIRE(solver->factorize(grid.matrix));
   require_solves(grid, *solver);

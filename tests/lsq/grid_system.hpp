@@ -10,7 +10,7 @@
 
 namespace alidade::testing {
 
-// Blocks of size 2 on a rows x columns grid, each coupled with its eight
+// Blocks of `cell_size` (2 unless given) on a rows x columns grid, each coupled with its eight
 // neighbours (the photo-to-photo pattern of an aerial block after the tie
 // points are eliminated), plus one block of size 3 coupled with all of them
 // (a block-global parameter such as a lever arm), flagged to be ordered last.
@@ -19,9 +19,9 @@ struct Grid {
   std::vector<bool> order_last;
 };
 
-inline Grid make_grid(int rows, int columns) {
+inline Grid make_grid(int rows, int columns, int cell_size = 2) {
   const int cells = rows * columns;
-  std::vector<int> sizes(cells, 2);
+  std::vector<int> sizes(cells, cell_size);
   sizes.push_back(3);
   std::vector<std::vector<int>> upper(cells + 1);
   for (int r = 0; r < rows; ++r)
@@ -37,8 +37,9 @@ inline Grid make_grid(int rows, int columns) {
   last[cells] = true;
   Grid grid{lsq::BlockSparseMatrix(sizes, upper), last};
   // Symmetric off-diagonal entries in [-0.07, -0.01]; diagonals that exceed
-  // their row's sum of them (a cell row has at most 20 off-diagonal entries,
-  // the global rows 2 cells + 2): strictly diagonally dominant, so positive
+  // their row's sum of them (a cell row has at most 9 cell_size + 2
+  // off-diagonal entries, below 10 / 0.07 for cell sizes up to 15; the global
+  // rows cell_size cells + 2): strictly diagonally dominant, so positive
   // definite and well conditioned.
   lsq::BlockSparseMatrix& S = grid.matrix;
   for (int c = 0; c < S.block_count(); ++c)
@@ -47,7 +48,7 @@ inline Grid make_grid(int rows, int columns) {
       for (int i = 0; i < block.rows(); ++i)
         for (int j = 0; j < block.cols(); ++j) {
           const int a = S.block_start(r) + i, b = S.block_start(c) + j;
-          block(i, j) = a == b ? (c == cells ? 0.07 * (2 * cells + 2) + 10 : 10)
+          block(i, j) = a == b ? (c == cells ? 0.07 * (cell_size * cells + 2) + 10 : 10)
                                : -0.01 * (1 + (a + b + (a * b) % 3) % 7);
         }
     }

@@ -17,7 +17,7 @@ namespace {
 // Compares every entry of columns j (stride apart) of the selected inverse
 // with the solution of S x = e_j. Returns the number of entries compared.
 long compare_columns(const testing::Grid& grid, int stride) {
-  auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last);
+  auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last, 2);
   REQUIRE(solver->factorize(grid.matrix));
   const auto inverse = solver->selected_inverse();
   const int n = grid.matrix.scalar_size();

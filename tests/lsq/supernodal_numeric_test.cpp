@@ -1,0 +1,146 @@
+// The tree-parallel supernodal factorisation (lsq/supernodal_numeric.cpp)
+// on CHOLMOD's symbolic analysis gives CHOLMOD's own numeric factor, entry
+// by entry, on 1 to 4 threads, on a grid system large enough that the
+// threads share its top supernodes; it repeats itself bit for bit; and it
+// reports a matrix that is not positive definite wherever the failing
+// pivot lies, then factors a good one again.
+#include "lsq/supernodal_numeric.hpp"
+#include "grid_system.hpp"
+#include "lsq/cholmod_header.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cholmod.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace alidade;
+
+namespace {
+
+class CholmodSession {
+ public:
+  CholmodSession() {
+    cholmod_start(&common_);
+    common_.supernodal = CHOLMOD_SUPERNODAL;
+    common_.final_ll = 1;
+    common_.quick_return_if_not_posdef = 1;
+    common_.print = 0;
+  }
+  ~CholmodSession() {
+    cholmod_free_factor(&reference_, &common_);
+    cholmod_free_factor(&ours_, &common_);
+    cholmod_finish(&common_);
+  }
+
+  // CHOLMOD's analysis (its own ordering), factored by CHOLMOD, and a copy
+  // of the symbolic factor with room for values, for SupernodalNumeric.
+  void analyse_and_factor(const lsq::BlockSparseMatrix& S) {
+    cholmod_sparse A = lsq::cholmod_header(S);
+    reference_ = cholmod_analyze(&A, &common_);
+    REQUIRE(reference_ != nullptr);
+    ours_ = cholmod_copy_factor(reference_, &common_);
+    REQUIRE(cholmod_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, ours_, &common_));
+    REQUIRE(cholmod_factorize(&A, reference_, &common_));
+    REQUIRE(reference_->minor == reference_->n);
+  }
+
+  const cholmod_factor& symbolic() const { return *ours_; }
+  double* values() { return static_cast<double*>(ours_->x); }
+
+  // Largest difference between the two factors on the lower triangle of
+  // every supernode, relative to the largest entry of CHOLMOD's.
+  double relative_difference() const {
+    const int* super = static_cast<const int*>(reference_->super);
+    const int* pi = static_cast<const int*>(reference_->pi);
+    const int* px = static_cast<const int*>(reference_->px);
+    const double* a = static_cast<const double*>(reference_->x);
+    const double* b = static_cast<const double*>(ours_->x);
+    double largest = 0, difference = 0;
+    for (size_t s = 0; s < reference_->nsuper; ++s) {
+      const int rows = pi[s + 1] - pi[s], columns = super[s + 1] - super[s];
+      for (int j = 0; j < columns; ++j)
+        for (int r = j; r < rows; ++r) {
+          const long k = px[s] + static_cast<long>(j) * rows + r;
+          largest = std::max(largest, std::abs(a[k]));
+          difference = std::max(difference, std::abs(a[k] - b[k]));
+        }
+    }
+    return difference / largest;
+  }
+
+  std::vector<double> our_values() const {
+    const double* b = static_cast<const double*>(ours_->x);
+    return std::vector<double>(b, b + ours_->xsize);
+  }
+
+ private:
+  cholmod_common common_{};
+  cholmod_factor* reference_ = nullptr;
+  cholmod_factor* ours_ = nullptr;
+};
+
+}  // namespace
+
+TEST_CASE("supernodal numeric factor equals CHOLMOD's on 1 to 4 threads", "[lsq][supernodal]") {
+  const testing::Grid grid = testing::make_grid(40, 40, 6);
+  CholmodSession cholmod;
+  cholmod.analyse_and_factor(grid.matrix);
+  for (int threads = 1; threads <= 4; ++threads) {
+    lsq::SupernodalNumeric numeric(cholmod.symbolic(), grid.matrix, threads);
+    INFO(threads << " threads, " << numeric.top_share() << " of the flops above the cut");
+    if (threads > 1) {
+      CHECK(numeric.top_share() > 0);
+      CHECK(numeric.shared_supernodes() > 0);  // the shared path is exercised
+    }
+    REQUIRE(numeric.factorize(grid.matrix, cholmod.values()));
+    // S is diagonally dominant (condition number below ~3, entries of L of
+    // order 1 to 3); the factors differ only in the order of the update sums
+    // (up to ~500 terms per entry), a few hundred ulps at most.
+    CHECK(cholmod.relative_difference() < 1e-13);
+  }
+}
+
+TEST_CASE("supernodal numeric factor repeats itself bit for bit", "[lsq][supernodal]") {
+  const testing::Grid grid = testing::make_grid(40, 40, 6);
+  CholmodSession cholmod;
+  cholmod.analyse_and_factor(grid.matrix);
+  lsq::SupernodalNumeric numeric(cholmod.symbolic(), grid.matrix, 2);
+  REQUIRE(numeric.factorize(grid.matrix, cholmod.values()));
+  const std::vector<double> first = cholmod.our_values();
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    REQUIRE(numeric.factorize(grid.matrix, cholmod.values()));
+    CHECK(cholmod.our_values() == first);
+  }
+}
+
+TEST_CASE("supernodal numeric factorisation reports a matrix that is not positive definite",
+          "[lsq][supernodal]") {
+  testing::Grid grid = testing::make_grid(40, 40, 6);
+  CholmodSession cholmod;
+  cholmod.analyse_and_factor(grid.matrix);
+  lsq::BlockSparseMatrix& S = grid.matrix;
+  const int n = S.scalar_size();
+  for (int threads : {1, 3}) {
+    lsq::SupernodalNumeric numeric(cholmod.symbolic(), S, threads);
+    // A negative diagonal entry in a leaf, mid-tree, and in the global block.
+    for (int column : {0, n / 2, n - 1}) {
+      INFO(threads << " threads, column " << column);
+      const int block = [&] {
+        int b = 0;
+        while (S.block_start(b) + S.block_size(b) <= column) ++b;
+        return b;
+      }();
+      const int local = column - S.block_start(block);
+      double& diagonal = S.block(block, block)(local, local);
+      const double saved = diagonal;
+      diagonal = -1;
+      CHECK_FALSE(numeric.factorize(S, cholmod.values()));
+      diagonal = saved;
+      REQUIRE(numeric.factorize(S, cholmod.values()));
+      CHECK(cholmod.relative_difference() < 1e-13);  // as in the first test
+    }
+  }
+}
