@@ -199,7 +199,19 @@ faults are the minor faults of the process, 4 KiB or 2 MiB each):
 
 {growth_summary(growth, phase_runs)}
 
-The run before, on 2026-12-15 at 00:05 UTC (before the large-buffer allocator, the
+The run before, on 2026-12-15 at 02:17 UTC (with CHOLMOD's own numeric factorisation),
+took 0.36 / 1.56 / 8.45 s against Ceres' 2.31 / 7.61 / 34.03 s: 0.88 / 0.99 / 1.32 us
+per observation, growth 1.50, of which the factorisation took 0.07 / 0.48 / 2.52 s
+(0.17 / 0.30 / 0.39 us per observation). CHOLMOD factors one supernode after another
+and gained nothing from a second BLAS thread (the 8032-photo block: 0.45 to 0.55 s per
+refactorisation with one BLAS thread or two). The tree-parallel factorisation
+(lsq/supernodal_numeric.cpp; docs/adjustment.md, section 3) takes 0.23 to 0.25 s
+there, and 0.005 s instead of 0.020 s on the 516-photo block; the first factorisation
+of an adjustment costs about 0.25 s more at 8032 photos, the first touch of the
+factor's 170 MB. In quiet moments of the same hour the three blocks took 0.26 to 0.29 /
+1.12 to 1.19 / 5.5 s.
+
+The run on 2026-12-15 at 00:05 UTC (before the large-buffer allocator, the
 freed memory kept for reuse and the tighter supernode merging), took 0.51 / 2.09 /
 10.04 s against Ceres' 2.14 / 8.24 / 44.70 s: 1.25 / 1.32 / 1.57 us per observation,
 growth 1.26. Since then the set-up of the 8032-photo block went from 2.32 s to 0.65 s
@@ -291,7 +303,10 @@ factor entries, the factorisation as fast) brought the covariance from 1.11 to 1
 to 1.0 s: quality / solve 0.91 to 1.11 against a 1.65 s solve (run at 01:47 UTC). The
 chord step then made the solve faster again (1.46 s, one factorisation fewer), while
 the covariance still assembles and factors the normal equations at the estimates, so
-the ratio above is back at 1.1 to 1.2. A version of the reliability
+the ratio was back at 1.1 to 1.2. The tree-parallel factorisation (03:20 UTC run)
+shortened the covariance's factorisation too, but the solve's three more, so quality
+/ solve reads 1.2 to 1.3 above; the covariance's time is now mostly the recurrences.
+A version of the reliability
 kernel with fixed-capacity matrices for observations of up to 3 residual rows gave no
 gain (0.68 to 0.73 s against 0.69 s): the time is in the Jacobians and the cofactor
 look-ups, not in the small dense algebra. The recurrences (Eigen products, about 3
