@@ -66,7 +66,7 @@ bool evaluate_full(const Frame& frame, const double* data, const double* const* 
       for (int i = 0; i < 3; ++i) dq_dx0.col(i) += level.d_ecef[i] * r_a;
     }
     j.leftCols<3>() = s_r_dt * dq_dx0;
-    const std::array<Eigen::Matrix3d, 3> d_r = rotation_opk_derivatives(opk_rad);
+    const std::array<Eigen::Matrix3d, 3> d_r = rotation_opk_and_derivatives(opk_rad).d_r;
     for (int k = 0; k < 3; ++k)
       j.col(3 + k) = s_r_dt * frame_axes_from_attitude * d_r[k] * lever_m_camera;
   }
@@ -78,7 +78,8 @@ bool evaluate_full(const Frame& frame, const double* data, const double* const* 
     j.leftCols<3>().setIdentity();
     const Eigen::Vector3d q = x0_m + l * lever_m_camera;
     j.col(3) = r_dt * q;
-    const std::array<Eigen::Matrix3d, 3> d_r_dt = rotation_opk_derivatives(datum_rotation_rad);
+    const std::array<Eigen::Matrix3d, 3> d_r_dt =
+        rotation_opk_and_derivatives(datum_rotation_rad).d_r;
     for (int k = 0; k < 3; ++k) j.col(4 + k) = datum_scale * d_r_dt[k] * q;
   }
   if (jacobians[5]) FullJacobian<1>{jacobians[5]} = velocity_m_s;

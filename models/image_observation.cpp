@@ -17,7 +17,14 @@ bool ImageObservationModel<Calibration>::evaluate(const double* data, const doub
   const Eigen::Map<const Eigen::Vector3d> p_m(blocks[1]);
   const Eigen::Map<const typename Calibration::Block> calibration(blocks[2]);
 
-  const Eigen::Matrix3d r = rotation_opk(opk_rad);
+  // The rotation's derivatives come with it when the orientation's Jacobian is wanted.
+  const bool want_orientation = jacobians && jacobians[0];
+  RotationAndDerivatives rotation;
+  if (want_orientation)
+    rotation = rotation_opk_and_derivatives(opk_rad);
+  else
+    rotation.r = rotation_opk(opk_rad);
+  const Eigen::Matrix3d& r = rotation.r;
   const Eigen::Vector3d d = p_m - x0_m;
   LocalLevel level;
   Eigen::Matrix3d r_c = r;  // camera -> object frame
@@ -42,14 +49,14 @@ bool ImageObservationModel<Calibration>::evaluate(const double* data, const doub
   Eigen::Matrix<double, 2, 3> d_u;
   d_u << 1, 0, -m(0), 0, 1, -m(1);
   d_u *= -c / u(2);
-  if (jacobians[0]) {
+  if (want_orientation) {
     typename Base::template Jacobian<0> j(jacobians[0]);
     Eigen::Matrix3d du_dx0 = -r_c.transpose();
     if (geocentric_) {
       for (int i = 0; i < 3; ++i) du_dx0.col(i) += r.transpose() * level.d_ecef[i].transpose() * d;
     }
     j.template leftCols<3>() = d_u * du_dx0;
-    const std::array<Eigen::Matrix3d, 3> d_r = rotation_opk_derivatives(opk_rad);
+    const std::array<Eigen::Matrix3d, 3>& d_r = rotation.d_r;
     const Eigen::Vector3d d_level =
         geocentric_ ? Eigen::Vector3d(level.ecef_from_enu.transpose() * d) : d;
     for (int k = 0; k < 3; ++k) j.col(3 + k) = d_u * (d_r[k].transpose() * d_level);

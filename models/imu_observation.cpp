@@ -62,8 +62,8 @@ bool ImuObservationModel::evaluate(const double* data, const double* const* bloc
   Eigen::Matrix3d j_boresight;
   const Eigen::Matrix3d j_offset = Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d j_rate = Eigen::Matrix3d::Identity() * dt_s;
-  const std::array<Eigen::Matrix3d, 3> d_r = rotation_opk_derivatives(opk_rad);
-  const std::array<Eigen::Matrix3d, 3> d_mis = rotation_opk_derivatives(boresight_rad);
+  const std::array<Eigen::Matrix3d, 3> d_r = rotation_opk_and_derivatives(opk_rad).d_r;
+  const std::array<Eigen::Matrix3d, 3> d_mis = rotation_opk_and_derivatives(boresight_rad).d_r;
   const Eigen::Matrix3d left_r_d = left * r * camera_from_body_axes();
   for (int k = 0; k < 3; ++k) {
     j_eo.col(3 + k) = d_angles * row_major(left * d_r[k] * right);

@@ -7,20 +7,6 @@
 
 namespace alidade::models {
 
-namespace {
-
-// Cross-product matrix [e] of the unit axis `axis` (0 = x, 1 = y, 2 = z).
-Eigen::Matrix3d axis_generator(int axis) {
-  Eigen::Matrix3d g = Eigen::Matrix3d::Zero();
-  const int i = (axis + 1) % 3;
-  const int j = (axis + 2) % 3;
-  g(i, j) = -1;
-  g(j, i) = 1;
-  return g;
-}
-
-}  // namespace
-
 Eigen::Matrix3d rotation_x(double angle_rad) {
   const double c = std::cos(angle_rad), s = std::sin(angle_rad);
   Eigen::Matrix3d r;
@@ -43,15 +29,30 @@ Eigen::Matrix3d rotation_z(double angle_rad) {
 }
 
 Eigen::Matrix3d rotation_opk(const Eigen::Vector3d& opk_rad) {
-  return rotation_x(opk_rad(0)) * rotation_y(opk_rad(1)) * rotation_z(opk_rad(2));
+  // Associated as in rotation_opk_and_derivatives, so both give the same R.
+  return rotation_x(opk_rad(0)) * (rotation_y(opk_rad(1)) * rotation_z(opk_rad(2)));
 }
 
-std::array<Eigen::Matrix3d, 3> rotation_opk_derivatives(const Eigen::Vector3d& opk_rad) {
+RotationAndDerivatives rotation_opk_and_derivatives(const Eigen::Vector3d& opk_rad) {
   const Eigen::Matrix3d rx = rotation_x(opk_rad(0));
-  const Eigen::Matrix3d ry = rotation_y(opk_rad(1));
-  const Eigen::Matrix3d rz = rotation_z(opk_rad(2));
-  const Eigen::Matrix3d r = rx * ry * rz;
-  return {axis_generator(0) * r, rx * axis_generator(1) * ry * rz, r * axis_generator(2)};
+  const Eigen::Matrix3d ryz = rotation_y(opk_rad(1)) * rotation_z(opk_rad(2));
+  RotationAndDerivatives out;
+  out.r = rx * ryz;
+  // [ex] R: rows (0, -R_3., R_2.).
+  out.d_r[0].row(0).setZero();
+  out.d_r[0].row(1) = -out.r.row(2);
+  out.d_r[0].row(2) = out.r.row(1);
+  // Rx [ey] (Ry Rz), with [ey] M = rows (M_3., 0, -M_1.).
+  Eigen::Matrix3d ey_ryz;
+  ey_ryz.row(0) = ryz.row(2);
+  ey_ryz.row(1).setZero();
+  ey_ryz.row(2) = -ryz.row(0);
+  out.d_r[1] = rx * ey_ryz;
+  // R [ez]: columns (R_.2, -R_.1, 0).
+  out.d_r[2].col(0) = out.r.col(1);
+  out.d_r[2].col(1) = -out.r.col(0);
+  out.d_r[2].col(2).setZero();
+  return out;
 }
 
 Eigen::Vector3d opk_from_rotation(const Eigen::Matrix3d& r) {

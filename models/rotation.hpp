@@ -35,8 +35,14 @@ Eigen::Matrix3d rotation_z(double angle_rad);
 
 // R(omega, phi, kappa); opk_rad = (omega, phi, kappa).
 Eigen::Matrix3d rotation_opk(const Eigen::Vector3d& opk_rad);
-// dR/domega, dR/dphi, dR/dkappa.
-std::array<Eigen::Matrix3d, 3> rotation_opk_derivatives(const Eigen::Vector3d& opk_rad);
+// R and dR/domega, dR/dphi, dR/dkappa from one evaluation of the sines and
+// cosines; the generators [e] are applied as the row and column swaps they
+// are, so the whole costs three 3x3 products.
+struct RotationAndDerivatives {
+  Eigen::Matrix3d r;
+  std::array<Eigen::Matrix3d, 3> d_r;
+};
+RotationAndDerivatives rotation_opk_and_derivatives(const Eigen::Vector3d& opk_rad);
 // (omega, phi, kappa) of a rotation matrix: phi = asin(r13) in [-pi/2, pi/2],
 // omega = atan2(-r23, r33), kappa = atan2(-r12, r11).
 Eigen::Vector3d opk_from_rotation(const Eigen::Matrix3d& r);

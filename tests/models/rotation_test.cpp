@@ -79,7 +79,8 @@ TEST_CASE("rotation: derivatives equal central differences", "[rotation]") {
   // rounding eps/h = 2.2e-11. Tolerance 1e-10.
   const Eigen::Vector3d opk(0.3, -0.4, 2.0);
   const double h = 1e-5;
-  const auto d = rotation_opk_derivatives(opk);
+  const auto [r, d] = rotation_opk_and_derivatives(opk);
+  CHECK(r == rotation_opk(opk));  // the same products in the same order
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d step = Eigen::Vector3d::Unit(k) * h;
     const Eigen::Matrix3d numeric = (rotation_opk(opk + step) - rotation_opk(opk - step)) / (2 * h);
