@@ -2,7 +2,7 @@
 #include "models/image_observation.hpp"
 
 #include "models/frames.hpp"
-#include "models/rotation.hpp"
+#include "models/rotation_cache.hpp"
 
 namespace alidade::models {
 
@@ -13,17 +13,10 @@ bool ImageObservationModel<Calibration>::evaluate(const double* data, const doub
   using Base = lsq::SizedObservationModel<2, 2, 6, 3, Calibration::kSize>;
   const Eigen::Map<const Eigen::Vector2d> xy_m(data);
   const Eigen::Map<const Eigen::Vector3d> x0_m(blocks[0]);
-  const Eigen::Map<const Eigen::Vector3d> opk_rad(blocks[0] + 3);
   const Eigen::Map<const Eigen::Vector3d> p_m(blocks[1]);
   const Eigen::Map<const typename Calibration::Block> calibration(blocks[2]);
 
-  // The rotation's derivatives come with it when the orientation's Jacobian is wanted.
-  const bool want_orientation = jacobians && jacobians[0];
-  RotationAndDerivatives rotation;
-  if (want_orientation)
-    rotation = rotation_opk_and_derivatives(opk_rad);
-  else
-    rotation.r = rotation_opk(opk_rad);
+  const RotationAndDerivatives& rotation = cached_rotation_opk_and_derivatives(blocks[0] + 3);
   const Eigen::Matrix3d& r = rotation.r;
   const Eigen::Vector3d d = p_m - x0_m;
   LocalLevel level;
@@ -49,7 +42,7 @@ bool ImageObservationModel<Calibration>::evaluate(const double* data, const doub
   Eigen::Matrix<double, 2, 3> d_u;
   d_u << 1, 0, -m(0), 0, 1, -m(1);
   d_u *= -c / u(2);
-  if (want_orientation) {
+  if (jacobians[0]) {
     typename Base::template Jacobian<0> j(jacobians[0]);
     Eigen::Matrix3d du_dx0 = -r_c.transpose();
     if (geocentric_) {
