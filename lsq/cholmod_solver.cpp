@@ -68,7 +68,7 @@ class CholmodInverse final : public SelectedInverse {
   }
   SupernodalFactor factor_;
   std::vector<int> inverse_permutation_;
-  std::vector<double> z_;
+  LargeVector<double> z_;
 };
 
 class CholmodSolver final : public LinearSolver {

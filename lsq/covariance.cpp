@@ -10,9 +10,11 @@
 #include "lsq/covariance.hpp"
 
 #include "lsq/adjustment.hpp"
+#include "lsq/huge_pages.hpp"
 #include "lsq/linearized_system.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 
@@ -22,16 +24,30 @@ namespace {
 
 using ConstBlock = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
 
-// Q_pr of one point for the reduced blocks r it is coupled to (or seen with
-// through rejected observations): columns column[k] .. + size of reduced[k].
-struct PointCofactors {
-  std::vector<int> reduced;
-  std::vector<int> column;
-  Eigen::Matrix<double, 3, Eigen::Dynamic> Q_pr;
+// Q_pr of every point for the reduced blocks it is coupled to (or seen with
+// through rejected observations), in flat arrays: point p has the slots
+// slot_begin[p] .. slot_begin[p + 1] - 1; slot k holds reduced block
+// slot_reduced[k], whose columns start at slot_column[k] of the point's
+// 3 x n matrix, stored column-major at values + value_begin[p]. One
+// allocation for all points instead of three per point, and the values on
+// large pages (lsq/huge_pages.hpp): 150 MB for the 2000-photo block of bench/.
+struct PointCofactorTable {
+  std::vector<std::int64_t> slot_begin, value_begin;
+  std::vector<int> slot_reduced, slot_column;
+  LargeVector<double> values;
 
-  int find(int r) const {
-    const auto it = std::find(reduced.begin(), reduced.end(), r);
-    return it == reduced.end() ? -1 : static_cast<int>(it - reduced.begin());
+  int columns(int p) const { return static_cast<int>((value_begin[p + 1] - value_begin[p]) / 3); }
+  Eigen::Map<Eigen::Matrix<double, 3, Eigen::Dynamic>> Q_pr(int p) {
+    return {values.data() + value_begin[p], 3, columns(p)};
+  }
+  Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Q_pr(int p) const {
+    return {values.data() + value_begin[p], 3, columns(p)};
+  }
+  // Slot of reduced block r at point p, or -1.
+  std::int64_t find(int p, int r) const {
+    for (std::int64_t k = slot_begin[p]; k < slot_begin[p + 1]; ++k)
+      if (slot_reduced[k] == r) return k;
+    return -1;
   }
 };
 
@@ -44,8 +60,8 @@ struct Covariance::Impl {
   // S^-1 on the pattern of S: blocks (r, c), r <= c, laid out like S's values.
   std::optional<BlockSparseMatrix> Q_reduced;
   std::vector<int> point_index;  // block -> point index or -1
-  std::vector<Eigen::Matrix3d> Q_pp;
-  std::vector<PointCofactors> points;
+  LargeVector<Eigen::Matrix3d> Q_pp;
+  PointCofactorTable points;
 
   int size(int r) const { return Q_reduced->block_size(r); }
 
@@ -94,26 +110,23 @@ void gather_reduced_cofactors(Covariance::Impl& impl) {
 // seen only through rejected observations have E = 0 but still a cofactor
 // with the point, which the test of the rejected observation as a
 // prediction needs.
-void point_cofactors(const NormalEquations& ne, const Covariance::Impl& impl, int p,
-                     Eigen::Matrix3d& Q_pp, PointCofactors& out, Eigen::MatrixXd& scratch) {
-  const int nr = ne.point_slot_count(p);
-  out.reduced.resize(nr);
-  out.column.resize(nr);
-  int columns = 0;
-  for (int a = 0; a < nr; ++a) {
-    out.reduced[a] = ne.point_slot_reduced(p, a);
-    out.column[a] = columns;
-    columns += impl.size(out.reduced[a]);
-  }
-  // G^T = sum_b E_b^T Q_ba (3 x n_a per a), so that E^T Q E = sum_a G_a^T E_a.
+void point_cofactors(const NormalEquations& ne, Covariance::Impl& impl, int p,
+                     Eigen::MatrixXd& scratch) {
+  PointCofactorTable& table = impl.points;
+  const std::int64_t first = table.slot_begin[p];
+  const int nr = static_cast<int>(table.slot_begin[p + 1] - first);
+  const int* reduced = table.slot_reduced.data() + first;
+  const int* column = table.slot_column.data() + first;
+  // G^T = sum_b E_b^T Q_ba (3 x n_a per a), so that E^T Q E = sum_a G_a^T E_a;
+  // it is formed in the point's Q_pr storage and turned into Q_pr at the end.
   // The products are a few rows by a few columns: coefficient-based
   // (lazyProduct), as Eigen's blocked product costs more than it saves here.
-  Eigen::Matrix<double, 3, Eigen::Dynamic> Gt =
-      Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, columns);
+  auto Gt = table.Q_pr(p);
+  Gt.setZero();
   for (int a = 0; a < nr; ++a) {
-    auto Gt_a = Gt.middleCols(out.column[a], impl.size(out.reduced[a]));
+    auto Gt_a = Gt.middleCols(column[a], impl.size(reduced[a]));
     for (int b = 0; b < nr; ++b) {
-      const int ra = out.reduced[a], rb = out.reduced[b];
+      const int ra = reduced[a], rb = reduced[b];
       const auto E_b = ne.point_coupling(p, b);
       if (const ConstBlock block = impl.stored(std::min(ra, rb), std::max(ra, rb)); block.data()) {
         if (rb <= ra)
@@ -128,11 +141,37 @@ void point_cofactors(const NormalEquations& ne, const Covariance::Impl& impl, in
   }
   Eigen::Matrix3d EtQE = Eigen::Matrix3d::Zero();
   for (int a = 0; a < nr; ++a)
-    EtQE.noalias() += Gt.middleCols(out.column[a], impl.size(out.reduced[a]))
-                          .lazyProduct(ne.point_coupling(p, a));
+    EtQE.noalias() +=
+        Gt.middleCols(column[a], impl.size(reduced[a])).lazyProduct(ne.point_coupling(p, a));
   const Eigen::Matrix3d& C_inverse = ne.point_C_inverse(p);
-  Q_pp = C_inverse + C_inverse * EtQE * C_inverse;
-  out.Q_pr.noalias() = -C_inverse * Gt;
+  impl.Q_pp[p] = C_inverse + C_inverse * EtQE * C_inverse;
+  for (int j = 0; j < Gt.cols(); ++j) {
+    const Eigen::Vector3d g = Gt.col(j);
+    Gt.col(j).noalias() = -C_inverse * g;
+  }
+}
+
+// The slots of every point (from the normal equations) and room for its Q_pr.
+void lay_out_points(const NormalEquations& ne, Covariance::Impl& impl) {
+  PointCofactorTable& table = impl.points;
+  const int np = ne.point_count();
+  table.slot_begin.assign(np + 1, 0);
+  table.value_begin.assign(np + 1, 0);
+  for (int p = 0; p < np; ++p)
+    table.slot_begin[p + 1] = table.slot_begin[p] + ne.point_slot_count(p);
+  table.slot_reduced.resize(table.slot_begin[np]);
+  table.slot_column.resize(table.slot_begin[np]);
+  for (int p = 0; p < np; ++p) {
+    int columns = 0;
+    for (int a = 0; a < ne.point_slot_count(p); ++a) {
+      const std::int64_t k = table.slot_begin[p] + a;
+      table.slot_reduced[k] = ne.point_slot_reduced(p, a);
+      table.slot_column[k] = columns;
+      columns += impl.size(table.slot_reduced[k]);
+    }
+    table.value_begin[p + 1] = table.value_begin[p] + 3 * static_cast<std::int64_t>(columns);
+  }
+  table.values.resize(table.value_begin[np]);
 }
 
 std::unique_ptr<Covariance::Impl> make_impl(const Problem& problem, LinearizedSystem& system) {
@@ -151,13 +190,12 @@ std::unique_ptr<Covariance::Impl> make_impl(const Problem& problem, LinearizedSy
   for (int r = 0; r < ne.reduced_block_count(); ++r) impl->reduced_index[ne.reduced_block(r)] = r;
   const int np = ne.point_count();
   impl->Q_pp.resize(np);
-  impl->points.resize(np);
+  lay_out_points(ne, *impl);
 #pragma omp parallel
   {
     Eigen::MatrixXd scratch;
 #pragma omp for schedule(dynamic, 64)
-    for (int p = 0; p < np; ++p)
-      point_cofactors(ne, *impl, p, impl->Q_pp[p], impl->points[p], scratch);
+    for (int p = 0; p < np; ++p) point_cofactors(ne, *impl, p, scratch);
   }
   for (int p = 0; p < np; ++p) impl->point_index[ne.point_block(p)] = p;
   return impl;
@@ -184,8 +222,8 @@ bool Covariance::has_cofactor(BlockId a, BlockId b) const {
     return d.Q_reduced->block_offset(std::min(ra, rb), std::max(ra, rb)) >= 0 ||
            d.inverse->contains(d.Q_reduced->block_start(ra), d.Q_reduced->block_start(rb));
   if (pa >= 0 && pb >= 0) return a == b;
-  if (pa >= 0) return d.points[pa].find(rb) >= 0;
-  return d.points[pb].find(ra) >= 0;
+  if (pa >= 0) return d.points.find(pa, rb) >= 0;
+  return d.points.find(pb, ra) >= 0;
 }
 
 Eigen::MatrixXd Covariance::cofactor(BlockId a, BlockId b) const {
@@ -211,11 +249,11 @@ void Covariance::cofactor(BlockId a, BlockId b, Eigen::MatrixXd& Q) const {
   } else if (pa >= 0 && pb >= 0) {
     Q = d.Q_pp[pa];
   } else if (pa >= 0) {
-    const PointCofactors& point = d.points[pa];
-    Q = point.Q_pr.middleCols(point.column[point.find(rb)], d.size(rb));
+    Q = d.points.Q_pr(pa).middleCols(d.points.slot_column[d.points.find(pa, rb)], d.size(rb));
   } else {
-    const PointCofactors& point = d.points[pb];
-    Q = point.Q_pr.middleCols(point.column[point.find(ra)], d.size(ra)).transpose();
+    Q = d.points.Q_pr(pb)
+            .middleCols(d.points.slot_column[d.points.find(pb, ra)], d.size(ra))
+            .transpose();
   }
   // Fixed components inside free blocks carry an identity row; their cofactor is 0.
   for (int i = 0; i < Q.rows(); ++i)

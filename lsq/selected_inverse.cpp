@@ -1,7 +1,7 @@
 // Supernodal Takahashi sparse inverse subset; see selected_inverse.hpp.
 #include "lsq/selected_inverse.hpp"
 
-#include <Eigen/Core>
+#include "lsq/blas.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -9,14 +9,11 @@
 namespace alidade::lsq {
 namespace {
 
-using Matrix = Eigen::MatrixXd;
-using ConstBlock = Eigen::Map<const Matrix, 0, Eigen::OuterStride<>>;
-
-// Z(R, R) (lower triangle and diagonal) from the supernodes already
-// computed. `local` maps a row to its index within the rows of the supernode
-// last scattered into it (`scattered`).
-void gather(const SupernodalFactor& f, const std::vector<double>& z, const int* R, int r,
-            std::vector<int>& local, int& scattered, Matrix& Z_RR) {
+// Z(R, R) (lower triangle and diagonal, column-major with leading dimension
+// r) from the supernodes already computed. `local` maps a row to its index
+// within the rows of the supernode last scattered into it (`scattered`).
+void gather(const SupernodalFactor& f, const LargeVector<double>& z, const int* R, int r,
+            std::vector<int>& local, int& scattered, double* Z_RR) {
   for (int a = 0; a < r; ++a) {
     const int column = R[a];
     const int t = f.supernode_of[column];
@@ -28,7 +25,8 @@ void gather(const SupernodalFactor& f, const std::vector<double>& z, const int* 
     const int rows_t = f.row_pointer[t + 1] - f.row_pointer[t];
     const double* z_column =
         z.data() + f.value_pointer[t] + static_cast<long>(column - f.first_column[t]) * rows_t;
-    for (int b = a; b < r; ++b) Z_RR(b, a) = z_column[local[R[b]]];
+    double* out = Z_RR + static_cast<long>(a) * r;
+    for (int b = a; b < r; ++b) out[b] = z_column[local[R[b]]];
   }
 }
 
@@ -36,27 +34,38 @@ struct Scratch {
   explicit Scratch(int n) : local(n, -1) {}
   std::vector<int> local;
   int scattered = -1;
-  Matrix L_inverse, U, Z_RR, Z_RJ, Z_JJ;
+  std::vector<double> U, Z_RR;
 };
 
-// The columns of supernode s of Z, from those of its ancestors.
-void invert_supernode(const SupernodalFactor& f, int s, std::vector<double>& z, Scratch& m) {
-  const int w = f.first_column[s + 1] - f.first_column[s];
-  const int rows = f.row_pointer[s + 1] - f.row_pointer[s], r = rows - w;
-  const ConstBlock L(f.values + f.value_pointer[s], rows, w, Eigen::OuterStride<>(rows));
-  m.L_inverse = L.topRows(w).triangularView<Eigen::Lower>().solve(Matrix::Identity(w, w));
-  m.Z_JJ.noalias() = m.L_inverse.transpose() * m.L_inverse;
-  if (r > 0) {
-    m.U.noalias() = L.bottomRows(r) * m.L_inverse;
-    m.Z_RR.resize(r, r);
-    gather(f, z, f.rows.data() + f.row_pointer[s] + w, r, m.local, m.scattered, m.Z_RR);
-    m.Z_RJ.noalias() = -(m.Z_RR.selfadjointView<Eigen::Lower>() * m.U);
-    m.Z_JJ.noalias() -= m.U.transpose() * m.Z_RJ;
+// The columns of supernode s of Z, from those of its ancestors (LAPACK and
+// BLAS on the supernode's dense blocks):
+//   Z_JJ = (L_JJ L_JJ^T)^-1 (dpotri),  U = L_RJ L_JJ^-1 (dtrsm),
+//   Z_RJ = -Z_RR U (dsymm),  Z_JJ -= U^T Z_RJ (dgemm).
+void invert_supernode(const SupernodalFactor& f, int s, LargeVector<double>& z, Scratch& m) {
+  int w = f.first_column[s + 1] - f.first_column[s];
+  int rows = f.row_pointer[s + 1] - f.row_pointer[s], r = rows - w;
+  const double* L = f.values + f.value_pointer[s];
+  double* Z = z.data() + f.value_pointer[s];
+  for (int j = 0; j < w; ++j) {
+    std::fill_n(Z + static_cast<long>(j) * rows, j, 0.0);  // the strict upper triangle
+    std::copy_n(L + static_cast<long>(j) * rows + j, w - j, Z + static_cast<long>(j) * rows + j);
   }
-  Eigen::Map<Matrix, 0, Eigen::OuterStride<>> Z(z.data() + f.value_pointer[s], rows, w,
-                                                Eigen::OuterStride<>(rows));
-  Z.topRows(w).triangularView<Eigen::Lower>() = m.Z_JJ;
-  if (r > 0) Z.bottomRows(r) = m.Z_RJ;
+  int info = 0;
+  dpotri_("L", &w, Z, &rows, &info);  // reads and writes the lower triangle only
+  if (info != 0) throw std::runtime_error("takahashi_inverse: singular diagonal block");
+  if (r == 0) return;
+  const double one = 1, minus_one = -1, zero = 0;
+  m.U.resize(static_cast<size_t>(r) * w);
+  for (int j = 0; j < w; ++j)
+    std::copy_n(L + static_cast<long>(j) * rows + w, r, m.U.data() + static_cast<long>(j) * r);
+  dtrsm_("R", "L", "N", "N", &r, &w, &one, L, &rows, m.U.data(), &r);
+  m.Z_RR.resize(static_cast<size_t>(r) * r);
+  gather(f, z, f.rows.data() + f.row_pointer[s] + w, r, m.local, m.scattered, m.Z_RR.data());
+  double* Z_RJ = Z + w;
+  dsymm_("L", "L", &r, &w, &minus_one, m.Z_RR.data(), &r, m.U.data(), &r, &zero, Z_RJ, &rows);
+  // U^T Z_RJ = -U^T Z_RR U is symmetric: its lower triangle is what Z_JJ needs.
+  dgemm_("T", "N", &w, &w, &r, &minus_one, m.U.data(), &r, Z_RJ, &rows, &one, Z, &rows);
+  for (int j = 1; j < w; ++j) std::fill_n(Z + static_cast<long>(j) * rows, j, 0.0);
 }
 
 }  // namespace
@@ -77,16 +86,7 @@ long factor_position(const SupernodalFactor& f, int i, int j) {
   return f.value_pointer[s] + static_cast<long>(j - first) * rows + row;
 }
 
-std::vector<double> takahashi_inverse(const SupernodalFactor& f) {
-  // Eigen splits products above 50000 flops over the OpenMP threads; for the
-  // many mid-sized products here the team start-up and barriers cost more
-  // than they save (3x slower with 2 threads), so each product runs on one
-  // thread and the threads share the supernodes instead. nbThreads 0
-  // afterwards is Eigen's default: follow omp_get_max_threads().
-  struct SerialProducts {
-    SerialProducts() { Eigen::setNbThreads(1); }
-    ~SerialProducts() { Eigen::setNbThreads(0); }
-  } serial_products;
+LargeVector<double> takahashi_inverse(const SupernodalFactor& f) {
   const int ns = f.supernodes();
   // Level of each supernode in the supernodal elimination tree (roots 0):
   // the parent holds the first row below the supernode's columns. A
@@ -111,7 +111,9 @@ std::vector<double> takahashi_inverse(const SupernodalFactor& f) {
   std::vector<int> fill(level_start.begin(), level_start.end() - 1);
   for (int s = 0; s < ns; ++s) by_level[fill[level[s]]++] = s;
 
-  std::vector<double> z(f.value_pointer.back(), 0.0);
+  // Every entry is written (the strict upper triangles of the diagonal
+  // blocks as zeros), so z starts uninitialised.
+  LargeVector<double> z(f.value_pointer.back());
   // Threads pay off only when the supernodes carry enough work.
   constexpr long kParallelEntries = 200000;
 #pragma omp parallel if (f.value_pointer.back() > kParallelEntries)

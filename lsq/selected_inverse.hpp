@@ -9,9 +9,11 @@
 // supernode by supernode from the last one. Z_RR lies on the pattern (the
 // rows R of a supernode form a clique of the filled graph, so they are rows
 // of the supernodes that hold the columns R) and is gathered densely; the
-// products are dense. The full inverse is never formed, and the cost is
-// about twice that of the numeric factorisation.
+// products are dense (LAPACK and BLAS). The full inverse is never formed,
+// and the cost is about twice that of the numeric factorisation.
 #pragma once
+
+#include "lsq/huge_pages.hpp"
 
 #include <vector>
 
@@ -36,7 +38,7 @@ struct SupernodalFactor {
 
 // Z on the pattern of the factor, laid out like its values (entries above
 // the diagonal of a supernode's own columns are left zero).
-std::vector<double> takahashi_inverse(const SupernodalFactor& factor);
+LargeVector<double> takahashi_inverse(const SupernodalFactor& factor);
 
 // Position of entry (i, j), i >= j, in the factor's value layout, or -1
 // when it is not on the pattern.

@@ -104,11 +104,13 @@ Reliability compute_reliability(const Problem& problem, const Covariance& covari
     out.first[i] = components;
     components += problem.residual_size(i);
   }
+  // Every entry is written below, on the threads that compute it: the
+  // arrays (over 100 MB for a 2000-photo block) are first touched there.
   for (auto* v : {&out.residual, &out.sigma_v, &out.redundancy, &out.w, &out.tau, &out.gross_error,
                   &out.mdb, &out.external})
-    v->assign(components, 0.0);
-  out.block_test.assign(n, 0.0);
-  out.weighted_square.assign(n, 0.0);
+    v->resize(components);
+  out.block_test.resize(n);
+  out.weighted_square.resize(n);
   const double delta0 = settings.delta0();
 
 #pragma omp parallel
@@ -150,6 +152,8 @@ Reliability compute_reliability(const Problem& problem, const Covariance& covari
           out.gross_error[k] = -s.Pv[c] / pqp;
           out.mdb[k] = delta0 / std::sqrt(pqp);
           out.external[k] = delta0 * std::sqrt(std::max(s.P(c, c) / pqp - 1.0, 0.0));
+        } else {  // no redundancy: nothing to test
+          out.w[k] = out.tau[k] = out.gross_error[k] = out.mdb[k] = out.external[k] = 0.0;
         }
       }
     }

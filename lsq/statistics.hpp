@@ -24,6 +24,7 @@
 #pragma once
 
 #include "lsq/covariance.hpp"
+#include "lsq/huge_pages.hpp"
 #include "lsq/problem.hpp"
 
 #include <Eigen/Core>
@@ -53,17 +54,17 @@ GlobalTest global_test(double vtpv, double redundancy, double alpha);
 
 struct Reliability {
   // Components of observation i are first[i] .. first[i] + m_i - 1.
-  std::vector<std::int64_t> first;
-  std::vector<double> residual;    // v, observation units (computed - observed)
-  std::vector<double> sigma_v;     // sqrt((Q_vv)_ii), observation units, a priori sigma0
-  std::vector<double> redundancy;  // r_i (0 for rejected observations)
-  std::vector<double> w;
-  std::vector<double> tau;
-  std::vector<double> gross_error;      // observation units
-  std::vector<double> mdb;              // observation units
-  std::vector<double> external;         // unitless (in sigmas of the unknowns)
-  std::vector<double> block_test;       // per observation: T = e^T R^-1 e
-  std::vector<double> weighted_square;  // per observation: e^T e, its share of v^T P v
+  LargeVector<std::int64_t> first;
+  LargeVector<double> residual;    // v, observation units (computed - observed)
+  LargeVector<double> sigma_v;     // sqrt((Q_vv)_ii), observation units, a priori sigma0
+  LargeVector<double> redundancy;  // r_i (0 for rejected observations)
+  LargeVector<double> w;
+  LargeVector<double> tau;
+  LargeVector<double> gross_error;      // observation units
+  LargeVector<double> mdb;              // observation units
+  LargeVector<double> external;         // unitless (in sigmas of the unknowns)
+  LargeVector<double> block_test;       // per observation: T = e^T R^-1 e
+  LargeVector<double> weighted_square;  // per observation: e^T e, its share of v^T P v
   // Weighted parameter components (priors): redundancy numbers, for the total.
   std::vector<double> prior_redundancy;
   double total_redundancy() const;

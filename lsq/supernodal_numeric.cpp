@@ -1,25 +1,14 @@
 // Tree-parallel left-looking supernodal Cholesky; see supernodal_numeric.hpp.
 #include "lsq/supernodal_numeric.hpp"
 
+#include "lsq/blas.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
 #include <atomic>
 #include <numeric>
 #include <stdexcept>
-
-// BLAS and LAPACK with 32-bit integers, as CHOLMOD itself calls them.
-extern "C" {
-void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
-            const double* a, const int* lda, const double* beta, double* c, const int* ldc);
-void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
-            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
-            const double* beta, double* c, const int* ldc);
-void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
-            const int* n, const double* alpha, const double* a, const int* lda, double* b,
-            const int* ldb);
-void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
-}
 
 namespace alidade::lsq {
 namespace {
