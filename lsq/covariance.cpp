@@ -10,6 +10,7 @@
 #include "lsq/covariance.hpp"
 
 #include "lsq/adjustment.hpp"
+#include "lsq/block_size_dispatch.hpp"
 #include "lsq/huge_pages.hpp"
 #include "lsq/linearized_system.hpp"
 
@@ -120,29 +121,47 @@ void point_cofactors(const NormalEquations& ne, Covariance::Impl& impl, int p,
   // G^T = sum_b E_b^T Q_ba (3 x n_a per a), so that E^T Q E = sum_a G_a^T E_a;
   // it is formed in the point's Q_pr storage and turned into Q_pr at the end.
   // The products are a few rows by a few columns: coefficient-based
-  // (lazyProduct), as Eigen's blocked product costs more than it saves here.
+  // (lazyProduct) and of fixed size for the common block sizes.
   auto Gt = table.Q_pr(p);
   Gt.setZero();
   for (int a = 0; a < nr; ++a) {
-    auto Gt_a = Gt.middleCols(column[a], impl.size(reduced[a]));
-    for (int b = 0; b < nr; ++b) {
-      const int ra = reduced[a], rb = reduced[b];
-      const auto E_b = ne.point_coupling(p, b);
-      if (const ConstBlock block = impl.stored(std::min(ra, rb), std::max(ra, rb)); block.data()) {
-        if (rb <= ra)
-          Gt_a.noalias() += E_b.transpose().lazyProduct(block);
-        else
-          Gt_a.noalias() += E_b.transpose().lazyProduct(block.transpose());
-      } else {
-        impl.reduced_block(rb, ra, scratch);
-        Gt_a.noalias() += E_b.transpose().lazyProduct(scratch);
+    const int ra = reduced[a], na = impl.size(ra);
+    with_size(na, [&](auto size_a) {
+      constexpr int Na = decltype(size_a)::value;
+      Eigen::Map<Eigen::Matrix<double, 3, Na>> Gt_a(Gt.data() + 3 * column[a], 3, na);
+      for (int b = 0; b < nr; ++b) {
+        const int rb = reduced[b], nb = impl.size(rb);
+        const double* E_b = ne.point_coupling(p, b).data();
+        const ConstBlock block = impl.stored(std::min(ra, rb), std::max(ra, rb));
+        with_size(nb, [&](auto size_b) {
+          constexpr int Nb = decltype(size_b)::value;
+          const Eigen::Map<const Eigen::Matrix<double, Nb, 3>> E(E_b, nb, 3);
+          if (!block.data()) {
+            impl.reduced_block(rb, ra, scratch);
+            Gt_a.noalias() += E.transpose().lazyProduct(scratch);
+          } else if (rb <= ra) {
+            using Q = Eigen::Map<const Eigen::Matrix<double, Nb, Na>, 0, Eigen::OuterStride<>>;
+            Gt_a.noalias() += E.transpose().lazyProduct(
+                Q(block.data(), nb, na, Eigen::OuterStride<>(block.outerStride())));
+          } else {
+            using Q = Eigen::Map<const Eigen::Matrix<double, Na, Nb>, 0, Eigen::OuterStride<>>;
+            Gt_a.noalias() += E.transpose().lazyProduct(
+                Q(block.data(), na, nb, Eigen::OuterStride<>(block.outerStride())).transpose());
+          }
+        });
       }
-    }
+    });
   }
   Eigen::Matrix3d EtQE = Eigen::Matrix3d::Zero();
-  for (int a = 0; a < nr; ++a)
-    EtQE.noalias() +=
-        Gt.middleCols(column[a], impl.size(reduced[a])).lazyProduct(ne.point_coupling(p, a));
+  for (int a = 0; a < nr; ++a) {
+    const int na = impl.size(reduced[a]);
+    with_size(na, [&](auto size_a) {
+      constexpr int Na = decltype(size_a)::value;
+      const Eigen::Map<const Eigen::Matrix<double, 3, Na>> Gt_a(Gt.data() + 3 * column[a], 3, na);
+      EtQE.noalias() += Gt_a.lazyProduct(
+          Eigen::Map<const Eigen::Matrix<double, Na, 3>>(ne.point_coupling(p, a).data(), na, 3));
+    });
+  }
   const Eigen::Matrix3d& C_inverse = ne.point_C_inverse(p);
   impl.Q_pp[p] = C_inverse + C_inverse * EtQE * C_inverse;
   for (int j = 0; j < Gt.cols(); ++j) {
@@ -224,6 +243,23 @@ bool Covariance::has_cofactor(BlockId a, BlockId b) const {
   if (pa >= 0 && pb >= 0) return a == b;
   if (pa >= 0) return d.points.find(pa, rb) >= 0;
   return d.points.find(pb, ra) >= 0;
+}
+
+Covariance::StoredBlock Covariance::stored_cofactor(BlockId a, BlockId b) const {
+  const Impl& d = *impl_;
+  const int ra = d.reduced_index[a], rb = d.reduced_index[b];
+  const int pa = d.point_index[a], pb = d.point_index[b];
+  if (ra >= 0 && rb >= 0) {
+    const ConstBlock block = d.stored(std::min(ra, rb), std::max(ra, rb));
+    return {block.data(), static_cast<int>(block.outerStride()), ra > rb};
+  }
+  if (pa >= 0 && pb >= 0) return a == b ? StoredBlock{d.Q_pp[pa].data(), 3, false} : StoredBlock{};
+  const int p = pa >= 0 ? pa : pb, r = pa >= 0 ? rb : ra;
+  if (p < 0 || r < 0) return {};
+  const std::int64_t k = d.points.find(p, r);
+  if (k < 0) return {};
+  return {d.points.Q_pr(p).data() + 3 * static_cast<std::int64_t>(d.points.slot_column[k]), 3,
+          pb >= 0};
 }
 
 Eigen::MatrixXd Covariance::cofactor(BlockId a, BlockId b) const {

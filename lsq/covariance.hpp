@@ -41,6 +41,19 @@ class Covariance {
   // Whether cofactor(a, b) is available.
   bool has_cofactor(BlockId a, BlockId b) const;
 
+  // Q(a, b) without a copy where it is stored as a dense block: `data`
+  // column-major with leading dimension `stride`, holding Q(a, b) itself or,
+  // with `transposed`, Q(b, a). Rows and columns of fixed components are NOT
+  // zeroed (callers zero their Jacobian columns instead). data == nullptr
+  // when the pair is not stored densely (or involves a fixed block): use
+  // cofactor() then.
+  struct StoredBlock {
+    const double* data = nullptr;
+    int stride = 0;
+    bool transposed = false;
+  };
+  StoredBlock stored_cofactor(BlockId a, BlockId b) const;
+
   struct Impl;
   explicit Covariance(std::unique_ptr<Impl> impl);
 

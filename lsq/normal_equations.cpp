@@ -1,6 +1,7 @@
 // Normal-equation assembly with the Schur complement; see normal_equations.hpp.
 #include "lsq/normal_equations.hpp"
 
+#include "lsq/block_size_dispatch.hpp"
 #include "lsq/huge_pages.hpp"
 
 #include <omp.h>
@@ -19,27 +20,6 @@ double NormalEquations::damping_weight(double diagonal) {
 }
 
 namespace {
-
-// Calls f(std::integral_constant<int, n>) for the common block sizes (a
-// point 3, a photo 6, Brown 8 and Ebner 15 calibrations, a BAL camera 9) and
-// f(std::integral_constant<int, Eigen::Dynamic>) for any other size.
-template <class F>
-void with_size(int n, F&& f) {
-  switch (n) {
-    case 3:
-      return f(std::integral_constant<int, 3>{});
-    case 6:
-      return f(std::integral_constant<int, 6>{});
-    case 8:
-      return f(std::integral_constant<int, 8>{});
-    case 9:
-      return f(std::integral_constant<int, 9>{});
-    case 15:
-      return f(std::integral_constant<int, 15>{});
-    default:
-      return f(std::integral_constant<int, Eigen::Dynamic>{});
-  }
-}
 
 // An n x 3 coupling block E_a or E_a C^-1, column-major.
 template <int N>

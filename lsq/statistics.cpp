@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -45,19 +46,28 @@ double Reliability::total_redundancy() const {
 namespace {
 
 // Per-thread buffers of compute_reliability, reused from one observation to
-// the next (no allocation while the sizes stay the same).
+// the next (no allocation while the sizes stay the same; the products go
+// through the corners of buffers of the largest sizes).
 struct ObservationScratch {
+  ObservationScratch(int max_rows, int max_block)
+      : T(max_rows, max_block), MT(max_rows, max_rows) {}
   std::vector<Eigen::MatrixXd> J;   // per touched block: n_k x m (= row-major m x n_k)
   std::vector<Eigen::MatrixXd> WA;  // per touched block: W A_k, m x n_k
   std::vector<double*> pointers;    // into J, null for fixed blocks
-  Eigen::MatrixXd W, Q, T, MT, M, R, W_inverse, QvvP, Qvv, PQvvP, P;
+  Eigen::MatrixXd T, MT;            // m x n_b and m x m corners used
+  Eigen::MatrixXd W, Q, M, R, W_inverse, QvvP, Qvv, PQvvP, P, WR;
   Eigen::VectorXd v, e, Pv;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
 };
 
+using ConstMap = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+
 // Residual s.v, whitening s.W (group factor included) and
-// s.M = W A Q_xx A^T W^T of observation i at the problem's state.
-void observation_cofactors(const Problem& problem, const Covariance& covariance, ObservationId i,
+// s.M = W A Q_xx A^T W^T of observation i at the problem's state. The
+// Jacobian columns of fixed components are zeroed, which has the effect of
+// their zero cofactors, so the stored cofactor blocks are read in place.
+void observation_cofactors(const Problem& problem, const Covariance& covariance,
+                           const std::vector<char>& has_fixed_component, ObservationId i,
                            ObservationScratch& s) {
   const auto blocks = problem.observation_blocks(i);
   const int m = problem.residual_size(i);
@@ -75,19 +85,37 @@ void observation_cofactors(const Problem& problem, const Covariance& covariance,
   s.v.resize(m);
   problem.evaluate(i, s.v.data(), s.pointers.data());
   s.W = problem.whitening(i) / std::sqrt(problem.variance_factor(problem.observation(i).group));
-  for (int k = 0; k < nk; ++k)
-    if (s.pointers[k]) s.WA[k].noalias() = s.W * s.J[k].transpose();
+  for (int k = 0; k < nk; ++k) {
+    if (!s.pointers[k]) continue;
+    if (has_fixed_component[blocks[k]])
+      for (int c = 0; c < problem.block_size(blocks[k]); ++c)
+        if (problem.state(blocks[k], c) == ComponentState::fixed) s.J[k].row(c).setZero();
+    s.WA[k].noalias() = s.W.lazyProduct(s.J[k].transpose());
+  }
   // M = sum_ab WA_a Q_ab WA_b^T: the pairs a < b once with their transposes (Q_ba = Q_ab^T).
   s.M.setZero(m, m);
   for (int a = 0; a < nk; ++a) {
     if (!s.pointers[a]) continue;
+    const int na = static_cast<int>(s.J[a].rows());
     for (int b = a; b < nk; ++b) {
       if (!s.pointers[b]) continue;
-      covariance.cofactor(blocks[a], blocks[b], s.Q);
-      s.T.noalias() = s.WA[a] * s.Q;
-      s.MT.noalias() = s.T * s.WA[b].transpose();
-      s.M += s.MT;
-      if (b != a) s.M += s.MT.transpose();
+      const int nb = static_cast<int>(s.J[b].rows());
+      auto T = s.T.topLeftCorner(m, nb);
+      const Covariance::StoredBlock stored = covariance.stored_cofactor(blocks[a], blocks[b]);
+      if (!stored.data) {
+        covariance.cofactor(blocks[a], blocks[b], s.Q);
+        T.noalias() = s.WA[a].lazyProduct(s.Q);
+      } else if (stored.transposed) {
+        T.noalias() = s.WA[a].lazyProduct(
+            ConstMap(stored.data, nb, na, Eigen::OuterStride<>(stored.stride)).transpose());
+      } else {
+        T.noalias() =
+            s.WA[a].lazyProduct(ConstMap(stored.data, na, nb, Eigen::OuterStride<>(stored.stride)));
+      }
+      auto MT = s.MT.topLeftCorner(m, m);
+      MT.noalias() = T.lazyProduct(s.WA[b].transpose());
+      s.M += MT;
+      if (b != a) s.M += MT.transpose();
     }
   }
 }
@@ -113,14 +141,23 @@ Reliability compute_reliability(const Problem& problem, const Covariance& covari
   out.weighted_square.resize(n);
   const double delta0 = settings.delta0();
 
+  int max_rows = 1, max_block = 1;
+  for (ObservationId i = 0; i < n; ++i) max_rows = std::max(max_rows, problem.residual_size(i));
+  std::vector<char> has_fixed_component(problem.block_count(), 0);
+  for (BlockId b = 0; b < problem.block_count(); ++b) {
+    max_block = std::max(max_block, problem.block_size(b));
+    for (int c = 0; c < problem.block_size(b); ++c)
+      if (problem.state(b, c) == ComponentState::fixed) has_fixed_component[b] = 1;
+  }
+
 #pragma omp parallel
   {
-    ObservationScratch s;
+    ObservationScratch s(max_rows, max_block);
 #pragma omp for schedule(dynamic, 256)
     for (ObservationId i = 0; i < n; ++i) {
       const int m = problem.residual_size(i);
       const auto& record = problem.observation(i);
-      observation_cofactors(problem, covariance, i, s);
+      observation_cofactors(problem, covariance, has_fixed_component, i, s);
       // s.M = W A Q_xx A^T W^T; R = I - M (I + M for a prediction).
       if (record.active)
         s.R = -s.M;
@@ -129,12 +166,12 @@ Reliability compute_reliability(const Problem& problem, const Covariance& covari
       s.R.diagonal().array() += 1.0;
       s.W_inverse.setIdentity(m, m);
       s.W.triangularView<Eigen::Lower>().solveInPlace(s.W_inverse);
-      s.T.noalias() = s.W_inverse * s.R;
-      s.QvvP.noalias() = s.T * s.W;
-      s.Qvv.noalias() = s.T * s.W_inverse.transpose();
-      s.T.noalias() = s.W.transpose() * s.R;
-      s.PQvvP.noalias() = s.T * s.W;
-      s.P.noalias() = s.W.transpose() * s.W;
+      s.WR.noalias() = s.W_inverse.lazyProduct(s.R);
+      s.QvvP.noalias() = s.WR.lazyProduct(s.W);
+      s.Qvv.noalias() = s.WR.lazyProduct(s.W_inverse.transpose());
+      s.WR.noalias() = s.W.transpose().lazyProduct(s.R);
+      s.PQvvP.noalias() = s.WR.lazyProduct(s.W);
+      s.P.noalias() = s.W.transpose().lazyProduct(s.W);
       s.e.noalias() = s.W * s.v;
       s.Pv.noalias() = s.W.transpose() * s.e;
       out.weighted_square[i] = s.e.squaredNorm();
