@@ -55,9 +55,8 @@ struct ObservationScratch {
   std::vector<Eigen::MatrixXd> WA;  // per touched block: W A_k, m x n_k
   std::vector<double*> pointers;    // into J, null for fixed blocks
   Eigen::MatrixXd T, MT;            // m x n_b and m x m corners used
-  Eigen::MatrixXd W, Q, M, R, W_inverse, QvvP, Qvv, PQvvP, P, WR;
-  Eigen::VectorXd v, e, Pv;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  Eigen::MatrixXd W, Q, M;
+  Eigen::VectorXd v;
 };
 
 using ConstMap = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
@@ -120,6 +119,47 @@ void observation_cofactors(const Problem& problem, const Covariance& covariance,
   }
 }
 
+// The tests of observation i (m residual rows; M = m or Eigen::Dynamic)
+// from s.M = W A Q_xx A^T W^T: R = I - M (I + M for a prediction, not part
+// of the adjustment), Q_vv P = W^-1 R W, Q_vv = W^-1 R W^-T,
+// P Q_vv P = W^T R W, and with e = W v the block test e^T R^-1 e.
+template <int M>
+void test_observation(const ObservationScratch& s, int m, bool active, ObservationId i,
+                      double sigma0, double delta0, Reliability& out) {
+  using Matrix = Eigen::Matrix<double, M, M>;
+  using Vector = Eigen::Matrix<double, M, 1>;
+  const Matrix W = s.W;
+  Matrix R = active ? Matrix(-s.M) : Matrix(s.M);
+  R.diagonal().array() += 1.0;
+  const Matrix W_inverse = W.template triangularView<Eigen::Lower>().solve(Matrix::Identity(m, m));
+  const Matrix WR = W_inverse * R;
+  const Matrix QvvP = WR * W;
+  const Matrix Qvv = WR * W_inverse.transpose();
+  const Matrix PQvvP = W.transpose() * R * W;
+  const Matrix P = W.transpose() * W;
+  const Vector v = s.v;
+  const Vector e = W * v;
+  const Vector Pv = W.transpose() * e;
+  out.weighted_square[i] = e.squaredNorm();
+  out.block_test[i] = e.dot(R.ldlt().solve(e));
+  for (int c = 0; c < m; ++c) {
+    const auto k = out.first[i] + c;
+    const double pqp = PQvvP(c, c);
+    out.residual[k] = v[c];
+    out.sigma_v[k] = std::sqrt(std::max(Qvv(c, c), 0.0));
+    out.redundancy[k] = active ? QvvP(c, c) : 0.0;
+    if (pqp > 0) {
+      out.w[k] = Pv[c] / std::sqrt(pqp);
+      out.tau[k] = sigma0 > 0 ? out.w[k] / sigma0 : 0.0;
+      out.gross_error[k] = -Pv[c] / pqp;
+      out.mdb[k] = delta0 / std::sqrt(pqp);
+      out.external[k] = delta0 * std::sqrt(std::max(P(c, c) / pqp - 1.0, 0.0));
+    } else {  // no redundancy: nothing to test
+      out.w[k] = out.tau[k] = out.gross_error[k] = out.mdb[k] = out.external[k] = 0.0;
+    }
+  }
+}
+
 }  // namespace
 
 Reliability compute_reliability(const Problem& problem, const Covariance& covariance, double sigma0,
@@ -158,40 +198,18 @@ Reliability compute_reliability(const Problem& problem, const Covariance& covari
       const int m = problem.residual_size(i);
       const auto& record = problem.observation(i);
       observation_cofactors(problem, covariance, has_fixed_component, i, s);
-      // s.M = W A Q_xx A^T W^T; R = I - M (I + M for a prediction).
-      if (record.active)
-        s.R = -s.M;
-      else
-        s.R = s.M;
-      s.R.diagonal().array() += 1.0;
-      s.W_inverse.setIdentity(m, m);
-      s.W.triangularView<Eigen::Lower>().solveInPlace(s.W_inverse);
-      s.WR.noalias() = s.W_inverse.lazyProduct(s.R);
-      s.QvvP.noalias() = s.WR.lazyProduct(s.W);
-      s.Qvv.noalias() = s.WR.lazyProduct(s.W_inverse.transpose());
-      s.WR.noalias() = s.W.transpose().lazyProduct(s.R);
-      s.PQvvP.noalias() = s.WR.lazyProduct(s.W);
-      s.P.noalias() = s.W.transpose().lazyProduct(s.W);
-      s.e.noalias() = s.W * s.v;
-      s.Pv.noalias() = s.W.transpose() * s.e;
-      out.weighted_square[i] = s.e.squaredNorm();
-      s.ldlt.compute(s.R);
-      out.block_test[i] = s.e.dot(s.ldlt.solve(s.e));
-      for (int c = 0; c < m; ++c) {
-        const auto k = out.first[i] + c;
-        const double pqp = s.PQvvP(c, c);
-        out.residual[k] = s.v[c];
-        out.sigma_v[k] = std::sqrt(std::max(s.Qvv(c, c), 0.0));
-        out.redundancy[k] = record.active ? s.QvvP(c, c) : 0.0;
-        if (pqp > 0) {
-          out.w[k] = s.Pv[c] / std::sqrt(pqp);
-          out.tau[k] = sigma0 > 0 ? out.w[k] / sigma0 : 0.0;
-          out.gross_error[k] = -s.Pv[c] / pqp;
-          out.mdb[k] = delta0 / std::sqrt(pqp);
-          out.external[k] = delta0 * std::sqrt(std::max(s.P(c, c) / pqp - 1.0, 0.0));
-        } else {  // no redundancy: nothing to test
-          out.w[k] = out.tau[k] = out.gross_error[k] = out.mdb[k] = out.external[k] = 0.0;
-        }
+      switch (m) {  // fixed-size algebra for the common residual sizes
+        case 1:
+          test_observation<1>(s, m, record.active, i, sigma0, delta0, out);
+          break;
+        case 2:
+          test_observation<2>(s, m, record.active, i, sigma0, delta0, out);
+          break;
+        case 3:
+          test_observation<3>(s, m, record.active, i, sigma0, delta0, out);
+          break;
+        default:
+          test_observation<Eigen::Dynamic>(s, m, record.active, i, sigma0, delta0, out);
       }
     }
   }
