@@ -1,8 +1,8 @@
 // The supernodal Takahashi recurrences (lsq/selected_inverse.cpp) reproduce
 // S^-1 on the whole factor pattern: checked column by column against
-// S^-1 e_j from the factorisation, on a grid system large enough that its
-// supernodes are shared among the threads (above 200000 factor entries) and
-// on a strip (a chain: one supernode per level of the elimination tree).
+// S^-1 e_j from the factorisation, on 1 to 3 threads, on a grid system
+// whose tree levels hold many supernodes for the threads to share and on a
+// strip (a chain: one supernode per level of the elimination tree).
 #include "grid_system.hpp"
 #include "lsq/linear_solver.hpp"
 
@@ -16,8 +16,8 @@ namespace {
 
 // Compares every entry of columns j (stride apart) of the selected inverse
 // with the solution of S x = e_j. Returns the number of entries compared.
-long compare_columns(const testing::Grid& grid, int stride) {
-  auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last, 2);
+long compare_columns(const testing::Grid& grid, int stride, int threads) {
+  auto solver = lsq::make_cholmod_solver(grid.matrix, grid.order_last, threads);
   REQUIRE(solver->factorize(grid.matrix));
   const auto inverse = solver->selected_inverse();
   const int n = grid.matrix.scalar_size();
@@ -44,13 +44,18 @@ long compare_columns(const testing::Grid& grid, int stride) {
 }  // namespace
 
 TEST_CASE("selected inverse equals S^-1 e_j on a large grid system", "[lsq][selected]") {
-  const testing::Grid grid = testing::make_grid(60, 60);
-  const long compared = compare_columns(grid, 97);
-  INFO(compared << " entries compared");
-  CHECK(compared > 10000);  // far more than the diagonal: the fill is checked too
+  // Blocks of 6 as a photo's; over 200000 factor entries, so the threads
+  // share the supernodes of each level.
+  const testing::Grid grid = testing::make_grid(40, 40, 6);
+  for (int threads : {1, 2, 3}) {
+    INFO(threads << " threads");
+    const long compared = compare_columns(grid, 97, threads);
+    INFO(compared << " entries compared");
+    CHECK(compared > 10000);  // far more than the diagonal: the fill is checked too
+  }
 }
 
 TEST_CASE("selected inverse equals S^-1 e_j on a strip", "[lsq][selected]") {
   const testing::Grid grid = testing::make_strip(300);
-  CHECK(compare_columns(grid, 7) > 0);
+  for (int threads : {1, 2}) CHECK(compare_columns(grid, 7, threads) > 0);
 }
