@@ -199,7 +199,21 @@ faults are the minor faults of the process, 4 KiB or 2 MiB each):
 
 {growth_summary(growth, phase_runs)}
 
-The run before, on 2026-12-15 at 02:17 UTC (with CHOLMOD's own numeric factorisation),
+The run before, on 2026-12-15 at 03:20 UTC (the tree-parallel factorisation, before
+the rotation cache), took 0.36 / 1.60 / 7.11 s against Ceres' 2.42 / 9.28 / 41.25 s:
+0.90 / 1.01 / 1.12 us per observation, growth 1.24 (the host was busier then: Ceres
+took 1.3 times as long as in the table above). Since then the image model takes each
+photo's rotation from a per-thread cache (models/rotation_cache.hpp: a pass asks for
+each photo's rotation about 400 times, and sines and cosines were 18 % of the solve)
+and forms the rotation's derivatives from the same sines and cosines: the assembly
+went from 0.50 / 0.54 / 0.55 to the 0.35 / 0.28 / 0.28 us per observation above, the
+evaluation from 0.15 to 0.07. With those phases flat, what grows is the
+factorisation (0.05 / 0.10 / 0.14 us per observation: its flops per observation grow
+5-fold from 516 to 8032 photos, as n^1.5), the first touch of the factor (about 0.25 s
+of the first factorisation at 8032 photos) and the triangular solves (0.02 / 0.03 /
+0.05 us per observation, one thread).
+
+Earlier, at 02:17 UTC (with CHOLMOD's own numeric factorisation), the series
 took 0.36 / 1.56 / 8.45 s against Ceres' 2.31 / 7.61 / 34.03 s: 0.88 / 0.99 / 1.32 us
 per observation, growth 1.50, of which the factorisation took 0.07 / 0.48 / 2.52 s
 (0.17 / 0.30 / 0.39 us per observation). CHOLMOD factors one supernode after another
@@ -304,13 +318,23 @@ to 1.0 s: quality / solve 0.91 to 1.11 against a 1.65 s solve (run at 01:47 UTC)
 chord step then made the solve faster again (1.46 s, one factorisation fewer), while
 the covariance still assembles and factors the normal equations at the estimates, so
 the ratio was back at 1.1 to 1.2. The tree-parallel factorisation (03:20 UTC run)
-shortened the covariance's factorisation too, but the solve's three more, so quality
-/ solve reads 1.2 to 1.3 above; the covariance's time is now mostly the recurrences.
+shortened the covariance's factorisation too, but the solve's three more: quality /
+solve 1.17 to 1.33 (covariance 1.02 s, reliability 0.74 s, solve 1.48 s), and 1.6
+once the rotation cache had made the solve faster still. Then the recurrences moved
+from Eigen's dynamic products to LAPACK dpotri and BLAS dtrsm, dsymm and dgemm (0.40 s
+to 0.17 s); the point cofactors Q_pr went into one table on large pages instead of
+three heap allocations per point; the reliability arrays are written by the threads
+that compute them instead of zero-filled by one (a fresh 4 KiB page costs about 11 us
+on this VM); the reliability reads the stored cofactor blocks in place
+(Covariance::stored_cofactor) and tests an observation of 1 to 3 residual rows in
+fixed-size algebra. That is the table above. The largest remaining share is memory
+touched for the first time, about 300 MB (Q_pr, the reliability arrays, Z).
 A version of the reliability
 kernel with fixed-capacity matrices for observations of up to 3 residual rows gave no
 gain (0.68 to 0.73 s against 0.69 s): the time is in the Jacobians and the cofactor
-look-ups, not in the small dense algebra. The recurrences (Eigen products, about 3
-times the numeric factorisation of the same factor) remain the next margin.
+look-ups, not in the small dense algebra (that was before the stored views: with the
+copies gone, the dynamic-size 2 x 2 algebra was the largest part, hence the
+fixed-size tests).
 """
 
 
