@@ -80,8 +80,6 @@ class CholmodSolver final : public LinearSolver {
     use_large_allocator_in_cholmod();
     cholmod_start(&common_);
     common_.supernodal = CHOLMOD_SUPERNODAL;
-    common_.final_ll = 1;
-    common_.quick_return_if_not_posdef = 1;
     common_.print = 0;  // statuses are handled here, not printed
     // Relaxed supernode amalgamation: merge supernodes of up to 8 columns
     // always, and larger ones while they hold at most 80 % / 30 % / 10 %
@@ -89,7 +87,8 @@ class CholmodSolver final : public LinearSolver {
     // reduced system's blocks (6 columns per photo) make many small
     // supernodes; merging them costs ~20 % more factor entries and gives BLAS
     // calls large enough to run at speed: 0.6 times the factorisation time
-    // on the 2002-photo aerial block of bench/ (0.47 s against 0.76 s).
+    // on the 2002-photo aerial block of bench/ (0.47 s against 0.76 s, with
+    // CHOLMOD's numeric factorisation).
     // Merging more (16 columns, 90 % / 50 % / 20 %) is no faster there or
     // at 8032 photos and takes 25 % more entries.
     common_.nrelax[0] = 8;
