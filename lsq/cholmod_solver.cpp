@@ -5,9 +5,9 @@
 // factorisation) happens once in the constructor, for two candidate block
 // orderings (block_ordering.hpp) of which the cheaper is kept; factorize()
 // is numeric only, by the tree-parallel supernodal factorisation of
-// supernodal_numeric.hpp on CHOLMOD's symbolic factor; CHOLMOD solves with
-// it. CHOLMOD allocates through large_malloc (huge_pages.hpp): the factor of
-// a large block is hundreds of megabytes.
+// supernodal_numeric.hpp on CHOLMOD's symbolic factor, which also solves
+// with it (CHOLMOD's solve gives the null vectors). CHOLMOD allocates through large_malloc
+// (huge_pages.hpp): the factor of a large block is hundreds of megabytes.
 #include "lsq/block_ordering.hpp"
 #include "lsq/cholmod_header.hpp"
 #include "lsq/huge_pages.hpp"
@@ -162,11 +162,8 @@ class CholmodSolver final : public LinearSolver {
   }
 
   void solve(Eigen::VectorXd& b) const override {
-    cholmod_dense B = dense_header(b);
-    cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor_, &B, &common_);
-    if (x == nullptr) throw std::runtime_error("CHOLMOD solve failed");
-    std::copy_n(static_cast<double*>(x->x), b.size(), b.data());
-    cholmod_free_dense(&x, &common_);
+    numeric_->solve(static_cast<const double*>(factor_->x), static_cast<const int*>(factor_->Perm),
+                    b.data());
   }
 
   std::vector<double> equilibrated_pivots(const BlockSparseMatrix& S) const override {

@@ -55,7 +55,7 @@ class LinearSolver {
 // `order_last` set (block-global parameters coupled to much of the system)
 // are ordered after all others; the block order is expanded to scalars and
 // given to CHOLMOD. The numeric factorisation runs on `threads` threads
-// (supernodal_numeric.hpp); CHOLMOD solves with the factor.
+// (supernodal_numeric.hpp), and so do the triangular solves.
 std::unique_ptr<LinearSolver> make_cholmod_solver(const BlockSparseMatrix& pattern,
                                                   const std::vector<bool>& order_last, int threads);
 

@@ -68,6 +68,7 @@ SupernodalNumeric::SupernodalNumeric(const cholmod_factor& symbolic, const Block
     update_size = std::max(
         update_size, static_cast<long>(up.end - up.first) * (row_count(up.descendant) - up.first));
   for (int s = 0; s < supernodes_; ++s) most_rows = std::max(most_rows, row_count(s));
+  most_rows_ = most_rows;
   for (const TopStep& step : top_steps_)
     if (step.shared) {
       const int s = top_supernodes_[step.begin];
@@ -300,6 +301,65 @@ bool SupernodalNumeric::factor_alone(int s, const double* S_values, double* L, W
   if (!factor_diagonal(s, block)) return false;
   solve_rows_below(s, block, columns(s), row_count(s));
   return true;
+}
+
+// y_J <- L_JJ^-1 (y_J - sum_d L_Jd y_d), the descendants' rows in J
+// gathered through their updates (one dgemv each).
+void SupernodalNumeric::forward_solve(int s, const double* L, double* y, double* scratch) const {
+  const int first = first_column_[s];
+  const double one = 1, zero = 0;
+  const int inc = 1;
+  for (int u = update_begin_[s]; u < update_begin_[s + 1]; ++u) {
+    const Update& up = updates_[u];
+    const int d = up.descendant;
+    int m1 = up.end - up.first, columns_d = columns(d), rows_d = row_count(d);
+    dgemv_("N", &m1, &columns_d, &one, L + value_pointer_[d] + up.first, &rows_d,
+           y + first_column_[d], &inc, &zero, scratch, &inc);
+    const int* rows = rows_.data() + row_pointer_[d] + up.first;
+    for (int i = 0; i < m1; ++i) y[rows[i]] -= scratch[i];
+  }
+  int c = columns(s), rows_s = row_count(s);
+  dtrsv_("L", "N", "N", &c, L + value_pointer_[s], &rows_s, y + first, &inc);
+}
+
+// x_J <- L_JJ^-T (x_J - L_RJ^T x_R), x_R gathered from the ancestors.
+void SupernodalNumeric::backward_solve(int s, const double* L, double* x, double* scratch) const {
+  int c = columns(s), rows_s = row_count(s), below = rows_s - c;
+  const double one = 1, minus_one = -1;
+  const int inc = 1;
+  double* x_J = x + first_column_[s];
+  if (below > 0) {
+    const int* rows = rows_.data() + row_pointer_[s] + c;
+    for (int r = 0; r < below; ++r) scratch[r] = x[rows[r]];
+    dgemv_("T", &below, &c, &minus_one, L + value_pointer_[s] + c, &rows_s, scratch, &inc, &one,
+           x_J, &inc);
+  }
+  dtrsv_("L", "T", "N", &c, L + value_pointer_[s], &rows_s, x_J, &inc);
+}
+
+void SupernodalNumeric::solve(const double* L, const int* permutation, double* b) const {
+  std::vector<double> y(n_);
+  for (int k = 0; k < n_; ++k) y[k] = b[permutation[k]];
+#pragma omp parallel num_threads(threads_)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    std::vector<double> scratch(std::max(1, most_rows_));
+    for (int list = t; list < threads_; list += team)
+      for (int s : thread_supernodes_[list]) forward_solve(s, L, y.data(), scratch.data());
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int s : top_supernodes_) forward_solve(s, L, y.data(), scratch.data());
+      for (auto it = top_supernodes_.rbegin(); it != top_supernodes_.rend(); ++it)
+        backward_solve(*it, L, y.data(), scratch.data());
+    }
+    for (int list = t; list < threads_; list += team) {
+      const auto& mine = thread_supernodes_[list];
+      for (auto it = mine.rbegin(); it != mine.rend(); ++it)
+        backward_solve(*it, L, y.data(), scratch.data());
+    }
+  }
+  for (int k = 0; k < n_; ++k) b[permutation[k]] = y[k];
 }
 
 bool SupernodalNumeric::factorize(const BlockSparseMatrix& S, double* L) {

@@ -42,6 +42,14 @@ class SupernodalNumeric {
   // numerically positive definite; the values are then incomplete.
   bool factorize(const BlockSparseMatrix& S, double* factor_values);
 
+  // Overwrites b (original order, n entries) with S^-1 b from the factor
+  // `factor_values` written by factorize(): y = L^-1 P b, then
+  // x = P^T L^-T y. The forward solve runs up the tree (a supernode reads
+  // its descendants' y through the updates above), the backward solve down
+  // it (a supernode reads its ancestors' x), each thread on its subtrees of
+  // the cut and the supernodes above the cut on one thread.
+  void solve(const double* factor_values, const int* permutation, double* b) const;
+
   int threads() const { return threads_; }
   // Flops of the supernodes above the tree cut, as a share of all, and how
   // many of those supernodes the threads share.
@@ -80,8 +88,10 @@ class SupernodalNumeric {
   bool factor_diagonal(int s, double* block) const;
   void solve_rows_below(int s, double* block, int first, int end) const;
   bool factor_alone(int s, const double* S_values, double* L, Workspace& w) const;
+  void forward_solve(int s, const double* L, double* y, double* scratch) const;
+  void backward_solve(int s, const double* L, double* x, double* scratch) const;
 
-  int n_ = 0, supernodes_ = 0, threads_ = 1;
+  int n_ = 0, supernodes_ = 0, threads_ = 1, most_rows_ = 0;
   std::vector<int> first_column_, row_pointer_, rows_;
   std::vector<long> value_pointer_;
   std::vector<int> supernode_of_;

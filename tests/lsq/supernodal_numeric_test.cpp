@@ -3,7 +3,8 @@
 // by entry, on 1 to 4 threads, on a grid system large enough that the
 // threads share its top supernodes; it repeats itself bit for bit; and it
 // reports a matrix that is not positive definite wherever the failing
-// pivot lies, then factors a good one again.
+// pivot lies, then factors a good one again; its triangular solves give
+// CHOLMOD's solution.
 #include "lsq/supernodal_numeric.hpp"
 #include "grid_system.hpp"
 #include "lsq/cholmod_header.hpp"
@@ -11,6 +12,8 @@
 #include <catch2/catch.hpp>
 
 #include <cholmod.h>
+
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
@@ -69,6 +72,23 @@ class CholmodSession {
         }
     }
     return difference / largest;
+  }
+
+  const int* permutation() const { return static_cast<const int*>(ours_->Perm); }
+
+  // S^-1 b by CHOLMOD's own solve with its own factor.
+  Eigen::VectorXd reference_solution(const Eigen::VectorXd& b) {
+    cholmod_dense B{};
+    B.nrow = B.nzmax = B.d = static_cast<size_t>(b.size());
+    B.ncol = 1;
+    B.x = const_cast<double*>(b.data());
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, reference_, &B, &common_);
+    REQUIRE(x != nullptr);
+    Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(static_cast<double*>(x->x), b.size());
+    cholmod_free_dense(&x, &common_);
+    return out;
   }
 
   std::vector<double> our_values() const {
@@ -142,5 +162,25 @@ TEST_CASE("supernodal numeric factorisation reports a matrix that is not positiv
       REQUIRE(numeric.factorize(S, cholmod.values()));
       CHECK(cholmod.relative_difference() < 1e-13);  // as in the first test
     }
+  }
+}
+
+TEST_CASE("supernodal solve equals CHOLMOD's on 1 to 4 threads", "[lsq][supernodal]") {
+  const testing::Grid grid = testing::make_grid(40, 40, 6);
+  CholmodSession cholmod;
+  cholmod.analyse_and_factor(grid.matrix);
+  const int n = grid.matrix.scalar_size();
+  Eigen::VectorXd b(n);
+  for (int i = 0; i < n; ++i) b[i] = std::cos(0.41 * i) - 0.2;
+  for (int threads = 1; threads <= 4; ++threads) {
+    INFO(threads << " threads");
+    lsq::SupernodalNumeric numeric(cholmod.symbolic(), grid.matrix, threads);
+    REQUIRE(numeric.factorize(grid.matrix, cholmod.values()));
+    Eigen::VectorXd x = b;
+    numeric.solve(cholmod.values(), cholmod.permutation(), x.data());
+    // S x = b: S is well conditioned (below ~3), so the residual bounds the
+    // error; rounding of the sums leaves ~1e-15 relative.
+    CHECK((grid.matrix.multiply(x) - b).norm() <= 1e-13 * b.norm());
+    CHECK((x - cholmod.reference_solution(b)).norm() <= 1e-13 * x.norm());
   }
 }
