@@ -199,8 +199,18 @@ faults are the minor faults of the process, 4 KiB or 2 MiB each):
 
 {growth_summary(growth, phase_runs)}
 
-The run before, on 2026-12-15 at 03:20 UTC (the tree-parallel factorisation, before
-the rotation cache), took 0.36 / 1.60 / 7.11 s against Ceres' 2.42 / 9.28 / 41.25 s:
+The run before, on 2026-12-15 at 04:00 UTC (before the tree-parallel triangular
+solves), took 0.24 / 0.93 / 4.16 s against Ceres' 1.84 / 6.82 / 32.60 s: 0.59 / 0.59 /
+0.65 us per observation, growth 1.00 / 1.11. The triangular solves now run on the
+factorisation's tree cut (lsq/supernodal_numeric.cpp), which took the 8032-photo
+block's solve and back-substitution from 0.31 to 0.25 s. The host was busier during
+this run's large blocks: Ceres took 6.01 us per observation at 8032 photos against
+5.11 then (1.18 times), alidade 0.67 against 0.65. Measured against Ceres in the same
+rounds, alidade's time per observation is 0.11 / 0.13 / 0.11 of Ceres' across the
+series (ratio column), in the run before 0.13 / 0.14 / 0.13.
+
+Before that, at 03:20 UTC (the tree-parallel factorisation, before the rotation
+cache), the series took 0.36 / 1.60 / 7.11 s against Ceres' 2.42 / 9.28 / 41.25 s:
 0.90 / 1.01 / 1.12 us per observation, growth 1.24 (the host was busier then: Ceres
 took 1.3 times as long as in the table above). Since then the image model takes each
 photo's rotation from a per-thread cache (models/rotation_cache.hpp: a pass asks for
@@ -210,8 +220,8 @@ went from 0.50 / 0.54 / 0.55 to the 0.35 / 0.28 / 0.28 us per observation above,
 evaluation from 0.15 to 0.07. With those phases flat, what grows is the
 factorisation (0.05 / 0.10 / 0.14 us per observation: its flops per observation grow
 5-fold from 516 to 8032 photos, as n^1.5), the first touch of the factor (about 0.25 s
-of the first factorisation at 8032 photos) and the triangular solves (0.02 / 0.03 /
-0.05 us per observation, one thread).
+of the first factorisation at 8032 photos) and the triangular solves (then 0.02 /
+0.03 / 0.05 us per observation, on one thread).
 
 Earlier, at 02:17 UTC (with CHOLMOD's own numeric factorisation), the series
 took 0.36 / 1.56 / 8.45 s against Ceres' 2.31 / 7.61 / 34.03 s: 0.88 / 0.99 / 1.32 us
