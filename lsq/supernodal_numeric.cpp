@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -364,24 +365,29 @@ void SupernodalNumeric::solve(const double* L, const int* permutation, double* b
 
 bool SupernodalNumeric::factorize(const BlockSparseMatrix& S, double* L) {
   const double* values = S.values().data();
-  std::atomic<bool> failed{false};
+  // The step at which a pivot failed: -1 in the subtrees, k in top step k.
+  // The threads decide to stop on "failed before step k", which a failure
+  // in step k or later (written while others may still be deciding) cannot
+  // change, so all of them leave the loop at the same step.
+  constexpr int kNone = std::numeric_limits<int>::max();
+  std::atomic<int> failed_at{kNone};
 #pragma omp parallel num_threads(threads_)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     Workspace& w = workspace_[t];
     for (int list = t; list < threads_; list += team)
       for (int s : thread_supernodes_[list]) {
-        if (failed.load(std::memory_order_relaxed)) break;
-        if (!factor_alone(s, values, L, w)) failed = true;
+        if (failed_at.load(std::memory_order_relaxed) != kNone) break;
+        if (!factor_alone(s, values, L, w)) failed_at = -1;
       }
 #pragma omp barrier
-    // Every thread reads `failed` after the same barrier, so all leave together.
-    for (const TopStep& step : top_steps_) {
-      if (failed) break;
+    for (int k = 0; k < static_cast<int>(top_steps_.size()); ++k) {
+      if (failed_at < k) break;
+      const TopStep& step = top_steps_[k];
       if (!step.shared) {
         if (t == 0)
-          for (int k = step.begin; k < step.end && !failed; ++k)
-            if (!factor_alone(top_supernodes_[k], values, L, w)) failed = true;
+          for (int i = step.begin; i < step.end && failed_at == kNone; ++i)
+            if (!factor_alone(top_supernodes_[i], values, L, w)) failed_at = k;
 #pragma omp barrier
         continue;
       }
@@ -404,15 +410,15 @@ bool SupernodalNumeric::factorize(const BlockSparseMatrix& S, double* L) {
           for (int r = c; r < rows; ++r) column[r] += partial[r];
         }
 #pragma omp barrier
-      if (t == 0 && !factor_diagonal(s, block)) failed = true;
+      if (t == 0 && !factor_diagonal(s, block)) failed_at = k;
 #pragma omp barrier
-      if (failed) break;
+      if (failed_at <= k) break;
       const int below = rows - cols;
       solve_rows_below(s, block, cols + below * t / team, cols + below * (t + 1) / team);
 #pragma omp barrier
     }
   }
-  return !failed;
+  return failed_at == kNone;
 }
 
 }  // namespace alidade::lsq

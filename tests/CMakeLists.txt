@@ -16,7 +16,9 @@ function(alidade_test_suite name folder)
   target_compile_definitions(${name} PRIVATE
     ALIDADE_SHARED_DATA_DIR="${ALIDADE_SHARED_DATA_DIR}"
     ALIDADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${folder}: ")
+  # A hang (threads left waiting at a barrier) fails after 5 minutes instead
+  # of holding CI.
+  catch_discover_tests(${name} TEST_PREFIX "${folder}: " PROPERTIES TIMEOUT 300)
 endfunction()
 
 # The ordering tests analyse candidate orderings with CHOLMOD directly.

@@ -129,6 +129,24 @@ TEST_CASE("a datum-free bundle is rejected naming the undetermined parameters", 
   }
 }
 
+TEST_CASE("a datum-free bundle is rejected on more threads than cores", "[lsq][solver]") {
+  // The failed factorisations of the rank checks stop every thread of the
+  // tree-parallel factorisation at the same step; one that stopped at
+  // another would leave the rest waiting at a barrier (ctest's timeout then
+  // fails the test). Oversubscribed threads make such a race likely.
+  testing::PinholeBundleSpec spec;
+  spec.datum = false;
+  for (auto path : {lsq::LinearSolverType::sparse_schur, lsq::LinearSolverType::sparse_plain})
+    for (int threads : {3, 4, 5})
+      for (int repeat = 0; repeat < 3; ++repeat) {
+        auto bundle = testing::make_pinhole_bundle(spec);
+        lsq::SolverOptions options;
+        options.linear_solver = path;
+        options.threads = threads;
+        CHECK(lsq::solve(bundle.problem, options).termination == lsq::Termination::rank_deficient);
+      }
+}
+
 TEST_CASE("an unobserved parameter is named as undetermined", "[lsq][solver]") {
   auto bundle = testing::make_pinhole_bundle({});
   static const auto names =

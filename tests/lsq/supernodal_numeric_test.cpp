@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 using namespace alidade;
@@ -138,29 +139,41 @@ TEST_CASE("supernodal numeric factor repeats itself bit for bit", "[lsq][superno
 
 TEST_CASE("supernodal numeric factorisation reports a matrix that is not positive definite",
           "[lsq][supernodal]") {
-  testing::Grid grid = testing::make_grid(40, 40, 6);
-  CholmodSession cholmod;
-  cholmod.analyse_and_factor(grid.matrix);
-  lsq::BlockSparseMatrix& S = grid.matrix;
-  const int n = S.scalar_size();
-  for (int threads : {1, 3}) {
-    lsq::SupernodalNumeric numeric(cholmod.symbolic(), S, threads);
-    // A negative diagonal entry in a leaf, mid-tree, and in the global block.
-    for (int column : {0, n / 2, n - 1}) {
-      INFO(threads << " threads, column " << column);
-      const int block = [&] {
-        int b = 0;
-        while (S.block_start(b) + S.block_size(b) <= column) ++b;
-        return b;
-      }();
-      const int local = column - S.block_start(block);
-      double& diagonal = S.block(block, block)(local, local);
-      const double saved = diagonal;
-      diagonal = -1;
-      CHECK_FALSE(numeric.factorize(S, cholmod.values()));
-      diagonal = saved;
-      REQUIRE(numeric.factorize(S, cholmod.values()));
-      CHECK(cholmod.relative_difference() < 1e-13);  // as in the first test
+  // A grid whose supernodes above the cut are shared by the threads, and a
+  // small one whose supernodes above the cut are all light (thread 0 alone).
+  for (const auto& [rows, shared_top] : {std::pair{40, true}, std::pair{12, false}}) {
+    testing::Grid grid = testing::make_grid(rows, rows, 6);
+    CholmodSession cholmod;
+    cholmod.analyse_and_factor(grid.matrix);
+    lsq::BlockSparseMatrix& S = grid.matrix;
+    const int n = S.scalar_size();
+    // Failing pivots all over the tree: leaves, the supernodes above the
+    // cut, the global block last (tests/lsq/solver_paths_test.cpp checks
+    // that all threads stop together, on more threads than cores).
+    for (int threads : {1, 3}) {
+      lsq::SupernodalNumeric numeric(cholmod.symbolic(), S, threads);
+      if (threads > 1) {
+        REQUIRE(numeric.top_share() > 0);
+        CHECK((numeric.shared_supernodes() > 0) == shared_top);
+      }
+      for (int repeat = 0; repeat < 2; ++repeat)
+        for (int column = 0; column < n; column += std::max(1, n / 8)) {
+          const int failing = repeat == 1 ? n - 1 - column : column;
+          INFO(rows << " x " << rows << " grid, " << threads << " threads, column " << failing);
+          const int block = [&] {
+            int b = 0;
+            while (S.block_start(b) + S.block_size(b) <= failing) ++b;
+            return b;
+          }();
+          const int local = failing - S.block_start(block);
+          double& diagonal = S.block(block, block)(local, local);
+          const double saved = diagonal;
+          diagonal = -1;
+          CHECK_FALSE(numeric.factorize(S, cholmod.values()));
+          diagonal = saved;
+          REQUIRE(numeric.factorize(S, cholmod.values()));
+          CHECK(cholmod.relative_difference() < 1e-13);  // as in the first test
+        }
     }
   }
 }
