@@ -39,39 +39,44 @@ json component_names(models::ObservationKind kind, const std::vector<int>& compo
   return names;
 }
 
+// What an observation entry names: its kind, photo, point and residual rows.
+template <class Observation>
+json observation_identity(const Observation& observation) {
+  return {{"kind", models::observation_kind_name(observation.kind)},
+          {"photo", observation.photo},
+          {"point", observation.point},
+          {"components", component_names(observation.kind, observation.components)}};
+}
+
 json observations_json(const AdjustmentResult& result) {
   json observations = json::array();
-  for (const auto& observation : result.observations)
-    observations.push_back(
-        {{"kind", models::observation_kind_name(observation.kind)},
-         {"photo", observation.photo},
-         {"point", observation.point},
-         {"components", component_names(observation.kind, observation.components)},
-         {"residual", observation.residual},
-         {"sigma", observation.sigma},
-         {"redundancy", observation.redundancy},
-         {"w", observation.w},
-         {"tau", observation.tau},
-         {"mdb", observation.mdb},
-         {"block_test", observation.block_test},
-         {"rejected", observation.rejected},
-         {"weight", observation.weight}});
+  for (const auto& observation : result.observations) {
+    json entry = observation_identity(observation);
+    entry.update({{"residual", observation.residual},
+                  {"sigma", observation.sigma},
+                  {"redundancy", observation.redundancy},
+                  {"w", observation.w},
+                  {"tau", observation.tau},
+                  {"mdb", observation.mdb},
+                  {"block_test", observation.block_test},
+                  {"rejected", observation.rejected},
+                  {"weight", observation.weight}});
+    observations.push_back(std::move(entry));
+  }
   return observations;
 }
 
 json robust_json(const AdjustmentResult& result) {
   const RobustResult& robust = result.robust;
   json downweighted = json::array();
-  for (const auto& observation : robust.downweighted)
-    downweighted.push_back(
-        {{"kind", models::observation_kind_name(observation.kind)},
-         {"photo", observation.photo},
-         {"point", observation.point},
-         {"components", component_names(observation.kind, observation.components)},
-         {"residual", observation.residual},
-         {"test", observation.test},
-         {"weight", observation.weight},
-         {"rejected", observation.rejected}});
+  for (const auto& observation : robust.downweighted) {
+    json entry = observation_identity(observation);
+    entry.update({{"residual", observation.residual},
+                  {"test", observation.test},
+                  {"weight", observation.weight},
+                  {"rejected", observation.rejected}});
+    downweighted.push_back(std::move(entry));
+  }
   return {{"function", robust_name(robust.function)},
           {"constant", robust.constant},
           {"rounds", robust.rounds},
