@@ -6,8 +6,9 @@
 // orderings (block_ordering.hpp) of which the cheaper is kept; factorize()
 // is numeric only, by the tree-parallel supernodal factorisation of
 // supernodal_numeric.hpp on CHOLMOD's symbolic factor, which also solves
-// with it (CHOLMOD's solve gives the null vectors). CHOLMOD allocates through large_malloc
-// (huge_pages.hpp): the factor of a large block is hundreds of megabytes.
+// with it (CHOLMOD's solve gives the null vectors). CHOLMOD allocates
+// through large_malloc (huge_pages.hpp): the factor of a large block is
+// hundreds of megabytes.
 #include "lsq/block_ordering.hpp"
 #include "lsq/cholmod_header.hpp"
 #include "lsq/huge_pages.hpp"
