@@ -4,7 +4,6 @@
 #include "lsq/distributions.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
