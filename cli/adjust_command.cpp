@@ -9,6 +9,7 @@
 #include "io/residuals_csv.hpp"
 #include "io/result_json.hpp"
 #include "io/svg_plots.hpp"
+#include "lsq/thread_policy.hpp"
 #include "models/input_error.hpp"
 
 #include <fmt/core.h>
@@ -45,6 +46,7 @@ void write_outputs(const io::AdjustmentResult& result, const std::filesystem::pa
 }
 
 int run_adjust(const AdjustArguments& arguments) {
+  lsq::use_threads(arguments.threads);
   const std::filesystem::path directory =
       arguments.out.empty() ? std::filesystem::path(arguments.project).replace_extension(".out")
                             : std::filesystem::path(arguments.out);
@@ -82,7 +84,9 @@ void add_adjust_command(CLI::App& app, Action& action) {
       "adjust", "adjust a project; writes result.json, residuals.csv, report.txt and SVG plots");
   command->add_option("project", arguments->project, "PROJECT.adj")->required();
   command->add_option("--out", arguments->out, "output directory (default: PROJECT.out)");
-  command->add_option("--threads", arguments->threads, "threads of the assembly (0: all)")
+  command
+      ->add_option("--threads", arguments->threads,
+                   "threads of the adjustment (0: all hardware threads)")
       ->check(CLI::NonNegativeNumber);
   command->callback(
       [&action, arguments] { action = [arguments] { return run_adjust(*arguments); }; });

@@ -4,6 +4,7 @@
 
 #include "io/bal_file.hpp"
 #include "lsq/adjustment.hpp"
+#include "lsq/thread_policy.hpp"
 #include "models/input_error.hpp"
 
 #include <fmt/core.h>
@@ -24,6 +25,7 @@ struct BalArguments {
 };
 
 int run_bal(const BalArguments& arguments) {
+  lsq::use_threads(arguments.threads);
   io::BalProblem bal;
   try {
     bal = io::read_bal_file(arguments.file);
@@ -73,7 +75,9 @@ void add_bal_command(CLI::App& app, Action& action) {
   CLI::App* command =
       app.add_subcommand("bal", "adjust a Bundle Adjustment in the Large problem (BAL format)");
   command->add_option("problem", arguments->file, "PROBLEM.txt or PROBLEM.txt.bz2")->required();
-  command->add_option("--threads", arguments->threads, "threads of the assembly (0: all)")
+  command
+      ->add_option("--threads", arguments->threads,
+                   "threads of the adjustment (0: all hardware threads)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--iterations", arguments->iterations, "maximum number of iterations")
       ->check(CLI::PositiveNumber);

@@ -53,7 +53,7 @@ struct SolverOptions {
   double cost_tolerance = 1e-8;        // relative change of v^T P v at convergence
   LinearSolverType linear_solver = LinearSolverType::automatic;
   int dense_unknown_limit = 2000;   // automatic picks dense below this many unknowns
-  int threads = 0;                  // 0: all hardware threads
+  int threads = 0;                  // of assembly and factorisation; 0: all
   double rank_tolerance = 1e-13;    // equilibrated eigenvalue below this: undetermined
   bool levenberg_marquardt = true;  // fallback when a Gauss-Newton step increases v^T P v
   double initial_lambda = 1e-4;     // first damping factor of the fallback
