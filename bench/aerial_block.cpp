@@ -18,6 +18,7 @@
 #include "lsq/adjustment.hpp"
 #include "lsq/memory_policy.hpp"
 #include "lsq/statistics.hpp"
+#include "lsq/thread_policy.hpp"
 #include "models/input_error.hpp"
 
 #include <fmt/core.h>
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   fmt::print("simulate: {:.3f} s\nbuild: {:.3f} s\npeak memory before solve: {:.0f} MiB\n",
              aerial.simulate_seconds, aerial.build_seconds, bench::peak_memory_mib());
 
+  lsq::use_threads(threads);
   lsq::SolverOptions options = bench::adjust_solver_options(aerial.adjust, threads);
   options.on_iteration = [](const lsq::IterationInfo& info) {
     fmt::print(stderr,
@@ -86,16 +88,18 @@ int main(int argc, char** argv) {
   fmt::print("time: {:.3f} s\n", solve_seconds);
   fmt::print("setup time: {:.3f} s\nordering: {}\n", setup_seconds, summary.ordering);
   double assembly = 0, factorization = 0, step = 0, evaluation = 0;
+  int factorizations = 0;
   for (const lsq::IterationInfo& info : summary.log) {
+    factorizations += info.reused_factorization ? 0 : 1;
     assembly += info.assembly_seconds;
     factorization += info.factorization_seconds;
     step += info.step_seconds;
     evaluation += info.evaluation_seconds;
   }
   fmt::print(
-      "assembly time: {:.3f} s\nfactorisation time: {:.3f} s\nstep time: {:.3f} s\n"
-      "evaluation time: {:.3f} s\n",
-      assembly, factorization, step, evaluation);
+      "assembly time: {:.3f} s\nfactorisations: {}\nfactorisation time: {:.3f} s\n"
+      "step time: {:.3f} s\nevaluation time: {:.3f} s\n",
+      assembly, factorizations, factorization, step, evaluation);
   fmt::print("page faults in set-up / iterations: {} / {}\n", faults_setup - faults_before,
              faults_solve - faults_setup);
   fmt::print("peak memory after solve: {:.0f} MiB\n", bench::peak_memory_mib());

@@ -9,6 +9,7 @@ Usage: aerial_tables.py OUT README
 """
 import datetime
 import glob
+import math
 import os
 import re
 import statistics
@@ -74,26 +75,87 @@ def peak(run):
 PHASES = ("setup time", "assembly time", "factorisation time", "step time", "evaluation time")
 
 
-def growth_summary(growth, runs):
-    """The growth from the smallest to the largest block, in words, from the figures."""
-    if len(growth) < 2:
+def flops_per_factorisation(run):
+    match = re.search(r"([0-9.eE+-]+) flops per factorisation", run.get("ordering", ""))
+    return float(match.group(1)) if match else float("nan")
+
+
+def exponent(x0, x1, n0, n1):
+    """p in x ~ n^p from two points of a series (nan where they do not give it)."""
+    try:
+        return math.log(x1 / x0) / math.log(n1 / n0)
+    except (ValueError, ZeroDivisionError):
+        return float("nan")
+
+
+def scaling_section(out, sizes, alidade_runs):
+    """Time per observation of each part of alidade's solve, and of both Ceres
+    solvers, across the series, with the growth against the smallest block."""
+    rows, series = [], []
+    for size, a in zip(sizes, alidade_runs):
+        observations = number(a, "observations")
+        per_obs = lambda seconds: 1e6 * seconds / observations
+        flops = flops_per_factorisation(a)
+        factorisation = number(a, "factorisation time")
+        rest = number(a, "time") - factorisation
+        c_runs = runs_of(out, "ceres", size)
+        i_runs = runs_of(out, "iterative", size)
+        c_time = median_run(c_runs)[0] if c_runs else float("nan")
+        i_time, i = median_run(i_runs) if i_runs else (float("nan"), {})
+        i_cost = number(i, "final cost") if i_runs else float("nan")
+        a_cost = number(a, "final cost")
+        series.append((observations, flops / observations, per_obs(factorisation), per_obs(rest),
+                       per_obs(number(a, "time")), per_obs(c_time), per_obs(i_time)))
+        rows.append((a.get("photos", "?"), observations, flops, a.get("factorisations", "?"),
+                     f"{i.get('iterations', '-')} / {i.get('linear solver iterations', '-')}",
+                     (i_cost - a_cost) / a_cost))
+    if not series:
         return ""
-    (p0, o0, t0, _, m0, _), (p1, o1, t1, _, m1, _) = growth[0], growth[-1]
-    a, b = runs[0], runs[-1]
-    factorisation = [1e6 * number(r, "factorisation time") / number(r, "observations")
-                     for r in (a, b)]
-    rest = [1e6 * (number(r, "time") - number(r, "factorisation time")) /
-            number(r, "observations") for r in (a, b)]
-    return (
-        f"From {p0} to {p1} photos ({o1 / o0:.1f} times the observations) the time per "
-        f"observation changes by a factor {(t1 / o1) / (t0 / o0):.2f} and the peak memory "
-        f"per observation by {(m1 / o1) / (m0 / o0):.2f}; the {p1}-photo block adjusts in "
-        f"{m1 / 1024:.2f} GiB. The factorisation of the reduced camera system is the one phase "
-        f"whose work (flops) grows faster than the observations: as n^1.5 in the photos for a "
-        f"two-dimensional block under nested dissection, faster under minimum degree. It "
-        f"takes {factorisation[0]:.2f} and {factorisation[1]:.2f} us per observation; "
-        f"everything else, whose work per observation is constant, {rest[0]:.2f} and "
-        f"{rest[1]:.2f} us.")
+    base = series[0]
+    table = []
+    for (photos, observations, flops, count, i_iterations, i_rel), values in zip(rows, series):
+        cells = [f"{v:.2f} ({v / b:.2f})" if b == b and v == v else "-"
+                 for v, b in zip(values[1:], base[1:])]
+        cells[0] = f"{values[1]:.0f} ({values[1] / base[1]:.2f})"
+        table.append("| " + " | ".join([photos, f"{observations:.0f}", f"{flops:.2e}", count] +
+                                       cells + [i_iterations, f"{i_rel:+.1e}" if i_rel == i_rel
+                                                else "-"]) + " |")
+    (n0, *first), (n1, *last) = series[0], series[-1]
+    p = [exponent(x0, x1, n0, n1) + 1 for x0, x1 in zip(first, last)]
+    slower = [i / a for (_, _, _, _, a, _, i) in series]
+    slower_sparse = [i / c for (_, _, _, _, _, c, i) in series]
+    powers = "" if len(series) < 2 else f"""As powers of the observations from the smallest
+block to the largest (time ~ n^p): factorisation flops p = {p[0]:.2f}, factorisation time
+{p[1]:.2f}, the rest of alidade's solve {p[2]:.2f}, the whole solve {p[3]:.2f}; Ceres'
+sparse solve {p[4]:.2f}, Ceres' iterative solve {p[5]:.2f}. """
+    iterative = "" if slower[0] != slower[0] else f"""
+Conjugate gradients need no factor, but the block-Jacobi preconditioner sees one photo
+at a time while the per-strip drifts, the lever arm and the boresight couple whole
+strips and the whole block: Ceres' iterative solver took
+{', '.join(f'{x:.0f}' for x in slower)} times alidade's time
+({', '.join(f'{x:.1f}' for x in slower_sparse)} times its own sparse solver's) across
+the series."""
+    return f"""Scaling. Each part of the solve per observation component, in parentheses relative
+to the smallest block (1.00 = time growing linearly with the observations): the
+factorisation's flops (one numeric factorisation, from the ordering line; the solve
+factors the reduced system `factorisations` times), the factorisation's time, the
+rest of alidade's solve (set-up, assembly, solve and back-substitution, evaluation),
+the whole solve, Ceres' SPARSE_SCHUR of the table above and Ceres' ITERATIVE_SCHUR
+(`ceres_aerial --iterative`: conjugate gradients on the reduced camera system with the
+block-Jacobi SCHUR_JACOBI preconditioner, Ceres' choice for problems too large to
+factor; same stopping rule, one run each; its Levenberg-Marquardt and conjugate-gradient
+iterations, and its final cost relative to alidade's, in the last two columns):
+
+| photos | observations | flops per factorisation | factorisations | flops/obs | factorisation us/obs | rest us/obs | alidade us/obs | Ceres sparse us/obs | Ceres iterative us/obs | Ceres iterative iterations / CG | iterative cost vs alidade |
+|---|---|---|---|---|---|---|---|---|---|---|---|
+{chr(10).join(table)}
+
+{powers}The reduced camera system of a block flown in strips has the graph of a
+two-dimensional grid (each photo coupled to its neighbours along and across the strips),
+and any elimination order of a k x k grid costs at least of the order of k^3 = n^1.5
+flops (Hoffman, Martin and Rose 1973; nested dissection attains it, George 1973): no
+direct solver factors such a system in time linear in the photos.{iterative}
+"""
 
 
 def aerial_section(out):
@@ -197,75 +259,30 @@ faults are the minor faults of the process, 4 KiB or 2 MiB each):
 |---|---|---|---|---|---|---|---|---|
 {chr(10).join(phases)}
 
-{growth_summary(growth, phase_runs)}
+{scaling_section(out, sizes, phase_runs)}
+Earlier runs of the series (`bench/run_aerial.sh`, 516 / 2002 / 8032 photos; seconds,
+alidade against Ceres' SPARSE_SCHUR, and alidade's time per observation at 8032
+photos relative to 516, 1.00 = linear), with what changed after each:
 
-The run before, on 2026-12-15 at 04:00 UTC (before the tree-parallel triangular
-solves), took 0.24 / 0.93 / 4.16 s against Ceres' 1.84 / 6.82 / 32.60 s: 0.59 / 0.59 /
-0.65 us per observation, growth 1.00 / 1.11. The triangular solves now run on the
-factorisation's tree cut (lsq/supernodal_numeric.cpp), which took the 8032-photo
-block's solve and back-substitution from 0.31 to 0.25 s. The host was busier during
-this run's large blocks: Ceres took 6.01 us per observation at 8032 photos against
-5.11 then (1.18 times), alidade 0.67 against 0.65. Measured against Ceres in the same
-rounds, alidade's time per observation is 0.11 / 0.13 / 0.11 of Ceres' across the
-series (ratio column), in the run before 0.13 / 0.14 / 0.13.
+| run (UTC) | alidade s | Ceres s | ratios | growth | changed after this run |
+|---|---|---|---|---|---|
+| 2026-12-14 20:23 (load 3.6 to 7.7) | 2.02 / 8.41 / 41.98 | 4.37 / 22.77 / 119.98 | 0.46 / 0.37 / 0.35 | 1.32 | fixed-size assembly; nested dissection chosen when cheaper; relaxed supernode amalgamation |
+| 2026-12-15 00:05 | 0.51 / 2.09 / 10.04 | 2.14 / 8.24 / 44.70 | 0.24 / 0.25 / 0.22 | 1.26 | huge-page buffers (lsq/huge_pages.hpp); freed memory kept for reuse (lsq/memory_policy.hpp); no zero fill of the coupling cache (8032-photo set-up 2.32 to 0.65 s); tighter supernode merging; the chord step (docs/adjustment.md, section 4) |
+| 2026-12-15 02:17 | 0.36 / 1.56 / 8.45 | 2.31 / 7.61 / 34.03 | 0.16 / 0.20 / 0.25 | 1.50 | tree-parallel numeric factorisation (lsq/supernodal_numeric.cpp; 8032 photos: 0.45 to 0.55 s per refactorisation with CHOLMOD, 0.23 to 0.25 s) |
+| 2026-12-15 03:20 | 0.36 / 1.60 / 7.11 | 2.42 / 9.28 / 41.25 | 0.15 / 0.17 / 0.17 | 1.24 | per-thread rotation cache and rotation derivatives from one set of sines and cosines (assembly 0.50 / 0.54 / 0.55 to 0.35 / 0.28 / 0.28 us per observation, evaluation 0.15 to 0.07) |
+| 2026-12-15 04:00 | 0.24 / 0.93 / 4.16 | 1.84 / 6.82 / 32.60 | 0.13 / 0.14 / 0.13 | 1.11 | triangular solves on the factorisation's tree cut (8032 photos: solve and back-substitution 0.31 to 0.25 s) |
+| 2026-12-15 04:17 | 0.21 / 0.93 / 4.27 | 1.87 / 7.21 / 38.34 | 0.11 / 0.13 / 0.11 | 1.26 | (none to the solve; the host was busier: Ceres 1.18 times its time per observation of the run before) |
 
-Before that, at 03:20 UTC (the tree-parallel factorisation, before the rotation
-cache), the series took 0.36 / 1.60 / 7.11 s against Ceres' 2.42 / 9.28 / 41.25 s:
-0.90 / 1.01 / 1.12 us per observation, growth 1.24 (the host was busier then: Ceres
-took 1.3 times as long as in the table above). Since then the image model takes each
-photo's rotation from a per-thread cache (models/rotation_cache.hpp: a pass asks for
-each photo's rotation about 400 times, and sines and cosines were 18 % of the solve)
-and forms the rotation's derivatives from the same sines and cosines: the assembly
-went from 0.50 / 0.54 / 0.55 to the 0.35 / 0.28 / 0.28 us per observation above, the
-evaluation from 0.15 to 0.07. With those phases flat, what grows is the
-factorisation (0.05 / 0.10 / 0.14 us per observation: its flops per observation grow
-5-fold from 516 to 8032 photos, as n^1.5), the first touch of the factor (about 0.25 s
-of the first factorisation at 8032 photos) and the triangular solves (then 0.02 /
-0.03 / 0.05 us per observation, on one thread).
-
-Earlier, at 02:17 UTC (with CHOLMOD's own numeric factorisation), the series
-took 0.36 / 1.56 / 8.45 s against Ceres' 2.31 / 7.61 / 34.03 s: 0.88 / 0.99 / 1.32 us
-per observation, growth 1.50, of which the factorisation took 0.07 / 0.48 / 2.52 s
-(0.17 / 0.30 / 0.39 us per observation). CHOLMOD factors one supernode after another
-and gained nothing from a second BLAS thread (the 8032-photo block: 0.45 to 0.55 s per
-refactorisation with one BLAS thread or two). The tree-parallel factorisation
-(lsq/supernodal_numeric.cpp; docs/adjustment.md, section 3) takes 0.23 to 0.25 s
-there, and 0.005 s instead of 0.020 s on the 516-photo block; the first factorisation
-of an adjustment costs about 0.25 s more at 8032 photos, the first touch of the
-factor's 170 MB. In quiet moments of the same hour the three blocks took 0.26 to 0.29 /
-1.12 to 1.19 / 5.5 s.
-
-The run on 2026-12-15 at 00:05 UTC (before the large-buffer allocator, the
-freed memory kept for reuse and the tighter supernode merging), took 0.51 / 2.09 /
-10.04 s against Ceres' 2.14 / 8.24 / 44.70 s: 1.25 / 1.32 / 1.57 us per observation,
-growth 1.26. Since then the set-up of the 8032-photo block went from 2.32 s to 0.65 s
-(the coupling cache is no longer zero-filled there: each assembly writes it, and the
-first one touches it on both threads), and its peak memory from 1801 to 1905 MiB (the
-heap kept for reuse). On this VM memory mapped fresh costs about 1.3 s per GiB (the
-host backs each page again after Linux reports it free), memory the process kept 0.04
-s per GiB. Every size became faster, the smallest the most (0.51 to 0.36 s), so the
-growth across the series reads larger. What grows is the factorisation's work (n^1.5)
-and the assembly's time per observation with its working set (the coupling cache of
-456 MB at 8032 photos, written and read once per iteration; the reduced system, 24 MB,
-written in scattered order): 0.46 / 0.35 / 0.56 us per observation in the table above. In a quieter
-series at 01:30 UTC (516 and 8032 photos alternating, 6 and 3 runs) the assembly took
-0.36 / 0.38 us and the whole solve 0.84 / 1.07 us per observation (0.340 / 6.81 s),
-growth 1.27. Ordering the points by the first photo they touch, to keep the
-assembly's writes together, did not make it faster. The chord step (docs/adjustment.md,
-section 4: the confirming fourth iteration solves with the third's factor) saves one
-factorisation in four at every size; the run at 01:47 UTC without it gave 0.35 / 1.86 /
-8.28 s (0.88 / 1.17 / 1.30 us per observation). In both runs the 8032-photo block's
-assembly took 0.56 us per observation against 0.38 in the quieter series: that phase,
-bound by memory bandwidth, is the one that slows most when the host is busy.
-
-Earlier on 2026-12-14 (20:23 UTC, load 3.6 to 7.7; before the fixed-size assembly,
-the choice of nested dissection and the relaxed supernode amalgamation) the same blocks
-took 2.02 / 8.41 / 41.98 s against Ceres' 4.37 / 22.77 / 119.98 s (ratios 0.46 / 0.37 /
-0.35), 5.00 / 5.32 / 6.58 us per observation. Since then the smaller blocks gained the
-most (those working sets largely fit in the caches), so the growth of time per
-observation across the series now shows more clearly: the assembly's scattered writes
-into the reduced system and the factorisation both cost more per observation once the
-reduced system no longer fits in the caches.
+Lessons of those runs. Memory mapped fresh costs about 1.3 s per GiB on this VM (the
+host backs each page again after Linux reports it free), memory the process kept 0.04 s
+per GiB: the first iteration of the 8032-photo block costs about 0.6 s more than the
+others (first touch of the 456 MB coupling cache, the 170 MB factor and the step
+vectors). The assembly is bound by memory bandwidth and is the phase that slows most
+when the host is busy (0.38 to 0.56 us per observation at 8032 photos between a quiet
+and a busy hour before the rotation cache). Ordering the points by the first photo they
+touch, to keep the assembly's writes into the reduced system together, did not make it
+faster. The chord step (docs/adjustment.md, section 4: the confirming last iteration
+solves with the previous factor) saves one factorisation in four at every size.
 
 The simulator measures each photo against the candidate points within its ground reach
 only (models/simulator.cpp): the 516-photo block simulates in 0.8 s instead of 13.7 s

@@ -22,7 +22,11 @@
 // 1e-8 stops it with decimetre corrections still to come (on the 8000-photo
 // block at a cost 5e-5 above the minimum).
 //
-// Usage: ceres_aerial SPEC [--threads N]
+// Usage: ceres_aerial SPEC [--threads N] [--iterative]
+//   --iterative: ITERATIVE_SCHUR with the SCHUR_JACOBI preconditioner
+//   (conjugate gradients on the reduced camera system, block-Jacobi
+//   preconditioned), Ceres' choice for problems too large to factor; the
+//   scaling comparison of bench/README.md "Aerial blocks" runs it.
 // Prints, like aerial_block: sizes, initial cost, final cost (v^T P v / 2),
 // iterations, time (of Solve) and peak memory.
 #include "bench/aerial_problem.hpp"
@@ -77,9 +81,12 @@ int main(int argc, char** argv) {
   lsq::keep_freed_memory();  // the allocation policy of aerial_block, for both solvers
   std::string spec;
   int threads = 2;
+  bool iterative = false;
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--threads") && a + 1 < argc) {
       threads = std::stoi(argv[++a]);
+    } else if (!std::strcmp(argv[a], "--iterative")) {
+      iterative = true;
     } else if (spec.empty() && argv[a][0] != '-') {
       spec = argv[a];
     } else {
@@ -88,7 +95,7 @@ int main(int argc, char** argv) {
     }
   }
   if (spec.empty()) {
-    fmt::print(stderr, "usage: {} SPEC [--threads N]\n", argv[0]);
+    fmt::print(stderr, "usage: {} SPEC [--threads N] [--iterative]\n", argv[0]);
     return 1;
   }
   bench::AerialProblem aerial;
@@ -141,7 +148,8 @@ int main(int argc, char** argv) {
              problem.unknown_count());
 
   ceres::Solver::Options options;
-  options.linear_solver_type = ceres::SPARSE_SCHUR;
+  options.linear_solver_type = iterative ? ceres::ITERATIVE_SCHUR : ceres::SPARSE_SCHUR;
+  options.preconditioner_type = ceres::SCHUR_JACOBI;
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.linear_solver_ordering.reset(ordering);
@@ -155,14 +163,21 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   ceres::Solve(options, &ceres_problem, &summary);
   const double seconds = bench::seconds_since(start);
-  for (const ceres::IterationSummary& step : summary.iterations)
-    fmt::print(stderr, "iteration {:3d}  cost {:.10e}  {}  radius {:.1e}  {:.3f} s\n",
+  int linear_solver_iterations = 0;
+  for (const ceres::IterationSummary& step : summary.iterations) {
+    linear_solver_iterations += step.linear_solver_iterations;
+    fmt::print(stderr,
+               "iteration {:3d}  cost {:.10e}  {}  radius {:.1e}  linear solver iterations {}  "
+               "{:.3f} s\n",
                step.iteration, step.cost, step.step_is_successful ? "accepted" : "rejected",
-               step.trust_region_radius, step.iteration_time_in_seconds);
+               step.trust_region_radius, step.linear_solver_iterations,
+               step.iteration_time_in_seconds);
+  }
   fmt::print(stderr, "{}\n", summary.FullReport());
   fmt::print("termination: {}\niterations: {}\n",
              ceres::TerminationTypeToString(summary.termination_type),
              summary.num_successful_steps + summary.num_unsuccessful_steps);
+  fmt::print("linear solver iterations: {}\n", linear_solver_iterations);
   fmt::print("initial cost: {:.10e}\nfinal cost: {:.10e}\n", summary.initial_cost,
              summary.final_cost);
   fmt::print("time: {:.3f} s\npeak memory after solve: {:.0f} MiB\n", seconds,

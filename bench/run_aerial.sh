@@ -2,20 +2,24 @@
 # Aerial-block comparison: alidade (aerial_block) against Ceres (ceres_aerial)
 # on simulated ISO blocks of about 500, 2000 and 8000 photos
 # (bench/aerial.spec plus one flight line each), 2 threads each, in rounds
-# of one run of every size, the two solvers taking turns; then the reliability cost on the 2000-photo block
-# (aerial_block --reliability). Writes the tables of the "Aerial blocks" and
+# of one run of every size, the two solvers taking turns; then Ceres'
+# iterative solver on every size (ceres_aerial --iterative: ITERATIVE_SCHUR,
+# SCHUR_JACOBI), for the scaling comparison; then the reliability cost on the
+# 2000-photo block (aerial_block --reliability). Writes the tables of the "Aerial blocks" and
 # "Reliability cost" sections of bench/README.md (bench/aerial_tables.py).
 #
 # Usage: bench/run_aerial.sh [SIZE...]      SIZE: 500, 2000, 8000 (default: all)
 # Environment: BUILD (build directory, default build), RUNS (runs of the
 # 500- and 2000-photo blocks, default 3), RUNS_LARGE (8000, default 1),
-# RELIABILITY_RUNS (default 3), OUT (raw outputs, default a fresh /tmp dir).
+# RELIABILITY_RUNS (default 3), ITERATIVE_RUNS (Ceres' iterative solver,
+# default 1; 0 skips it, which saves about 8 minutes), OUT (raw outputs, default a fresh /tmp dir).
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
 RUNS=${RUNS:-3}
 RUNS_LARGE=${RUNS_LARGE:-1}
 RELIABILITY_RUNS=${RELIABILITY_RUNS:-3}
+ITERATIVE_RUNS=${ITERATIVE_RUNS:-1}
 OUT=${OUT:-$(mktemp -d /tmp/aerial.XXXXXX)}
 SIZES=${*:-500 2000 8000}
 ALIDADE=$BUILD/bench/aerial_block
@@ -71,6 +75,16 @@ while [ "$k" -le "$rounds" ]; do
   done
   k=$((k + 1))
 done
+if [ -n "$CERES" ]; then
+  k=1
+  while [ "$k" -le "$ITERATIVE_RUNS" ]; do
+    for size in $SIZES; do
+      run "ceres iterative $size #$k" "$OUT/iterative_${size}_$k.txt" "$CERES" "$(spec_of "$size")" \
+        --threads 2 --iterative
+    done
+    k=$((k + 1))
+  done
+fi
 case " $SIZES " in
   *" 2000 "*)
     spec=$(spec_of 2000)
