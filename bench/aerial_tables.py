@@ -13,6 +13,7 @@ import math
 import os
 import re
 import statistics
+import textwrap
 import sys
 
 
@@ -124,17 +125,26 @@ def scaling_section(out, sizes, alidade_runs):
     p = [exponent(x0, x1, n0, n1) + 1 for x0, x1 in zip(first, last)]
     slower = [i / a for (_, _, _, _, a, _, i) in series]
     slower_sparse = [i / c for (_, _, _, _, _, c, i) in series]
-    powers = "" if len(series) < 2 else f"""As powers of the observations from the smallest
-block to the largest (time ~ n^p): factorisation flops p = {p[0]:.2f}, factorisation time
-{p[1]:.2f}, the rest of alidade's solve {p[2]:.2f}, the whole solve {p[3]:.2f}; Ceres'
-sparse solve {p[4]:.2f}, Ceres' iterative solve {p[5]:.2f}. """
-    iterative = "" if slower[0] != slower[0] else f"""
-Conjugate gradients need no factor, but the block-Jacobi preconditioner sees one photo
-at a time while the per-strip drifts, the lever arm and the boresight couple whole
-strips and the whole block: Ceres' iterative solver took
-{', '.join(f'{x:.0f}' for x in slower)} times alidade's time
-({', '.join(f'{x:.1f}' for x in slower_sparse)} times its own sparse solver's) across
-the series."""
+    powers = "" if len(series) < 2 else (
+        "As powers of the observations from the smallest block to the largest (time ~ n^p): "
+        f"factorisation flops p = {p[0]:.2f}, factorisation time {p[1]:.2f}, the rest of "
+        f"alidade's solve {p[2]:.2f}, the whole solve {p[3]:.2f}; Ceres' sparse solve "
+        f"{p[4]:.2f}, Ceres' iterative solve {p[5]:.2f}. ")
+    iterative = "" if slower[0] != slower[0] else (
+        " Conjugate gradients need no factor, and with GPS and IMU on every photo their count "
+        "does not grow with the block (the CG column), but the block-Jacobi preconditioner "
+        "sees one photo at a time while the per-strip drifts, the lever arm and the boresight "
+        "couple whole strips and the whole block, and each step takes hundreds of them: Ceres' "
+        f"iterative solver took {', '.join(f'{x:.0f}' for x in slower)} times alidade's time "
+        f"({', '.join(f'{x:.1f}' for x in slower_sparse)} times its own sparse solver's) "
+        "across the series.")
+    analysis = textwrap.fill(
+        powers + "The reduced camera system of a block flown in strips has the graph of a "
+        "two-dimensional grid (each photo coupled to its neighbours along and across the "
+        "strips), and any elimination order of a k x k grid costs at least of the order of "
+        "k^3 = n^1.5 flops (Hoffman, Martin and Rose 1973; nested dissection attains it, "
+        "George 1973): no direct solver factors such a system in time linear in the photos."
+        + iterative, width=88)
     return f"""Scaling. Each part of the solve per observation component, in parentheses relative
 to the smallest block (1.00 = time growing linearly with the observations): the
 factorisation's flops (one numeric factorisation, from the ordering line; the solve
@@ -150,11 +160,7 @@ iterations, and its final cost relative to alidade's, in the last two columns):
 |---|---|---|---|---|---|---|---|---|---|---|---|
 {chr(10).join(table)}
 
-{powers}The reduced camera system of a block flown in strips has the graph of a
-two-dimensional grid (each photo coupled to its neighbours along and across the strips),
-and any elimination order of a k x k grid costs at least of the order of k^3 = n^1.5
-flops (Hoffman, Martin and Rose 1973; nested dissection attains it, George 1973): no
-direct solver factors such a system in time linear in the photos.{iterative}
+{analysis}
 """
 
 
