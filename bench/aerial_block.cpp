@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   fmt::print("simulate: {:.3f} s\nbuild: {:.3f} s\npeak memory before solve: {:.0f} MiB\n",
              aerial.simulate_seconds, aerial.build_seconds, bench::peak_memory_mib());
 
-  lsq::use_threads(threads);
+  threads = lsq::use_threads(threads);
   lsq::SolverOptions options = bench::adjust_solver_options(aerial.adjust, threads);
   options.on_iteration = [](const lsq::IterationInfo& info) {
     fmt::print(stderr,

@@ -1,6 +1,7 @@
 // The `adjust` sub-command (see adjust_command.hpp).
 #include "cli/adjust_command.hpp"
 #include "cli/iteration_remark.hpp"
+#include "cli/thread_count.hpp"
 
 #include "io/adjust_block.hpp"
 #include "io/atomic_file.hpp"
@@ -9,7 +10,6 @@
 #include "io/residuals_csv.hpp"
 #include "io/result_json.hpp"
 #include "io/svg_plots.hpp"
-#include "lsq/thread_policy.hpp"
 #include "models/input_error.hpp"
 
 #include <fmt/core.h>
@@ -46,7 +46,7 @@ void write_outputs(const io::AdjustmentResult& result, const std::filesystem::pa
 }
 
 int run_adjust(const AdjustArguments& arguments) {
-  lsq::use_threads(arguments.threads);
+  const int threads = thread_count("adjust", arguments.threads);
   const std::filesystem::path directory =
       arguments.out.empty() ? std::filesystem::path(arguments.project).replace_extension(".out")
                             : std::filesystem::path(arguments.out);
@@ -54,7 +54,7 @@ int run_adjust(const AdjustArguments& arguments) {
   try {
     io::AdjustOptions options;
     options.project = arguments.project;
-    options.threads = arguments.threads;
+    options.threads = threads;
     options.on_iteration = print_iteration;
     result = io::adjust_block(io::parse_project(arguments.project), options);
   } catch (const models::InputError& error) {
@@ -86,7 +86,7 @@ void add_adjust_command(CLI::App& app, Action& action) {
   command->add_option("--out", arguments->out, "output directory (default: PROJECT.out)");
   command
       ->add_option("--threads", arguments->threads,
-                   "threads of the adjustment (0: all hardware threads)")
+                   "threads of the adjustment (0: all processors; at most the processors)")
       ->check(CLI::NonNegativeNumber);
   command->callback(
       [&action, arguments] { action = [arguments] { return run_adjust(*arguments); }; });

@@ -1,10 +1,10 @@
 // The `bal` sub-command (see bal_command.hpp).
 #include "cli/bal_command.hpp"
 #include "cli/iteration_remark.hpp"
+#include "cli/thread_count.hpp"
 
 #include "io/bal_file.hpp"
 #include "lsq/adjustment.hpp"
-#include "lsq/thread_policy.hpp"
 #include "models/input_error.hpp"
 
 #include <fmt/core.h>
@@ -25,7 +25,7 @@ struct BalArguments {
 };
 
 int run_bal(const BalArguments& arguments) {
-  lsq::use_threads(arguments.threads);
+  const int threads = thread_count("bal", arguments.threads);
   io::BalProblem bal;
   try {
     bal = io::read_bal_file(arguments.file);
@@ -35,7 +35,7 @@ int run_bal(const BalArguments& arguments) {
   }
   lsq::Problem problem = io::make_bal_problem(bal);
   lsq::SolverOptions options;
-  options.threads = arguments.threads;
+  options.threads = threads;
   options.max_iterations = arguments.iterations;
   options.correction_tolerance = arguments.correction_tolerance;
   const auto start = std::chrono::steady_clock::now();
@@ -77,7 +77,7 @@ void add_bal_command(CLI::App& app, Action& action) {
   command->add_option("problem", arguments->file, "PROBLEM.txt or PROBLEM.txt.bz2")->required();
   command
       ->add_option("--threads", arguments->threads,
-                   "threads of the adjustment (0: all hardware threads)")
+                   "threads of the adjustment (0: all processors; at most the processors)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--iterations", arguments->iterations, "maximum number of iterations")
       ->check(CLI::PositiveNumber);

@@ -1,12 +1,17 @@
-// Thread count of OpenMP's default team; see thread_policy.hpp.
+// Thread count of an adjustment; see thread_policy.hpp.
 #include "lsq/thread_policy.hpp"
 
 #include <omp.h>
 
+#include <algorithm>
+
 namespace alidade::lsq {
 
-void use_threads(int threads) {
-  if (threads > 0) omp_set_num_threads(threads);
+int use_threads(int requested) {
+  const int processors = std::max(1, omp_get_num_procs());
+  const int threads = requested > 0 ? std::min(requested, processors) : processors;
+  omp_set_num_threads(threads);
+  return threads;
 }
 
 }  // namespace alidade::lsq

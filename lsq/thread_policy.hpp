@@ -1,18 +1,24 @@
-// Process-wide thread count of the parallel regions that take none.
+// Process-wide thread count of an adjustment.
 //
 // The assembly, the numeric factorisation and the triangular solves run on
 // SolverOptions::threads threads. The other parallel loops of lsq (the
 // v^T P v of trial values, the cofactors, the reliability of every
 // observation, the selected inverse) run on OpenMP's default team, all
-// hardware threads unless the process says otherwise. use_threads(n) says
-// otherwise: n > 0 makes that team n threads, so that `alidade adjust
-// --threads 1` leaves the other cores free in every phase; n = 0 keeps the
-// default. Called by the executables after they read --threads; a library
-// user decides for their own process.
+// processors unless the process says otherwise.
+//
+// use_threads(requested) says otherwise, for the executables' --threads:
+// it returns the threads to run on, `requested` (0: all processors) but at
+// most the processors this process may use (omp_get_num_procs), and makes
+// OpenMP's default team that size, so that `--threads 1` leaves the other
+// cores free in every phase. More threads than processors gain nothing and
+// wait for each other at the factorisation's barriers: the 2002-photo block
+// of bench/ on 2 cores takes 1.12 s on 2 threads, 1.30 s on 8 (medians of
+// 3). A library user decides for their own process; lsq itself runs on
+// whatever thread count it is given.
 #pragma once
 
 namespace alidade::lsq {
 
-void use_threads(int threads);
+int use_threads(int requested);
 
 }  // namespace alidade::lsq

@@ -25,6 +25,14 @@ add_test(NAME "cli: adjust the calibration example"
 set_tests_properties("cli: adjust the calibration example" PROPERTIES
   PASS_REGULAR_EXPRESSION "sigma0 1\\.0[0-9]+, redundancy 2933, [0-9]+ iterations; written to")
 
+# adjust: --threads beyond the processors runs on the processors, says so, and converges.
+add_test(NAME "cli: adjust runs on at most the processors"
+         COMMAND $<TARGET_FILE:alidade> adjust "${calibration_example}"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/calibration-threads.out" --threads 100000)
+set_tests_properties("cli: adjust runs on at most the processors" PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "--threads 100000 but [0-9]+ processors: running on [0-9]+ threads.*sigma0 1\\.0[0-9]+, redundancy 2933")
+
 # check: the calibration example validates, with the redundancy of the adjustment.
 add_test(NAME "cli: check the calibration example"
          COMMAND $<TARGET_FILE:alidade> check "${calibration_example}")

@@ -1,0 +1,18 @@
+// See thread_count.hpp.
+#include "cli/thread_count.hpp"
+
+#include "lsq/thread_policy.hpp"
+
+#include <fmt/core.h>
+
+namespace alidade::cli {
+
+int thread_count(const char* command, int requested) {
+  const int threads = lsq::use_threads(requested);
+  if (requested > threads)
+    fmt::print(stderr, "alidade {}: --threads {} but {} processors: running on {} threads\n",
+               command, requested, threads, threads);
+  return threads;
+}
+
+}  // namespace alidade::cli
