@@ -324,50 +324,21 @@ load average (1 min) before each run: {loads(runs)}.
 |---|---|---|---|---|---|---|---|---|
 | {r.get('photos', '?')} | {r.get('observations', '?')} | {solve:.2f} | {r.get('iterations', '?')} | {covariance:.2f} | {reliability:.2f} | {quality:.2f} | {', '.join(f'{x:.2f}' for x in ratios)} | {r.get('sum of redundancy numbers', '?').split(' ')[0]} / {r.get('redundancy', '?')} |
 
-Before the supernodal Takahashi recurrences and the block-wise cofactors (lsq at commit
-a0c44aa), the same run took 72.5 s for the cofactors and 6.3 s for the reliability,
-8.0 times its solve (9.9 s; load 9.6; the current code in the run after it: 6.6 s,
-2.5 s, 0.75 times 12.2 s). The time went to the column-by-column recurrences with a
-binary search per entry (on the factor of the 516-photo block, n = 3222 with 604k
-entries: 3.2 s against 0.18 s supernodal; on this block's, n = 12246 with 3.4M entries,
-the supernodal recurrences take 0.75 s), to cofactor blocks read entry by entry for
-every point, to a hash map per point and to allocations per observation. Eigen's
-OpenMP split of the mid-sized products made the supernodal recurrences 3 times slower
-with 2 threads, so they run on one, the threads sharing the supernodes of each level of
-the elimination tree instead.
+Earlier runs on this block (seconds; covariance = cofactors, quality = covariance plus
+reliability), with what changed after each:
 
-History on 2026-12-14 (same block, quiet machine): after the fixed-size assembly the
-quality took 2.77 s against a 2.78 s solve (ratio 0.995). The relaxed supernode
-amalgamation then made the solve faster (about 1.7 to 2.2 s) but gave the factor 50 %
-more entries, so the recurrences, then run on a simplicial copy of the factor, took
-1.14 s of a 1.93 s covariance (copy and sort 0.40 s, recurrences 0.74 s). Run on
-CHOLMOD's supernodal factor directly they take 0.63 to 0.70 s, and the point cofactors
-read C^-1 and E from the assembly's caches instead of linearising every point again
-(0.50 to 0.38 s). The quality was then about 1.1 to 1.2 times the faster solve.
+| run | solve s | covariance s | reliability s | quality / solve | changed after this run |
+|---|---|---|---|---|---|
+| 2026-12-14, lsq at commit a0c44aa (load 9.6) | 9.9 | 72.5 | 6.3 | 8.0 | Takahashi recurrences per supernode instead of column by column with a binary search per entry (516-photo factor, n = 3222, 604k entries: 3.2 s to 0.18 s); cofactor blocks read whole instead of entry by entry; no hash map per point, no allocation per observation (in the run after it: 6.6 / 2.5 s, 0.75 of a 12.2 s solve) |
+| 2026-12-14, after the fixed-size assembly (quiet) | 2.78 | - | - | 0.995 | relaxed supernode amalgamation: a faster solve (1.7 to 2.2 s) but 50 % more factor entries, the recurrences then on a simplicial copy of the factor (copy and sort 0.40 s, recurrences 0.74 s of a 1.93 s covariance); moved onto CHOLMOD's supernodal factor (0.63 to 0.70 s); point cofactors from the assembly's caches instead of linearising every point again (0.50 to 0.38 s): ratio 1.1 to 1.2 |
+| 2026-12-15 01:47 UTC | 1.65 | 1.0 | - | 0.91 to 1.11 | tighter supernode merging (20 % fewer factor entries) was in this run; after it the chord step made the solve faster (1.46 s, one factorisation fewer) while the covariance still factors at the estimates: ratio 1.1 to 1.2 |
+| 2026-12-15 03:20 UTC | 1.48 | 1.02 | 0.74 | 1.17 to 1.33 | the rotation cache made the solve faster still (ratio 1.6); then the recurrences by LAPACK dpotri and BLAS dtrsm, dsymm, dgemm (0.40 to 0.17 s); Q_pr in one table on large pages instead of three heap allocations per point; reliability arrays written by the threads that compute them instead of zero-filled by one (a fresh 4 KiB page costs about 11 us on this VM); cofactor blocks read in place (Covariance::stored_cofactor); observations of 1 to 3 residual rows tested in fixed-size algebra |
 
-On 2026-12-15 the tighter supernode merging (lsq/cholmod_solver.cpp: 20 % fewer
-factor entries, the factorisation as fast) brought the covariance from 1.11 to 1.19 s
-to 1.0 s: quality / solve 0.91 to 1.11 against a 1.65 s solve (run at 01:47 UTC). The
-chord step then made the solve faster again (1.46 s, one factorisation fewer), while
-the covariance still assembles and factors the normal equations at the estimates, so
-the ratio was back at 1.1 to 1.2. The tree-parallel factorisation (03:20 UTC run)
-shortened the covariance's factorisation too, but the solve's three more: quality /
-solve 1.17 to 1.33 (covariance 1.02 s, reliability 0.74 s, solve 1.48 s), and 1.6
-once the rotation cache had made the solve faster still. Then the recurrences moved
-from Eigen's dynamic products to LAPACK dpotri and BLAS dtrsm, dsymm and dgemm (0.40 s
-to 0.17 s); the point cofactors Q_pr went into one table on large pages instead of
-three heap allocations per point; the reliability arrays are written by the threads
-that compute them instead of zero-filled by one (a fresh 4 KiB page costs about 11 us
-on this VM); the reliability reads the stored cofactor blocks in place
-(Covariance::stored_cofactor) and tests an observation of 1 to 3 residual rows in
-fixed-size algebra. That is the table above. The largest remaining share is memory
-touched for the first time, about 300 MB (Q_pr, the reliability arrays, Z).
-A version of the reliability
-kernel with fixed-capacity matrices for observations of up to 3 residual rows gave no
-gain (0.68 to 0.73 s against 0.69 s): the time is in the Jacobians and the cofactor
-look-ups, not in the small dense algebra (that was before the stored views: with the
-copies gone, the dynamic-size 2 x 2 algebra was the largest part, hence the
-fixed-size tests).
+Eigen's OpenMP split of the mid-sized products made the supernodal recurrences 3 times
+slower on 2 threads, so each supernode's products run on one thread and the threads
+share the supernodes of each level of the elimination tree. The largest remaining share
+of the quality time is memory touched for the first time, about 300 MB (Q_pr, the
+reliability arrays, Z).
 """
 
 
