@@ -148,8 +148,11 @@ int main(int argc, char** argv) {
              problem.unknown_count());
 
   ceres::Solver::Options options;
-  options.linear_solver_type = iterative ? ceres::ITERATIVE_SCHUR : ceres::SPARSE_SCHUR;
-  options.preconditioner_type = ceres::SCHUR_JACOBI;
+  options.linear_solver_type = ceres::SPARSE_SCHUR;
+  if (iterative) {
+    options.linear_solver_type = ceres::ITERATIVE_SCHUR;
+    options.preconditioner_type = ceres::SCHUR_JACOBI;
+  }
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.linear_solver_ordering.reset(ordering);

@@ -4,15 +4,17 @@
 # (bench/aerial.spec plus one flight line each), 2 threads each, in rounds
 # of one run of every size, the two solvers taking turns; then Ceres'
 # iterative solver on every size (ceres_aerial --iterative: ITERATIVE_SCHUR,
-# SCHUR_JACOBI), for the scaling comparison; then the reliability cost on the
-# 2000-photo block (aerial_block --reliability). Writes the tables of the "Aerial blocks" and
-# "Reliability cost" sections of bench/README.md (bench/aerial_tables.py).
+# SCHUR_JACOBI), for the scaling comparison; then the reliability cost on
+# the 2000-photo block (aerial_block --reliability). Writes the tables of the
+# "Aerial blocks" and "Reliability cost" sections of bench/README.md
+# (bench/aerial_tables.py).
 #
 # Usage: bench/run_aerial.sh [SIZE...]      SIZE: 500, 2000, 8000 (default: all)
 # Environment: BUILD (build directory, default build), RUNS (runs of the
 # 500- and 2000-photo blocks, default 3), RUNS_LARGE (8000, default 1),
 # RELIABILITY_RUNS (default 3), ITERATIVE_RUNS (Ceres' iterative solver,
-# default 1; 0 skips it, which saves about 8 minutes), OUT (raw outputs, default a fresh /tmp dir).
+# default 1; 0 skips it, about 4 minutes on 2 cores), OUT (raw outputs,
+# default a fresh /tmp dir).
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
