@@ -281,9 +281,15 @@ photos relative to 516, 1.00 = linear), with what changed after each:
 
 Lessons of those runs. Memory mapped fresh costs about 1.3 s per GiB on this VM (the
 host backs each page again after Linux reports it free), memory the process kept 0.04 s
-per GiB: the first iteration of the 8032-photo block costs about 0.6 s more than the
-others (first touch of the 456 MB coupling cache, the 170 MB factor and the step
-vectors). The assembly is bound by memory bandwidth and is the phase that slows most
+per GiB: the first iteration of the 8032-photo block costs 0.4 to 0.6 s more than the
+others, mostly in its factorisation, whose 162 MB of factor the process had not held
+before (the first factorisation 0.45 to 0.59 s against 0.23 to 0.28 s, with 0.40 s of
+system time over the two threads). A later factorisation of that block (0.28 s,
+timed inside lsq/supernodal_numeric.cpp on 2026-12-15) spends 0.15 and 0.17 s in the
+two threads' subtrees below the cut, 0.07 s in the updates into the two supernodes
+above it (420 columns, and the root's 1554: the top separator and the block-global
+parameters), the threads sharing the updates, and 0.035 s in the root's dense Cholesky
+on one thread. The assembly is bound by memory bandwidth and is the phase that slows most
 when the host is busy (0.38 to 0.56 us per observation at 8032 photos between a quiet
 and a busy hour before the rotation cache). Ordering the points by the first photo they
 touch, to keep the assembly's writes into the reduced system together, did not make it
