@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -20,6 +21,11 @@ namespace {
 constexpr double kSharedFlops = 2e6;
 // The cut is balanced when no thread holds more than this times an even share.
 constexpr double kBalance = 1.05;
+// A shared supernode's diagonal block of at least this many columns is
+// factored by the whole team, in panels of kPanel columns; a smaller one by
+// one thread (its dpotrf is then a small part of the step).
+constexpr int kPanel = 128;
+constexpr int kSharedDiagonalColumns = 2 * kPanel;
 
 }  // namespace
 
@@ -239,6 +245,13 @@ int SupernodalNumeric::shared_supernodes() const {
                                         [](const TopStep& step) { return step.shared; }));
 }
 
+int SupernodalNumeric::shared_diagonals() const {
+  return static_cast<int>(
+      std::count_if(top_steps_.begin(), top_steps_.end(), [&](const TopStep& step) {
+        return step.shared && columns(top_supernodes_[step.begin]) >= kSharedDiagonalColumns;
+      }));
+}
+
 void SupernodalNumeric::assemble(int s, const double* S_values, double* block) const {
   std::fill_n(block, static_cast<long>(row_count(s)) * columns(s), 0.0);
   for (int e = entry_begin_[s]; e < entry_begin_[s + 1]; ++e)
@@ -284,6 +297,47 @@ bool SupernodalNumeric::factor_diagonal(int s, double* block) const {
   int c = columns(s), rows = row_count(s), info = 0;
   dpotrf_("L", &c, block, &rows, &info);
   return info == 0;
+}
+
+// Right-looking blocked Cholesky of the diagonal block by the team: thread 0
+// factors each panel's diagonal part, the threads share the solve of the
+// panel's rows below it (by rows) and the update of the trailing columns
+// (by columns of equal work: column j of an m-column trailing triangle has
+// m - j rows). Every thread of the team calls it; on a failed pivot
+// `failed_at` becomes `step` and all of them return false.
+bool SupernodalNumeric::factor_diagonal_shared(int s, double* block, int t, int team, int step,
+                                               std::atomic<int>& failed_at) const {
+  const int c = columns(s), ld = row_count(s);
+  const double one = 1, minus_one = -1;
+  const auto work_split = [team](int m, int i) {
+    return static_cast<int>(std::lround(m * (1 - std::sqrt(1 - static_cast<double>(i) / team))));
+  };
+  for (int k = 0; k < c; k += kPanel) {
+    const int kb = std::min(kPanel, c - k), m = c - k - kb;
+    double* panel = block + k + static_cast<long>(k) * ld;
+    if (t == 0) {
+      int info = 0;
+      dpotrf_("L", &kb, panel, &ld, &info);
+      if (info != 0) failed_at = step;
+    }
+#pragma omp barrier
+    if (failed_at <= step) return false;
+    if (m == 0) break;
+    const int first = m * t / team, rows = m * (t + 1) / team - first;
+    if (rows > 0) dtrsm_("R", "L", "T", "N", &rows, &kb, &one, panel, &ld, panel + kb + first, &ld);
+#pragma omp barrier
+    const int j0 = work_split(m, t), n = work_split(m, t + 1) - j0, below = m - j0 - n;
+    const double* L21 = panel + kb;
+    double* C = block + (k + kb + j0) + static_cast<long>(k + kb + j0) * ld;
+    if (n > 0) {
+      dsyrk_("L", "N", &n, &kb, &minus_one, L21 + j0, &ld, &one, C, &ld);
+      if (below > 0)
+        dgemm_("N", "T", &below, &n, &kb, &minus_one, L21 + j0 + n, &ld, L21 + j0, &ld, &one, C + n,
+               &ld);
+    }
+#pragma omp barrier
+  }
+  return true;
 }
 
 // L_RJ <- L_RJ L_JJ^-T for the block rows [first, end) of supernode s.
@@ -410,9 +464,13 @@ bool SupernodalNumeric::factorize(const BlockSparseMatrix& S, double* L) {
           for (int r = c; r < rows; ++r) column[r] += partial[r];
         }
 #pragma omp barrier
-      if (t == 0 && !factor_diagonal(s, block)) failed_at = k;
+      if (cols >= kSharedDiagonalColumns) {
+        if (!factor_diagonal_shared(s, block, t, team, k, failed_at)) break;
+      } else {
+        if (t == 0 && !factor_diagonal(s, block)) failed_at = k;
 #pragma omp barrier
-      if (failed_at <= k) break;
+        if (failed_at <= k) break;
+      }
       const int below = rows - cols;
       solve_rows_below(s, block, cols + below * t / team, cols + below * (t + 1) / team);
 #pragma omp barrier

@@ -17,8 +17,11 @@
 // with single-threaded BLAS. The supernodes above the cut follow one at a
 // time: for a heavy one every thread sums a fixed share of its descendant
 // updates into a buffer of its own, the buffers are added in thread order,
-// and the rows below the diagonal block are solved in shares. The factor
-// therefore depends on the thread count in rounding only, never on timing.
+// the diagonal block of a large one (256 columns or more: the root, which
+// holds the top separator and the block-global parameters) is factored by
+// the team panel by panel (right-looking, 128 columns a panel), and the rows
+// below the diagonal block are solved in shares. The factor therefore
+// depends on the thread count in rounding only, never on timing.
 #pragma once
 
 #include "lsq/block_sparse_matrix.hpp"
@@ -26,6 +29,7 @@
 
 #include <cholmod.h>
 
+#include <atomic>
 #include <vector>
 
 namespace alidade::lsq {
@@ -51,10 +55,12 @@ class SupernodalNumeric {
   void solve(const double* factor_values, const int* permutation, double* b) const;
 
   int threads() const { return threads_; }
-  // Flops of the supernodes above the tree cut, as a share of all, and how
-  // many of those supernodes the threads share.
+  // Flops of the supernodes above the tree cut, as a share of all, how many
+  // of those supernodes the threads share, and of how many of those the
+  // threads also share the Cholesky of the diagonal block (the larger ones).
   double top_share() const { return top_flops_ / total_flops_; }
   int shared_supernodes() const;
+  int shared_diagonals() const;
 
  private:
   struct Update {
@@ -86,6 +92,8 @@ class SupernodalNumeric {
   void mark_rows(int s, Workspace& w) const;
   void apply_updates(int s, int begin, int end, const double* L, double* block, Workspace& w) const;
   bool factor_diagonal(int s, double* block) const;
+  bool factor_diagonal_shared(int s, double* block, int t, int team, int step,
+                              std::atomic<int>& failed_at) const;
   void solve_rows_below(int s, double* block, int first, int end) const;
   bool factor_alone(int s, const double* S_values, double* L, Workspace& w) const;
   void forward_solve(int s, const double* L, double* y, double* scratch) const;

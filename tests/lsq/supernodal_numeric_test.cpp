@@ -1,10 +1,10 @@
 // The tree-parallel supernodal factorisation (lsq/supernodal_numeric.cpp)
 // on CHOLMOD's symbolic analysis gives CHOLMOD's own numeric factor, entry
 // by entry, on 1 to 4 threads, on a grid system large enough that the
-// threads share its top supernodes; it repeats itself bit for bit; and it
-// reports a matrix that is not positive definite wherever the failing
-// pivot lies, then factors a good one again; its triangular solves give
-// CHOLMOD's solution.
+// threads share its top supernodes and the Cholesky of its root; it repeats
+// itself bit for bit; and it reports a matrix that is not positive definite
+// wherever the failing pivot lies (any panel of the root included), then
+// factors a good one again; its triangular solves give CHOLMOD's solution.
 #include "lsq/supernodal_numeric.hpp"
 #include "grid_system.hpp"
 #include "lsq/cholmod_header.hpp"
@@ -115,6 +115,7 @@ TEST_CASE("supernodal numeric factor equals CHOLMOD's on 1 to 4 threads", "[lsq]
     if (threads > 1) {
       CHECK(numeric.top_share() > 0);
       CHECK(numeric.shared_supernodes() > 0);  // the shared path is exercised
+      CHECK(numeric.shared_diagonals() > 0);   // and so is the shared Cholesky of the root
     }
     REQUIRE(numeric.factorize(grid.matrix, cholmod.values()));
     // S is diagonally dominant (condition number below ~3, entries of L of
@@ -174,6 +175,40 @@ TEST_CASE("supernodal numeric factorisation reports a matrix that is not positiv
           REQUIRE(numeric.factorize(S, cholmod.values()));
           CHECK(cholmod.relative_difference() < 1e-13);  // as in the first test
         }
+    }
+  }
+}
+
+TEST_CASE("the threads' shared Cholesky of the root supernode reports a failing pivot in any panel",
+          "[lsq][supernodal]") {
+  // The root supernode of the 40 x 40 grid has more than two panels' worth of
+  // columns, so the team factors its diagonal block panel by panel; a pivot
+  // made negative in its first panel, in a later one or in its last column
+  // fails the factorisation on every thread, and the next one succeeds.
+  testing::Grid grid = testing::make_grid(40, 40, 6);
+  CholmodSession cholmod;
+  cholmod.analyse_and_factor(grid.matrix);
+  lsq::BlockSparseMatrix& S = grid.matrix;
+  const cholmod_factor& symbolic = cholmod.symbolic();
+  const int* super = static_cast<const int*>(symbolic.super);
+  const int root_first = super[symbolic.nsuper - 1], root_columns = S.scalar_size() - root_first;
+  REQUIRE(root_columns > 2 * 128 + 1);
+  for (int threads : {2, 3}) {
+    lsq::SupernodalNumeric numeric(cholmod.symbolic(), S, threads);
+    REQUIRE(numeric.shared_diagonals() > 0);
+    for (int offset : {0, 130, root_columns / 2 + 1, root_columns - 1}) {
+      INFO(threads << " threads, root column " << offset << " of " << root_columns);
+      const int failing = cholmod.permutation()[root_first + offset];
+      int block = 0;
+      while (S.block_start(block) + S.block_size(block) <= failing) ++block;
+      const int local = failing - S.block_start(block);
+      double& diagonal = S.block(block, block)(local, local);
+      const double saved = diagonal;
+      diagonal = -1;
+      CHECK_FALSE(numeric.factorize(S, cholmod.values()));
+      diagonal = saved;
+      REQUIRE(numeric.factorize(S, cholmod.values()));
+      CHECK(cholmod.relative_difference() < 1e-13);  // as in the first test
     }
   }
 }
