@@ -278,6 +278,7 @@ photos relative to 516, 1.00 = linear), with what changed after each:
 | 2026-12-15 03:20 | 0.36 / 1.60 / 7.11 | 2.42 / 9.28 / 41.25 | 0.15 / 0.17 / 0.17 | 1.24 | per-thread rotation cache and rotation derivatives from one set of sines and cosines (assembly 0.50 / 0.54 / 0.55 to 0.35 / 0.28 / 0.28 us per observation, evaluation 0.15 to 0.07) |
 | 2026-12-15 04:00 | 0.24 / 0.93 / 4.16 | 1.84 / 6.82 / 32.60 | 0.13 / 0.14 / 0.13 | 1.11 | triangular solves on the factorisation's tree cut (8032 photos: solve and back-substitution 0.31 to 0.25 s) |
 | 2026-12-15 04:17 | 0.21 / 0.93 / 4.27 | 1.87 / 7.21 / 38.34 | 0.11 / 0.13 / 0.11 | 1.26 | (none to the solve; the host was busier: Ceres 1.18 times its time per observation of the run before) |
+| 2026-12-15 05:35 (load about 2) | 0.29 / 1.16 / 5.11 | 2.09 / 8.56 / 36.98 | 0.14 / 0.14 / 0.14 | 1.10 | the threads share the Cholesky of the root supernode (lsq/supernodal_numeric.cpp; refactorisation at 8032 photos about 0.26 to 0.23 s) |
 
 Lessons of those runs. Memory mapped fresh costs about 1.3 s per GiB on this VM (the
 host backs each page again after Linux reports it free), memory the process kept 0.04 s
