@@ -103,6 +103,23 @@ class CholmodSession {
   cholmod_factor* ours_ = nullptr;
 };
 
+// With S's diagonal entry of scalar column `failing` made negative the
+// factorisation fails; with it restored it succeeds and equals CHOLMOD's
+// factor again (as in the first test, to 1e-13).
+void check_failing_pivot(lsq::SupernodalNumeric& numeric, lsq::BlockSparseMatrix& S,
+                         CholmodSession& cholmod, int failing) {
+  int block = 0;
+  while (S.block_start(block) + S.block_size(block) <= failing) ++block;
+  const int local = failing - S.block_start(block);
+  double& diagonal = S.block(block, block)(local, local);
+  const double saved = diagonal;
+  diagonal = -1;
+  CHECK_FALSE(numeric.factorize(S, cholmod.values()));
+  diagonal = saved;
+  REQUIRE(numeric.factorize(S, cholmod.values()));
+  CHECK(cholmod.relative_difference() < 1e-13);
+}
+
 }  // namespace
 
 TEST_CASE("supernodal numeric factor equals CHOLMOD's on 1 to 4 threads", "[lsq][supernodal]") {
@@ -161,19 +178,7 @@ TEST_CASE("supernodal numeric factorisation reports a matrix that is not positiv
         for (int column = 0; column < n; column += std::max(1, n / 8)) {
           const int failing = repeat == 1 ? n - 1 - column : column;
           INFO(rows << " x " << rows << " grid, " << threads << " threads, column " << failing);
-          const int block = [&] {
-            int b = 0;
-            while (S.block_start(b) + S.block_size(b) <= failing) ++b;
-            return b;
-          }();
-          const int local = failing - S.block_start(block);
-          double& diagonal = S.block(block, block)(local, local);
-          const double saved = diagonal;
-          diagonal = -1;
-          CHECK_FALSE(numeric.factorize(S, cholmod.values()));
-          diagonal = saved;
-          REQUIRE(numeric.factorize(S, cholmod.values()));
-          CHECK(cholmod.relative_difference() < 1e-13);  // as in the first test
+          check_failing_pivot(numeric, S, cholmod, failing);
         }
     }
   }
@@ -198,17 +203,7 @@ TEST_CASE("the threads' shared Cholesky of the root supernode reports a failing 
     REQUIRE(numeric.shared_diagonals() > 0);
     for (int offset : {0, 130, root_columns / 2 + 1, root_columns - 1}) {
       INFO(threads << " threads, root column " << offset << " of " << root_columns);
-      const int failing = cholmod.permutation()[root_first + offset];
-      int block = 0;
-      while (S.block_start(block) + S.block_size(block) <= failing) ++block;
-      const int local = failing - S.block_start(block);
-      double& diagonal = S.block(block, block)(local, local);
-      const double saved = diagonal;
-      diagonal = -1;
-      CHECK_FALSE(numeric.factorize(S, cholmod.values()));
-      diagonal = saved;
-      REQUIRE(numeric.factorize(S, cholmod.values()));
-      CHECK(cholmod.relative_difference() < 1e-13);  // as in the first test
+      check_failing_pivot(numeric, S, cholmod, cholmod.permutation()[root_first + offset]);
     }
   }
 }
