@@ -74,6 +74,9 @@ StoredResult read_stored_result(const std::string& path) {
 
   StoredResult result;
   result.file = path;
+  if (const auto project = document.find("project");
+      project != document.end() && project->is_string())
+    result.project = project->get<std::string>();
   result.sigma0 = number(member(document, "sigma0", path, ""), path, "sigma0", false);
   result.redundancy = number(member(document, "redundancy", path, ""), path, "redundancy", false);
 

@@ -1,7 +1,8 @@
-// A result.json (see result_json.hpp) read back for tests after the
-// adjustment: every parameter's name, value and sigma (SI units), sigma0,
-// the redundancy and the auxiliary cofactor matrix (unscaled Q, its rows
-// and columns named by auxiliary_names; NaN where result.json holds null).
+// A result.json (see result_json.hpp) read back after the adjustment (by
+// tests and `export`): every parameter's name, value and sigma (SI units),
+// sigma0, the redundancy, the project file it names (when present) and the
+// auxiliary cofactor matrix (unscaled Q, its rows and columns named by
+// auxiliary_names; NaN where result.json holds null).
 // Any missing or mistyped key, or an unreadable file, throws
 // models::InputError naming the file and the key.
 #pragma once
@@ -16,6 +17,7 @@ namespace alidade::io {
 
 struct StoredResult {
   std::string file;
+  std::string project;  // the project file the result names ("project"); empty when absent
   std::vector<std::string> names;  // parameters, in result.json order
   std::vector<double> values;
   std::vector<double> sigmas;
