@@ -42,7 +42,7 @@ class ByteReader {
   }
   double finite(std::string_view what) {
     const double out = value<double>(what);
-    if (!std::isfinite(out)) fail(fmt::format("{}: {} is not finite ({})", record_, what, out));
+    if (!std::isfinite(out)) fail_record(fmt::format("{} is not finite ({})", what, out));
     return out;
   }
   std::string text(std::string_view what) {
@@ -69,6 +69,10 @@ class ByteReader {
   [[noreturn]] void fail(const std::string& message) const {
     throw InputError({file_, 0}, fmt::format("{}, at byte {}", message, at_));
   }
+  // A value of the current record is wrong: the message names the record.
+  [[noreturn]] void fail_record(const std::string& message) const {
+    fail(record_ + ": " + message);
+  }
 
  private:
   std::string_view bytes_;
@@ -83,16 +87,14 @@ ColmapCamera camera_record(ByteReader& in) {
   in.name_record(camera.id);
   const auto model_id = in.value<std::int32_t>("MODEL_ID");
   camera.model = colmap_model_name(model_id);
-  if (camera.model.empty())
-    in.fail(fmt::format("camera {}: unknown MODEL_ID {}", camera.id, model_id));
+  if (camera.model.empty()) in.fail_record(fmt::format("unknown MODEL_ID {}", model_id));
   camera.width = in.value<std::uint64_t>("WIDTH");
   camera.height = in.value<std::uint64_t>("HEIGHT");
-  if (colmap_parameter_count(camera.model) == 0)
-    in.fail(fmt::format("camera {}: {}", camera.id, colmap_camera_problem(camera)));
+  if (colmap_parameter_count(camera.model) == 0) in.fail_record(colmap_camera_problem(camera));
   for (int i = 0; i < colmap_parameter_count(camera.model); ++i)
     camera.params.push_back(in.finite("PARAMS"));
   if (const std::string problem = colmap_camera_problem(camera); !problem.empty())
-    in.fail(fmt::format("camera {}: {}", camera.id, problem));
+    in.fail_record(problem);
   return camera;
 }
 
@@ -106,8 +108,7 @@ ColmapImage image_record(ByteReader& in) {
   q.y() = in.finite("QY");
   q.z() = in.finite("QZ");
   if (q.norm() < 0.5 || q.norm() > 2)
-    in.fail(
-        fmt::format("image {}: the quaternion is far from unit length ({})", image.id, q.norm()));
+    in.fail_record(fmt::format("the quaternion is far from unit length ({})", q.norm()));
   q.normalize();
   for (int i = 0; i < 3; ++i) image.translation[i] = in.finite("TX TY TZ");
   image.camera_id = in.value<std::uint32_t>("CAMERA_ID");

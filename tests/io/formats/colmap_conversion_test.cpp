@@ -83,8 +83,7 @@ ColmapCamera camera(const std::string& model, std::vector<double> params) {
 
 }  // namespace
 
-TEST_CASE("colmap conversion: pinhole cameras project like alidade's collinearity",
-          "[colmap]") {
+TEST_CASE("colmap conversion: pinhole cameras project like alidade's collinearity", "[colmap]") {
   // Exact models: only rounding remains (1e-6 px is far above the ~1e-9 px
   // of double arithmetic on coordinates of a few thousand pixels).
   for (const ColmapCamera& c : {camera("SIMPLE_PINHOLE", {2400, 1510.3, 990.2}),
@@ -114,8 +113,7 @@ TEST_CASE("colmap conversion: distorted cameras agree within the reported fit", 
   }
 }
 
-TEST_CASE("colmap conversion: a pose goes to alidade's exterior orientation and back",
-          "[colmap]") {
+TEST_CASE("colmap conversion: a pose goes to alidade's exterior orientation and back", "[colmap]") {
   const ColmapImage image = tilted_image();
   const std::array<double, 6> eo =
       alidade::io::eo_from_colmap(image.rotation_camera_from_world, image.translation);
@@ -128,8 +126,7 @@ TEST_CASE("colmap conversion: a pose goes to alidade's exterior orientation and 
   CHECK((t - image.translation).norm() < 1e-9);  // m, at 500 m: rounding only
 }
 
-TEST_CASE("colmap conversion: an alidade camera exported to COLMAP projects alike",
-          "[colmap]") {
+TEST_CASE("colmap conversion: an alidade camera exported to COLMAP projects alike", "[colmap]") {
   alidade::models::Camera brown;
   brown.c = 2400 * kPixelM;
   brown.x0 = 12 * kPixelM;
