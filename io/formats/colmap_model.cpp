@@ -38,16 +38,6 @@ std::string colmap_model_name(int model_id) {
   return std::string(kModels[static_cast<size_t>(model_id)].name);
 }
 
-int colmap_model_id(std::string_view model) {
-  for (size_t i = 0; i < kModels.size(); ++i)
-    if (kModels[i].name == model && kModels[i].parameters > 0) return static_cast<int>(i);
-  return -1;
-}
-
-}  // namespace alidade::io
-
-namespace alidade::io {
-
 std::string colmap_camera_problem(const ColmapCamera& camera) {
   const int count = colmap_parameter_count(camera.model);
   if (count == 0)

@@ -76,12 +76,6 @@ int colmap_parameter_count(std::string_view model);
 // The name of COLMAP's model id (binary files), e.g. 4 -> OPENCV, 6 ->
 // FULL_OPENCV; empty for an id COLMAP does not define.
 std::string colmap_model_name(int model_id);
-// The model id of a supported model name (-1 for any other).
-int colmap_model_id(std::string_view model);
-
-}  // namespace alidade::io
-
-namespace alidade::io {
 
 // What is wrong with a camera record (a model alidade does not convert, a
 // parameter count that does not match, a size or a parameter that is not

@@ -157,3 +157,63 @@ add_test(NAME "cli: test all strips' heading drifts jointly"
 set_tests_properties("cli: test all strips' heading drifts jointly" PROPERTIES
   FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "T = [0-9.]+, F\\(1 - 0\\.001; 8, 2933\\).*decision: ")
+
+# import colmap: a valid text model becomes a project; malformed models (a
+# truncated record, NaN, a camera model not converted, a missing file) exit
+# with status 1 naming the file and the line, and write nothing.
+set(colmap_fixtures "${CMAKE_CURRENT_SOURCE_DIR}/colmap")
+add_test(NAME "cli: import colmap writes a project"
+         COMMAND $<TARGET_FILE:alidade> import colmap "${colmap_fixtures}/valid"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/colmap-valid.adj" --pixel-size 1um)
+set_tests_properties("cli: import colmap writes a project" PROPERTIES PASS_REGULAR_EXPRESSION
+  "SIMPLE_RADIAL 3000 x 2000 px: Brown k1 k2 k3 fitted over the format, RMS [0-9.e+-]+ px.*2 photos, 1 points, 2 image observations; written to")
+foreach(case "truncated_record:images.txt:3: truncated image record"
+             "nan:points3D.txt:1: X Y Z is not a finite number .got 'nan'."
+             "unknown_model:cameras.txt:1: camera 1: camera model FULL_OPENCV is not converted"
+             "missing_file:points3D.txt:0: cannot read this file")
+  string(FIND "${case}" ":" colon)
+  string(SUBSTRING "${case}" 0 ${colon} name)
+  math(EXPR colon "${colon} + 1")
+  string(SUBSTRING "${case}" ${colon} -1 message)
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/colmap-${name}.adj")
+  file(REMOVE "${out}")
+  add_test(NAME "cli: import colmap rejects ${name}"
+           COMMAND sh -c "\"$0\" import colmap \"$1\" --out \"$2\" 2>&1; s=$?; test -e \"$2\" && echo written; echo \"exit status $s\""
+                   $<TARGET_FILE:alidade> "${colmap_fixtures}/${name}" "${out}")
+  set_tests_properties("cli: import colmap rejects ${name}" PROPERTIES
+    PASS_REGULAR_EXPRESSION "${name}/${message}.*exit status 1"
+    FAIL_REGULAR_EXPRESSION "written")
+endforeach()
+
+# import colmap, export colmap: a simulated local block adjusted, exported,
+# converted to COLMAP's binary form by COLMAP and imported again; a
+# truncated images.bin is rejected naming the record. Needs Debian's colmap.
+find_program(COLMAP_EXECUTABLE colmap)
+if(COLMAP_EXECUTABLE)
+  set(colmap_work "${CMAKE_CURRENT_BINARY_DIR}/colmap-roundtrip")
+  add_test(NAME "cli: export colmap and import the binary model COLMAP converts it to"
+           COMMAND sh -c "set -e; rm -rf \"$2\"; mkdir -p \"$2/bin\"
+             \"$0\" simulate \"$1\" --out \"$2/sim\" > /dev/null
+             \"$0\" adjust \"$2/sim/project.adj\" --out \"$2/out\" --threads 2 > /dev/null
+             \"$0\" export colmap \"$2/out/result.json\" --out \"$2/model\" --pixel-size 5um --image-size 46000,46000
+             \"$3\" model_converter --input_path \"$2/model\" --output_path \"$2/bin\" --output_type BIN > /dev/null 2>&1
+             \"$0\" import colmap \"$2/bin\" --out \"$2/imported.adj\" --pixel-size 5um"
+                   $<TARGET_FILE:alidade> "${PROJECT_SOURCE_DIR}/tools/regression/specs/local.spec"
+                   "${colmap_work}" "${COLMAP_EXECUTABLE}")
+  set_tests_properties("cli: export colmap and import the binary model COLMAP converts it to"
+    PROPERTIES PASS_REGULAR_EXPRESSION
+    "camera 1 SIMPLE_PINHOLE 46000 x 46000 px.*25 images, 139 points; written to.*camera 1 SIMPLE_PINHOLE 46000 x 46000 px: no distortion, converted exactly.*25 photos, 139 points, 468 image observations; written to")
+  add_test(NAME "cli: import colmap rejects a truncated images.bin"
+           COMMAND sh -c "rm -rf \"$2\"; mkdir -p \"$2/whole\" \"$2/cut\"
+             \"$3\" model_converter --input_path \"$1\" --output_path \"$2/whole\" --output_type BIN > /dev/null 2>&1
+             cp \"$2/whole/cameras.bin\" \"$2/whole/points3D.bin\" \"$2/cut/\"
+             head -c 160 \"$2/whole/images.bin\" > \"$2/cut/images.bin\"
+             \"$0\" import colmap \"$2/cut\" --out \"$2/cut.adj\" 2>&1; s=$?; test -e \"$2/cut.adj\" && echo written; echo \"exit status $s\""
+                   $<TARGET_FILE:alidade> "${colmap_fixtures}/valid" "${CMAKE_CURRENT_BINARY_DIR}/colmap-truncated-bin"
+                   "${COLMAP_EXECUTABLE}")
+  set_tests_properties("cli: import colmap rejects a truncated images.bin" PROPERTIES
+    PASS_REGULAR_EXPRESSION "cut/images.bin:0: truncated image record 1 \\(id [12]\\).*exit status 1"
+    FAIL_REGULAR_EXPRESSION "written")
+else()
+  message(STATUS "cli tests: colmap not installed (Debian package colmap), the COLMAP round trip is skipped")
+endif()
