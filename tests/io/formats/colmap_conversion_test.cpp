@@ -104,7 +104,7 @@ TEST_CASE("colmap conversion: distorted cameras agree within the reported fit", 
     INFO(c.model << " fit RMS " << converted.fit_px->rms << " px, largest "
                  << converted.fit_px->largest << " px");
     // The fit is a fit: its misfit on the grid is not zero. These lenses
-    // distort the format's corners (normalised radius 0.75) by 25 to 50 px;
+    // distort the format's corners (normalised radius 0.75) by 40 to 50 px;
     // the Brown series absorbs all but a fifth of a pixel of that.
     CHECK(converted.fit_px->largest < 0.2);
     // Between the grid points the misfit varies smoothly: allow it 1.5 times
