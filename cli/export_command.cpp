@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <unordered_map>
 
 namespace alidade::cli {
 namespace {
@@ -35,9 +36,18 @@ double pixel_size_m(const std::string& text) {
   throw models::InputError({}, "--pixel-size takes a positive image length, e.g. 4.6um", text);
 }
 
-// The stored values of the photos, points and cameras in place of the project's.
+// The stored values of the photos, points and cameras in place of the
+// project's (looked up by name in one hash map: linear in the result's size).
 void apply_result(const io::StoredResult& result, models::Block& block) {
-  const auto value = [&result](const std::string& name) { return result.value(name); };
+  std::unordered_map<std::string, double> stored;
+  stored.reserve(result.names.size());
+  for (size_t i = 0; i < result.names.size(); ++i)
+    stored.emplace(result.names[i], result.values[i]);
+  const auto value = [&stored](const std::string& name) -> std::optional<double> {
+    const auto found = stored.find(name);
+    if (found == stored.end()) return std::nullopt;
+    return found->second;
+  };
   for (models::Photo& photo : block.photos) {
     std::array<double, 6> eo{};
     int found = 0;
