@@ -1,11 +1,11 @@
 // The `export` sub-command (see export_command.hpp).
 #include "cli/export_command.hpp"
+#include "cli/pixel_size_option.hpp"
 #include "cli/run_guarded.hpp"
 
 #include "io/formats/colmap_export.hpp"
 #include "io/formats/colmap_text.hpp"
 #include "io/project/project_parser.hpp"
-#include "io/project/quantity.hpp"
 #include "io/report/stored_result.hpp"
 
 #include <fmt/core.h>
@@ -22,19 +22,10 @@ struct ExportColmapArguments {
   std::string result;
   std::string out;
   std::string project;  // empty: the one result.json names
-  std::string pixel_size = "1um";
+  std::string pixel_size = kDefaultPixelSize;
   std::vector<std::uint64_t> image_size;  // W, H or empty
   std::string image_extension;
 };
-
-double pixel_size_m(const std::string& text) {
-  try {
-    const double size = io::parse_quantity(text, io::Kind::image, io::Units{}, {});
-    if (size > 0) return size;
-  } catch (const models::InputError&) {
-  }
-  throw models::InputError({}, "--pixel-size takes a positive image length, e.g. 4.6um", text);
-}
 
 // The stored values of the photos, points and cameras in place of the
 // project's (looked up by name in one hash map: linear in the result's size).

@@ -1,12 +1,12 @@
 // The `import` sub-command (see import_command.hpp).
 #include "cli/import_command.hpp"
+#include "cli/pixel_size_option.hpp"
 #include "cli/run_guarded.hpp"
 
 #include "io/files/atomic_file.hpp"
 #include "io/formats/colmap_binary.hpp"
 #include "io/formats/colmap_import.hpp"
 #include "io/project/project_writer.hpp"
-#include "io/project/quantity.hpp"
 
 #include <fmt/core.h>
 #include <fmt/ostream.h>
@@ -20,18 +20,9 @@ namespace {
 struct ImportColmapArguments {
   std::string sparse_dir;
   std::string out;
-  std::string pixel_size = "1um";
+  std::string pixel_size = kDefaultPixelSize;
   std::string datum = "free";
 };
-
-double pixel_size_m(const std::string& text) {
-  try {
-    const double size = io::parse_quantity(text, io::Kind::image, io::Units{}, {});
-    if (size > 0) return size;
-  } catch (const models::InputError&) {
-  }
-  throw models::InputError({}, "--pixel-size takes a positive image length, e.g. 4.6um", text);
-}
 
 std::string camera_line(const io::ColmapCamera& colmap, const io::ConvertedCamera& converted) {
   std::string line = fmt::format("camera {} {} {} x {} px: ", colmap.id, colmap.model, colmap.width,
@@ -42,12 +33,14 @@ std::string camera_line(const io::ColmapCamera& colmap, const io::ConvertedCamer
                             converted.fit_px->rms, converted.fit_px->largest);
 }
 
-void write_imported_project(const io::ColmapImport& imported, const ImportColmapArguments& a,
-                            std::ostream& out) {
-  fmt::print(out, "# A COLMAP model imported by `alidade import colmap` from {}\n", a.sparse_dir);
-  fmt::print(out, "# pixel size {}, image sigma one pixel (docs/colmap.md)\n", a.pixel_size);
+void write_imported_project(const io::ColmapImport& imported,
+                            const ImportColmapArguments& arguments, std::ostream& out) {
+  fmt::print(out, "# A COLMAP model imported by `alidade import colmap` from {}\n",
+             arguments.sparse_dir);
+  fmt::print(out, "# pixel size {}, image sigma one pixel (docs/colmap.md)\n",
+             arguments.pixel_size);
   io::write_project(imported.block, out);
-  if (a.datum == "free") fmt::print(out, "datum free points=all\n");
+  if (arguments.datum == "free") fmt::print(out, "datum free points=all\n");
 }
 
 int run_import_colmap(const ImportColmapArguments& arguments) {

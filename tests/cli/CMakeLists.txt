@@ -217,3 +217,10 @@ if(COLMAP_EXECUTABLE)
 else()
   message(STATUS "cli tests: colmap not installed (Debian package colmap), the COLMAP round trip is skipped")
 endif()
+
+# import colmap: a pixel size that is not a positive image length is bad input.
+add_test(NAME "cli: import colmap rejects a bad pixel size"
+         COMMAND sh -c "\"$0\" import colmap \"$1\" --out \"$2\" --pixel-size 0um 2>&1; echo \"exit status $?\""
+                 $<TARGET_FILE:alidade> "${colmap_fixtures}/valid" "${CMAKE_CURRENT_BINARY_DIR}/colmap-pixel.adj")
+set_tests_properties("cli: import colmap rejects a bad pixel size" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--pixel-size takes a positive image length.*got '0um'.*exit status 1")
