@@ -143,8 +143,13 @@ TEST_CASE("colmap interchange: COLMAP converts the exported model and the reader
     WARN("colmap not installed (Debian package colmap): test skipped");
     return;
   }
-  const models::SimulatedBlock simulated = simulated_block();
+  models::SimulatedBlock simulated = simulated_block();
+  // A distorted camera (1 % radial at the normalised radius 1), so that the
+  // model holds an OPENCV camera with all eight parameters.
+  models::Camera& camera = simulated.block.cameras.front();
+  camera.k1 = 0.01 / (camera.c * camera.c);
   const io::ColmapModel exported = io::export_colmap(simulated.block, export_options()).model;
+  REQUIRE(exported.cameras.front().model == "OPENCV");
   const fs::path dir = fresh_directory("convert");
   fs::create_directories(dir / "txt");
   fs::create_directories(dir / "bin");
