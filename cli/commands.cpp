@@ -6,6 +6,7 @@
 #include "cli/bal_command.hpp"
 #include "cli/check_command.hpp"
 #include "cli/compare_command.hpp"
+#include "cli/explain_command.hpp"
 #include "cli/georeference_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "cli/test_command.hpp"
@@ -17,6 +18,7 @@ void add_all_commands(CLI::App& app, Action& action) {
   add_bal_command(app, action);
   add_check_command(app, action);
   add_compare_command(app, action);
+  add_explain_command(app, action);
   add_georeference_command(app, action);
   add_simulate_command(app, action);
   add_test_command(app, action);

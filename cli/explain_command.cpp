@@ -1,0 +1,116 @@
+// The `explain` sub-command (see explain_command.hpp).
+#include "cli/explain_command.hpp"
+#include "cli/run_guarded.hpp"
+
+#include "io/project/project_parser.hpp"
+#include "io/report/explanation_text.hpp"
+#include "io/report/stored_explanation.hpp"
+#include "models/input_error.hpp"
+#include "models/observations/observation_kind.hpp"
+#include "models/pipeline/adjusted_state.hpp"
+#include "models/pipeline/normal_contributions.hpp"
+#include "models/pipeline/observation_linearisation.hpp"
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace alidade::cli {
+namespace {
+
+constexpr std::size_t kListed = 10;  // contributions and correlations shown
+
+const models::ObservationKindInfo* kind_named(const std::string& word) {
+  for (const models::ObservationKind kind : models::observation_kinds())
+    if (word == models::observation_kind_name(kind)) return &models::describe(kind);
+  return nullptr;
+}
+
+// `image PHOTO POINT`, `gps PHOTO`, `imu PHOTO`, `control POINT`.
+models::ObservationKey observation_key(const std::vector<std::string>& words) {
+  const models::ObservationKindInfo& kind = *kind_named(words[0]);
+  const std::size_t ids = kind.ray ? 2 : 1;
+  if (words.size() != ids + 1)
+    throw models::InputError({}, fmt::format("a {} observation is named by {}", words[0],
+                                             kind.ray ? "its photo and point" : "one ID"),
+                             fmt::format("{}", fmt::join(words, " ")));
+  if (kind.ray) return {words[0], words[1], words[2]};
+  const bool has_photo = std::string(kind.name) != "control";
+  return {words[0], has_photo ? words[1] : "", has_photo ? "" : words[1]};
+}
+
+std::string key_text(const models::ObservationKey& key) {
+  std::string text = key.kind;
+  for (const std::string& id : {key.photo, key.point})
+    if (!id.empty()) text += " " + id;
+  return text;
+}
+
+int explain_observation(const io::StoredExplanationInput& input, const models::Block& block,
+                        const models::ObservationKey& key) {
+  const auto stored = input.observations.find(key);
+  if (stored == input.observations.end())
+    throw models::InputError({input.file, 0}, "no such observation in result.json",
+                             key_text(key));
+  const models::RebuiltAdjustment rebuilt = models::rebuild_adjustment(block, input.state);
+  const auto id = models::find_observation(rebuilt, key);
+  if (!id)
+    throw models::InputError({input.project, 0}, "the project has no such observation",
+                             key_text(key));
+  const models::ObservationLinearisation linearisation =
+      models::linearise_observation(rebuilt, *id);
+  std::vector<std::vector<models::ParameterEffect>> effects;
+  for (std::size_t r = 0; r < linearisation.components.size(); ++r)
+    effects.push_back(models::bias_effect_on_auxiliary(block, input.state, key, static_cast<int>(r),
+                                                       stored->second.mdb[r]));
+  fmt::print("{}", io::observation_explanation_text(linearisation, stored->second, input, effects));
+  return kSuccess;
+}
+
+int explain_parameter(const io::StoredExplanationInput& input, const models::Block& block,
+                      const std::string& name) {
+  const auto parameter = input.parameters.find(name);
+  if (parameter == input.parameters.end())
+    throw models::InputError({input.file, 0}, "no parameter of that name in result.json", name);
+  const models::RebuiltAdjustment rebuilt = models::rebuild_adjustment(block, input.state);
+  const models::NormalDiagonal diagonal =
+      models::normal_diagonal_contributions(rebuilt, name, input.file, kListed);
+  fmt::print("{}", io::parameter_explanation_text(
+                       name, parameter->second, diagonal,
+                       io::strongest_correlations(input.cofactors, name, kListed)));
+  return kSuccess;
+}
+
+int run_explain(const std::string& file, const std::vector<std::string>& what) {
+  const io::StoredExplanationInput input = io::read_explanation_input(file);
+  const models::Block block = io::parse_project(input.project);
+  if (kind_named(what[0])) return explain_observation(input, block, observation_key(what));
+  if (what.size() != 1)
+    throw models::InputError({}, "expected one parameter name or KIND IDS",
+                             fmt::format("{}", fmt::join(what, " ")));
+  return explain_parameter(input, block, what[0]);
+}
+
+}  // namespace
+
+void add_explain_command(CLI::App& app, Action& action) {
+  auto file = std::make_shared<std::string>();
+  auto what = std::make_shared<std::vector<std::string>>();
+  CLI::App* command = app.add_subcommand(
+      "explain",
+      "one observation (image PHOTO POINT, gps PHOTO, imu PHOTO, control POINT) or one "
+      "parameter of a result.json: its equation, design-matrix row and statistics");
+  command->add_option("result", *file, "RESULT.json")->required();
+  command->add_option("what", *what, "KIND IDS (image PHOTO POINT, gps PHOTO, ...) or PARAMETER")
+      ->required();
+  command->callback([&action, file, what] {
+    action = [file, what] {
+      return run_guarded("explain", [&] { return run_explain(*file, *what); });
+    };
+  });
+}
+
+}  // namespace alidade::cli

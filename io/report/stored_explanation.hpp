@@ -1,0 +1,44 @@
+// What `alidade explain` reads back from a result.json (docs/results.md):
+// the project it names, the adjusted state to rebuild the problem at
+// (models/pipeline/adjusted_state.hpp: parameter values, group variance
+// factors, robust weights and rejections), and per observation its
+// statistics as written: residual, sigma, redundancy number, w-test, MDB per
+// row, and its robust weight. SI units, as in result.json. A missing or
+// mistyped key throws models::InputError naming the file and the key.
+#pragma once
+
+#include "io/report/stored_result.hpp"
+#include "models/pipeline/adjusted_state.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace alidade::io {
+
+struct StoredObservation {
+  std::vector<std::string> components;
+  std::vector<double> residual, sigma, redundancy, w, mdb;
+  double weight = 1;
+  bool rejected = false;
+};
+
+struct StoredParameter {
+  double given = 0, value = 0, sigma = 0;
+  std::string state;
+  bool auxiliary = false;
+};
+
+struct StoredExplanationInput {
+  std::string file;
+  std::string project;  // as result.json names it
+  double sigma0 = 0;
+  models::AdjustedState state;
+  std::map<models::ObservationKey, StoredObservation> observations;
+  std::map<std::string, StoredParameter> parameters;
+  StoredResult cofactors;  // the auxiliary cofactor matrix and its names
+};
+
+StoredExplanationInput read_explanation_input(const std::string& path);
+
+}  // namespace alidade::io

@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""Runs the commands quoted in one chapter of docs/course/ and checks that the
+program still prints what the chapter says.
+
+A chapter quotes a number only inside a fenced block of type `console`:
+
+    ```console
+    $ alidade adjust examples/course/blunder/plain.adj --out blunder.out
+    sigma0 1.3474, redundancy 1234, 4 iterations; written to blunder.out
+    ```
+
+Each `$ ` line is a command (run with `sh -c`, so pipes work); the lines
+after it, up to the next command or the end of the block, are its expected
+output. Every expected line must occur, in order, in the command's stdout,
+each as a substring of one output line after runs of blanks are collapsed
+(so column alignment does not matter); a line `...` stands for lines left
+out and is skipped. Every command must exit with status 0.
+
+The commands of one chapter run one after the other in one fresh directory
+holding a symbolic link `examples` to the repository's examples, with
+`alidade` on the PATH, so a chapter's later commands read the outputs of its
+earlier ones (`blunder.out/result.json`).
+
+Usage: course_examples.py ALIDADE_BINARY REPOSITORY CHAPTER.md
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+FENCE = re.compile(r"^```console\s*$")
+
+
+def console_blocks(text):
+    """The console blocks of a Markdown text: lists of (line number, line)."""
+    blocks, current = [], None
+    for number, line in enumerate(text.splitlines(), start=1):
+        if current is None:
+            if FENCE.match(line):
+                current = []
+        elif line.startswith("```"):
+            blocks.append(current)
+            current = None
+        else:
+            current.append((number, line))
+    if current is not None:
+        raise SystemExit("unterminated ```console block")
+    return blocks
+
+
+def commands(block):
+    """(line number, command, expected lines) of one console block."""
+    out = []
+    for number, line in block:
+        if line.startswith("$ "):
+            out.append((number, line[2:], []))
+        elif out:
+            if line.strip() and line.strip() != "...":
+                out[-1][2].append(line)
+        elif line.strip():
+            raise SystemExit(f"line {number}: output before the first command: {line}")
+    return out
+
+
+def collapse(line):
+    return " ".join(line.split())
+
+
+def check_output(chapter, number, command, expected, stdout):
+    lines = [collapse(line) for line in stdout.splitlines()]
+    position = 0
+    for wanted in expected:
+        target = collapse(wanted)
+        while position < len(lines) and target not in lines[position]:
+            position += 1
+        if position == len(lines):
+            print(f"{chapter}:{number}: `{command}` no longer prints (in this order):\n"
+                  f"  {wanted}\n--- its output was:\n{stdout}", file=sys.stderr)
+            return False
+        position += 1
+    return True
+
+
+def main():
+    binary, repository, chapter = sys.argv[1:4]
+    with open(chapter, encoding="utf-8") as f:
+        blocks = console_blocks(f.read())
+    quoted = [c for block in blocks for c in commands(block)]
+    if not quoted:
+        raise SystemExit(f"{chapter}: no console block to check")
+    env = dict(os.environ)
+    env["PATH"] = os.path.dirname(os.path.abspath(binary)) + os.pathsep + env.get("PATH", "")
+    failures = 0
+    with tempfile.TemporaryDirectory(prefix="alidade-course-") as work:
+        os.symlink(os.path.join(os.path.abspath(repository), "examples"),
+                   os.path.join(work, "examples"))
+        for number, command, expected in quoted:
+            run = subprocess.run(["sh", "-c", command], cwd=work, env=env,
+                                 capture_output=True, text=True)
+            if run.returncode != 0:
+                print(f"{chapter}:{number}: `{command}` exited with {run.returncode}:\n"
+                      f"{run.stderr}", file=sys.stderr)
+                failures += 1
+            elif not check_output(chapter, number, command, expected, run.stdout):
+                failures += 1
+    checked = sum(len(e) for _, _, e in quoted)
+    print(f"{chapter}: {len(quoted)} commands, {checked} quoted lines, {failures} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
