@@ -34,8 +34,9 @@ models::ObservationKey observation_key(const std::vector<std::string>& words) {
   const models::ObservationKindInfo& kind = *kind_named(words[0]);
   const std::size_t ids = kind.ray ? 2 : 1;
   if (words.size() != ids + 1)
-    throw models::InputError({}, fmt::format("a {} observation is named by {}", words[0],
-                                             kind.ray ? "its photo and point" : "one ID"),
+    throw models::InputError({},
+                             fmt::format("a {} observation is named by {}", words[0],
+                                         kind.ray ? "its photo and point" : "one ID"),
                              fmt::format("{}", fmt::join(words, " ")));
   if (kind.ray) return {words[0], words[1], words[2]};
   const bool has_photo = std::string(kind.name) != "control";
@@ -53,8 +54,7 @@ int explain_observation(const io::StoredExplanationInput& input, const models::B
                         const models::ObservationKey& key) {
   const auto stored = input.observations.find(key);
   if (stored == input.observations.end())
-    throw models::InputError({input.file, 0}, "no such observation in result.json",
-                             key_text(key));
+    throw models::InputError({input.file, 0}, "no such observation in result.json", key_text(key));
   const models::RebuiltAdjustment rebuilt = models::rebuild_adjustment(block, input.state);
   const auto id = models::find_observation(rebuilt, key);
   if (!id)

@@ -1,6 +1,8 @@
 // The text of `alidade explain` (see explanation_text.hpp).
 #include "io/report/explanation_text.hpp"
 
+#include "io/report/parameter_units.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -19,9 +21,9 @@ std::string observation_name(const models::ObservationKey& key) {
 
 void append_statistics(std::string& out, const models::ObservationLinearisation& lin,
                        const StoredObservation& stored) {
-  fmt::format_to(std::back_inserter(out), "{:<9} {:>19} {:>19} {:>16} {:>12} {:>12} {:>9} {:>9} {:>12}\n",
-                 "row", "observed l", "computed f(x^)", "residual v", "sigma", "weight p",
-                 "r", "w", "MDB");
+  fmt::format_to(
+      std::back_inserter(out), "{:<9} {:>19} {:>19} {:>16} {:>12} {:>12} {:>9} {:>9} {:>12}\n",
+      "row", "observed l", "computed f(x^)", "residual v", "sigma", "weight p", "r", "w", "MDB");
   for (std::size_t r = 0; r < lin.components.size(); ++r) {
     const auto k = static_cast<Eigen::Index>(r);
     const double weight = stored.weight / (stored.sigma[r] * stored.sigma[r]);
@@ -45,7 +47,7 @@ void append_design_row(std::string& out, const models::ObservationLinearisation&
     const double value = it == input.state.values.end() ? std::nan("") : it->second;
     fmt::format_to(std::back_inserter(out), "{:<30} {:>22.15g}", column.parameter, value);
     for (const double derivative : column.per_row)
-      fmt::format_to(std::back_inserter(out), " {:>16.9g}", derivative);
+      fmt::format_to(std::back_inserter(out), " {:>16.9g}", derivative + 0.0);  // no -0
     out += column.fixed ? "  (fixed)\n" : "\n";
   }
 }
@@ -57,8 +59,9 @@ void append_effects(std::string& out, const models::ObservationLinearisation& li
     out += "\nexternal reliability: no free auxiliary parameters\n";
     return;
   }
-  out += "\nexternal reliability: effect on the auxiliary parameters of a bias of one MDB in "
-         "the row (SI; in brackets in their sigmas):\n";
+  out +=
+      "\nexternal reliability: effect on the auxiliary parameters of a bias of one MDB in "
+      "the row (SI; in brackets in their sigmas):\n";
   fmt::format_to(std::back_inserter(out), "{:<30}", "parameter");
   for (std::size_t r = 0; r < lin.components.size(); ++r)
     fmt::format_to(std::back_inserter(out), " {:>26}",
@@ -81,9 +84,9 @@ std::string observation_explanation_text(
     const models::ObservationLinearisation& linearisation, const StoredObservation& stored,
     const StoredExplanationInput& input,
     const std::vector<std::vector<models::ParameterEffect>>& effects) {
-  std::string out = fmt::format("{} of {} (project {}, sigma0 {:.6g})\n",
-                                observation_name(linearisation.key), input.file, input.project,
-                                input.sigma0);
+  std::string out =
+      fmt::format("{} of {} (project {}, sigma0 {:.6g})\n", observation_name(linearisation.key),
+                  input.file, input.project, input.sigma0);
   out += "observation equation: l + v = f(x^), residual v = f(x^) - l; SI units (m, rad)";
   out += stored.rejected ? "; REJECTED: its statistics are those of a prediction\n" : "\n";
   fmt::format_to(std::back_inserter(out), "robust weight factor {:.6g}\n\n", stored.weight);
@@ -96,16 +99,22 @@ std::string observation_explanation_text(
 std::string parameter_explanation_text(const std::string& name, const StoredParameter& parameter,
                                        const models::NormalDiagonal& diagonal,
                                        const std::vector<Correlation>& correlations) {
-  std::string out = fmt::format("parameter {} ({}, {}); SI units\n", name,
-                                parameter.auxiliary ? "auxiliary" : "photo or point",
-                                parameter.state);
-  fmt::format_to(std::back_inserter(out),
-                 "given {:.12g}\nestimate {:.12g}\ndifference {:.9g}\nsigma {:.9g}\n",
-                 parameter.given, parameter.value, parameter.value - parameter.given,
-                 parameter.sigma);
-  fmt::format_to(std::back_inserter(out),
-                 "\nnormal-equation diagonal N_jj = {:.6g}; largest contributions a^T P a / N_jj:\n",
-                 diagonal.total);
+  std::string out =
+      fmt::format("parameter {} ({}, {}); SI units\n", name,
+                  parameter.auxiliary ? "auxiliary" : "photo or point", parameter.state);
+  const DisplayUnit shown = display_unit(name);
+  const auto line = [&out, &shown](const char* label, double si) {
+    fmt::format_to(std::back_inserter(out), "{} {:.12g}   ({:.6g}{})\n", label, si,
+                   si * shown.per_si, shown.unit);
+  };
+  line("given", parameter.given);
+  line("estimate", parameter.value);
+  line("difference", parameter.value - parameter.given);
+  line("sigma", parameter.sigma);
+  fmt::format_to(
+      std::back_inserter(out),
+      "\nnormal-equation diagonal N_jj = {:.6g}; largest contributions a^T P a / N_jj:\n",
+      diagonal.total);
   for (const models::NormalContribution& contribution : diagonal.largest)
     fmt::format_to(std::back_inserter(out), "  {:>7.3f} %  {}\n", 100 * contribution.share,
                    observation_name(contribution.observation));
@@ -131,8 +140,9 @@ std::vector<Correlation> strongest_correlations(const StoredResult& cofactors,
     if (i != *j && std::isfinite(rho))
       correlations.push_back({cofactors.auxiliary_names[static_cast<std::size_t>(i)], rho});
   }
-  std::sort(correlations.begin(), correlations.end(),
-            [](const Correlation& a, const Correlation& b) { return std::abs(a.rho) > std::abs(b.rho); });
+  std::sort(
+      correlations.begin(), correlations.end(),
+      [](const Correlation& a, const Correlation& b) { return std::abs(a.rho) > std::abs(b.rho); });
   correlations.resize(std::min(correlations.size(), count));
   return correlations;
 }

@@ -18,8 +18,7 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   const json& member(const json& object, const std::string& key, const std::string& where) const {
-    if (!object.is_object() || !object.contains(key))
-      fail("missing key '" + where + key + "'");
+    if (!object.is_object() || !object.contains(key)) fail("missing key '" + where + key + "'");
     return object.at(key);
   }
   double number(const json& value, const std::string& key) const {
@@ -79,8 +78,8 @@ void read_groups(const json& document, const Reader& reader, models::AdjustedSta
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const std::string where = "groups[" + std::to_string(i) + "].";
     const std::string name = reader.text(reader.member(groups[i], "name", where), where + "name");
-    state.variance_factor[name] = reader.number(
-        reader.member(groups[i], "variance_factor", where), where + "variance_factor");
+    state.variance_factor[name] = reader.number(reader.member(groups[i], "variance_factor", where),
+                                                where + "variance_factor");
   }
 }
 
@@ -99,8 +98,7 @@ StoredObservation read_observation(const json& o, const Reader& reader, const st
   return observation;
 }
 
-void read_observations(const json& document, const Reader& reader,
-                       StoredExplanationInput& input) {
+void read_observations(const json& document, const Reader& reader, StoredExplanationInput& input) {
   const json& observations = reader.member(document, "observations", "");
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const std::string where = "observations[" + std::to_string(i) + "].";

@@ -41,7 +41,8 @@ double information(const lsq::Problem& problem, lsq::ObservationId i, Component 
   Eigen::VectorXd residual(m);
   if (!problem.evaluate(i, residual.data(), pointers.data()))
     throw std::runtime_error("an observation model is undefined at the adjusted state");
-  const Eigen::VectorXd a = jacobians[static_cast<std::size_t>(at - blocks.begin())].col(component.index);
+  const Eigen::VectorXd a =
+      jacobians[static_cast<std::size_t>(at - blocks.begin())].col(component.index);
   const double factor = problem.variance_factor(problem.observation(i).group);
   // whitening() includes the robust weight factor: W^T W = weight Q_ll^-1.
   return (problem.whitening(i) * a).squaredNorm() / factor;
@@ -69,8 +70,7 @@ NormalDiagonal normal_diagonal_contributions(const RebuiltAdjustment& rebuilt,
     diagonal.total += all.back().share;
   }
   for (NormalContribution& contribution : all) contribution.share /= diagonal.total;
-  std::sort(all.begin(), all.end(),
-            [](const auto& a, const auto& b) { return a.share > b.share; });
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.share > b.share; });
   all.resize(std::min(all.size(), count));
   diagonal.largest = std::move(all);
   return diagonal;

@@ -13,13 +13,18 @@ namespace {
 
 // The observed value of component `full` (of the kind's full set) of
 // observation `index`, as the project gives it, SI.
-double& observed_value(Block& block, ObservationKind kind, int index, int full) {
+template <class AnyBlock>  // Block or const Block
+auto& observed_value(AnyBlock& block, ObservationKind kind, int index, int full) {
   const auto i = static_cast<std::size_t>(index);
   switch (kind) {
-    case ObservationKind::image: return block.images[i].xy_m(full);
-    case ObservationKind::gps: return block.gps[i].position_m(full);
-    case ObservationKind::imu: return block.imu[i].rph_rad(full);
-    case ObservationKind::control: return block.points[i].given(full);
+    case ObservationKind::image:
+      return block.images[i].xy_m(full);
+    case ObservationKind::gps:
+      return block.gps[i].position_m(full);
+    case ObservationKind::imu:
+      return block.imu[i].rph_rad(full);
+    case ObservationKind::control:
+      return block.points[i].given(full);
   }
   throw std::logic_error("observed_value: unknown observation kind");
 }
@@ -27,21 +32,22 @@ double& observed_value(Block& block, ObservationKind kind, int index, int full) 
 Eigen::VectorXd observed_values(const Block& block, const ObservationSource& source) {
   const std::vector<int> rows = describe(source.kind).observed(block, source.index);
   Eigen::VectorXd observed(static_cast<Eigen::Index>(rows.size()));
-  Block& mutable_block = const_cast<Block&>(block);  // read only: observed_value returns a reference
   for (std::size_t r = 0; r < rows.size(); ++r)
     observed(static_cast<Eigen::Index>(r)) =
-        observed_value(mutable_block, source.kind, source.index, rows[r]);
+        observed_value(block, source.kind, source.index, rows[r]);
   return observed;
 }
 
 // lsq's Jacobians are row-major, residual rows by block components.
 using RowMajorJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-std::vector<DesignColumn> design_columns(const lsq::Problem& problem, lsq::ObservationId id,
+std::vector<DesignColumn> design_columns(const BlockProblem& built, lsq::ObservationId id,
                                          const std::vector<RowMajorJacobian>& jacobians) {
+  const lsq::Problem& problem = built.problem;
   std::vector<DesignColumn> columns;
   const auto blocks = problem.observation_blocks(id);
-  for (std::size_t k = 0; k < blocks.size(); ++k)
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    if (!built.reported[blocks[k]]) continue;  // a block the project does not use, fixed at 0
     for (int c = 0; c < problem.block_size(blocks[k]); ++c) {
       DesignColumn column{problem.component_name(blocks[k], c),
                           problem.state(blocks[k], c) == lsq::ComponentState::fixed,
@@ -50,6 +56,7 @@ std::vector<DesignColumn> design_columns(const lsq::Problem& problem, lsq::Obser
         column.per_row.push_back(jacobians[k](r, c));
       columns.push_back(std::move(column));
     }
+  }
   return columns;
 }
 
@@ -96,7 +103,7 @@ ObservationLinearisation linearise_observation(const RebuiltAdjustment& rebuilt,
   out.observed = observed_values(rebuilt.block, source);
   out.residual = residual;
   out.computed = out.observed + residual;
-  out.columns = design_columns(problem, id, jacobians);
+  out.columns = design_columns(rebuilt.built, id, jacobians);
   return out;
 }
 

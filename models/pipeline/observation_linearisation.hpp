@@ -37,7 +37,7 @@ struct DesignColumn {
 struct ObservationLinearisation {
   lsq::ObservationId id = -1;
   ObservationKey key;
-  std::vector<std::string> components;  // names of the residual rows
+  std::vector<std::string> components;           // names of the residual rows
   Eigen::VectorXd observed, computed, residual;  // SI; residual = computed - observed (wrapped)
   std::vector<DesignColumn> columns;
 };

@@ -18,12 +18,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace {
 
@@ -124,7 +124,8 @@ void check_design_row(const models::RebuiltAdjustment& rebuilt,
                       const models::ObservationLinearisation& lin) {
   const lsq::Problem& problem = rebuilt.built.problem;
   std::size_t column = 0;
-  for (const lsq::BlockId b : problem.observation_blocks(lin.id))
+  for (const lsq::BlockId b : problem.observation_blocks(lin.id)) {
+    if (!rebuilt.built.reported[b]) continue;  // not in result.json, not printed
     for (int c = 0; c < problem.block_size(b); ++c, ++column) {
       REQUIRE(lin.columns[column].parameter == problem.component_name(b, c));
       const Eigen::VectorXd numeric = central_difference(problem, lin.id, problem.offset(b) + c);
@@ -137,6 +138,8 @@ void check_design_row(const models::RebuiltAdjustment& rebuilt,
         CHECK(std::abs(analytic - numeric(r)) <= 1e-6 * std::abs(analytic) + 1e-12);
       }
     }
+  }
+  CHECK(column == lin.columns.size());
 }
 
 // Printed statistics equal result.json's (9 significant digits printed for
@@ -157,8 +160,8 @@ void check_printed_statistics(const std::string& text, const models::Observation
     CHECK(row[7] == Approx(stored["mdb"][r].get<double>()).epsilon(1e-8));
     // The model re-evaluated at the adjusted values gives result.json's residual
     // (to 1e-6 of its sigma: the values are stored with 17 digits).
-    CHECK(std::abs(lin.residual(static_cast<Eigen::Index>(r)) - stored["residual"][r].get<double>()) <=
-          1e-6 * sigma);
+    CHECK(std::abs(lin.residual(static_cast<Eigen::Index>(r)) -
+                   stored["residual"][r].get<double>()) <= 1e-6 * sigma);
   }
 }
 
@@ -185,7 +188,8 @@ Eigen::VectorXd project_observed(const models::ObservationKey& key) {
 TEST_CASE("explain: an image, a GPS and an IMU observation of the calibration example",
           "[system][explain]") {
   const io::StoredExplanationInput input = io::read_explanation_input(calibration().result_path);
-  const models::RebuiltAdjustment rebuilt = models::rebuild_adjustment(calibration().block, input.state);
+  const models::RebuiltAdjustment rebuilt =
+      models::rebuild_adjustment(calibration().block, input.state);
   for (const models::ObservationKey& key :
        {first_image_key(), models::ObservationKey{"gps", "f1s1_01", ""},
         models::ObservationKey{"imu", "f1s1_01", ""}}) {
@@ -235,11 +239,13 @@ TEST_CASE("explain: the external reliability equals a re-adjustment with the bia
   }
 }
 
-TEST_CASE("explain: a parameter's normal-diagonal contributions come from the observations "
-          "that can determine it",
-          "[system][explain]") {
+TEST_CASE(
+    "explain: a parameter's normal-diagonal contributions come from the observations "
+    "that can determine it",
+    "[system][explain]") {
   const io::StoredExplanationInput input = io::read_explanation_input(calibration().result_path);
-  const models::RebuiltAdjustment rebuilt = models::rebuild_adjustment(calibration().block, input.state);
+  const models::RebuiltAdjustment rebuilt =
+      models::rebuild_adjustment(calibration().block, input.state);
   // Only GPS observations see the lever arm, only image observations the
   // principal distance (their models' parameter blocks).
   const std::vector<std::pair<std::string, std::string>> determined_by = {

@@ -3,7 +3,7 @@
 # every photo, four full control points. The project `simulated.adj` is this
 # spec simulated, with one image coordinate then moved by 30 um (README.md).
 title = Course block with a planted blunder
-seed = 11
+seed = 12
 frame = local
 flight = 765, 3, 6, 0
 image_sigma_um = 3

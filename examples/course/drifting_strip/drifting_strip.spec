@@ -3,7 +3,7 @@
 # drifts by 4 arcsec/s in the second strip only. The project `simulated.adj`
 # estimates no drift; `drift.adj` adds a heading drift rate per strip.
 title = Course block with a drifting strip
-seed = 11
+seed = 12
 frame = local
 flight = 765, 3, 6, 0
 image_sigma_um = 3

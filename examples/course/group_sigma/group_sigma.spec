@@ -3,7 +3,7 @@
 # noise of 15 cm. The project `simulated.adj` is this spec simulated, with
 # its `sigma` record then changed to claim 5 cm for the GPS (README.md).
 title = Course block with a wrong GPS sigma
-seed = 11
+seed = 12
 frame = local
 flight = 765, 3, 6, 0
 image_sigma_um = 3
