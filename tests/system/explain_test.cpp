@@ -103,14 +103,11 @@ std::vector<double> printed_row(const std::string& text, const std::string& comp
   throw std::logic_error("unreachable");
 }
 
-// Central difference of the residual rows of observation `id` in parameter `k`.
+// Central difference of the residual rows of observation `id` in parameter
+// `k`, with step h.
 Eigen::VectorXd central_difference(const lsq::Problem& problem, lsq::ObservationId id,
-                                   std::int64_t k) {
+                                   std::int64_t k, double h) {
   Eigen::VectorXd values = problem.all_values();
-  // A step of 1e-7 relative: the truncation error h^2 |f'''| / 6 is then far
-  // below rounding, and the rounding eps |f| / h stays near 1e-9 of the
-  // derivative because the models difference the large frame coordinates first.
-  const double h = 1e-7 * std::max(1.0, std::abs(values(k)));
   const int m = problem.residual_size(id);
   Eigen::VectorXd plus(m), minus(m);
   values(k) += h;
@@ -118,6 +115,16 @@ Eigen::VectorXd central_difference(const lsq::Problem& problem, lsq::Observation
   values(k) -= 2 * h;
   REQUIRE(problem.evaluate(id, values.data(), minus.data(), nullptr));
   return (plus - minus) / (2 * h);
+}
+
+// The step for a column whose largest derivative is `column_max`: 1e-7
+// relative to the value, so that the truncation error h^2 |f'''| / 6 is far
+// below rounding, but at least large enough to change the residual by 1e-9
+// (m or rad), so that the rounding eps |v| / h of the difference quotient
+// stays near 1e-8 of the derivative for small derivatives too (the Brown
+// coefficients at zero, the vertical velocity of the sync column).
+double step(double value, double column_max) {
+  return std::max(1e-7 * std::max(1.0, std::abs(value)), 1e-9 / std::max(column_max, 1e-300));
 }
 
 void check_design_row(const models::RebuiltAdjustment& rebuilt,
@@ -128,14 +135,20 @@ void check_design_row(const models::RebuiltAdjustment& rebuilt,
     if (!rebuilt.built.reported[b]) continue;  // not in result.json, not printed
     for (int c = 0; c < problem.block_size(b); ++c, ++column) {
       REQUIRE(lin.columns[column].parameter == problem.component_name(b, c));
-      const Eigen::VectorXd numeric = central_difference(problem, lin.id, problem.offset(b) + c);
+      const std::vector<double>& analytic_column = lin.columns[column].per_row;
+      double column_max = 0;
+      for (const double a : analytic_column) column_max = std::max(column_max, std::abs(a));
+      const std::int64_t k = problem.offset(b) + c;
+      const Eigen::VectorXd numeric =
+          central_difference(problem, lin.id, k, step(problem.all_values()(k), column_max));
       for (Eigen::Index r = 0; r < numeric.size(); ++r) {
-        const double analytic = lin.columns[column].per_row[static_cast<std::size_t>(r)];
+        const double analytic = analytic_column[static_cast<std::size_t>(r)];
         INFO(lin.columns[column].parameter << " row " << r << ": analytic " << analytic
                                            << ", central difference " << numeric(r));
-        // 1e-6 relative (rounding of the difference quotient is near 1e-9),
-        // and an absolute floor for derivatives that are zero analytically.
-        CHECK(std::abs(analytic - numeric(r)) <= 1e-6 * std::abs(analytic) + 1e-12);
+        // 1e-6 relative (rounding of the difference quotient is near 1e-8),
+        // and 1e-6 of the column's largest entry for entries far below it
+        // (zero analytically, or the vertical velocity of a level flight).
+        CHECK(std::abs(analytic - numeric(r)) <= 1e-6 * (std::abs(analytic) + column_max));
       }
     }
   }
