@@ -104,7 +104,7 @@ std::string parameter_explanation_text(const std::string& name, const StoredPara
                   parameter.auxiliary ? "auxiliary" : "photo or point", parameter.state);
   const DisplayUnit shown = display_unit(name);
   const auto line = [&out, &shown](const char* label, double si) {
-    fmt::format_to(std::back_inserter(out), "{} {:.12g}   ({:.6g}{})\n", label, si,
+    fmt::format_to(std::back_inserter(out), "{} {:.9g}   ({:.6g}{})\n", label, si,
                    si * shown.per_si, shown.unit);
   };
   line("given", parameter.given);
