@@ -30,6 +30,7 @@ import sys
 import tempfile
 
 FENCE = re.compile(r"^```console\s*$")
+CODE_PATH = re.compile(r"`([A-Za-z0-9_./-]+/[A-Za-z0-9_.-]+\.(?:cpp|hpp|py|md|spec|adj))`")
 
 
 def console_blocks(text):
@@ -82,16 +83,26 @@ def check_output(chapter, number, command, expected, stdout):
     return True
 
 
+def missing_paths(text, repository):
+    """The file paths quoted in backticks that the repository does not hold."""
+    return sorted({path for path in CODE_PATH.findall(text)
+                   if not os.path.exists(os.path.join(repository, path))})
+
+
 def main():
     binary, repository, chapter = sys.argv[1:4]
     with open(chapter, encoding="utf-8") as f:
-        blocks = console_blocks(f.read())
+        text = f.read()
+    blocks = console_blocks(text)
+    missing = missing_paths(text, repository)
+    for path in missing:
+        print(f"{chapter}: names `{path}`, which the repository does not hold", file=sys.stderr)
     quoted = [c for block in blocks for c in commands(block)]
     if not quoted:
         raise SystemExit(f"{chapter}: no console block to check")
     env = dict(os.environ)
     env["PATH"] = os.path.dirname(os.path.abspath(binary)) + os.pathsep + env.get("PATH", "")
-    failures = 0
+    failures = len(missing)
     with tempfile.TemporaryDirectory(prefix="alidade-course-") as work:
         os.symlink(os.path.join(os.path.abspath(repository), "examples"),
                    os.path.join(work, "examples"))
