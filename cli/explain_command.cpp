@@ -14,6 +14,7 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -86,6 +87,12 @@ int explain_parameter(const io::StoredExplanationInput& input, const models::Blo
 
 int run_explain(const std::string& file, const std::vector<std::string>& what) {
   const io::StoredExplanationInput input = io::read_explanation_input(file);
+  if (!std::filesystem::exists(input.project))
+    throw models::InputError({file, 0},
+                             "the project this result names is not found from the current "
+                             "directory (it is named as it was given to adjust: run explain "
+                             "where adjust ran)",
+                             input.project);
   const models::Block block = io::parse_project(input.project);
   if (kind_named(what[0])) return explain_observation(input, block, observation_key(what));
   if (what.size() != 1)
