@@ -159,24 +159,24 @@ set_tests_properties("cli: test all strips' heading drifts jointly" PROPERTIES
   PASS_REGULAR_EXPRESSION "T = [0-9.]+, F\\(1 - 0\\.001; 8, 2933\\).*decision: ")
 
 # explain: an observation and a parameter of the calibration example's
-# result (written by the adjust test above, which this one follows), and an
-# unknown observation (bad input, exit status 1).
-set(calibration_result "${CMAKE_CURRENT_BINARY_DIR}/calibration.out/result.json")
+# result (the fixture calibration_result above), and an unknown observation
+# (bad input, exit status 1).
+set(explained_result "${tested_result_dir}/result.json")
 add_test(NAME "cli: explain a GPS observation of the calibration example"
-         COMMAND $<TARGET_FILE:alidade> explain "${calibration_result}" gps f1s1_01)
+         COMMAND $<TARGET_FILE:alidade> explain "${explained_result}" gps f1s1_01)
 set_tests_properties("cli: explain a GPS observation of the calibration example" PROPERTIES
-  DEPENDS "cli: adjust the calibration example"
+  FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "design-matrix row.*mount\\.m1\\.lever\\.z.*external reliability")
 add_test(NAME "cli: explain a parameter of the calibration example"
-         COMMAND $<TARGET_FILE:alidade> explain "${calibration_result}" mount.m1.lever.z)
+         COMMAND $<TARGET_FILE:alidade> explain "${explained_result}" mount.m1.lever.z)
 set_tests_properties("cli: explain a parameter of the calibration example" PROPERTIES
-  DEPENDS "cli: adjust the calibration example"
+  FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "estimate 1\\.2[0-9]+.*largest contributions.*gps f[12]")
 add_test(NAME "cli: explain rejects an unknown observation"
          COMMAND sh -c "\"$0\" explain \"$1\" gps nosuchphoto 2>&1; test $? -eq 1 && echo rejected"
-                 $<TARGET_FILE:alidade> "${calibration_result}")
+                 $<TARGET_FILE:alidade> "${explained_result}")
 set_tests_properties("cli: explain rejects an unknown observation" PROPERTIES
-  DEPENDS "cli: adjust the calibration example"
+  FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "result.json:0: no such observation in result.json.*rejected")
 
 # The course (docs/course): every command a chapter quotes in a ```console
