@@ -12,9 +12,13 @@ A chapter quotes a number only inside a fenced block of type `console`:
 Each `$ ` line is a command (run with `sh -c`, so pipes work); the lines
 after it, up to the next command or the end of the block, are its expected
 output. Every expected line must occur, in order, in the command's stdout,
-each as a substring of one output line after runs of blanks are collapsed
-(so column alignment does not matter); a line `...` stands for lines left
-out and is skipped. Every command must exit with status 0.
+each within one output line after runs of blanks are collapsed (so column
+alignment does not matter); a line `...` stands for lines left out and is
+skipped. Text must match exactly; a decimal number (one with a point or an
+exponent) matches a printed number that agrees with it to 1e-6 relative,
+so that the last of many printed digits (a residual of 9 significant
+digits, whose last digit is the rounding of six-digit coordinates) may
+differ between machines while every number keeps its six leading digits. Every command must exit with status 0.
 
 The commands of one chapter run one after the other in one fresh directory
 holding a symbolic link `examples` to the repository's examples, with
@@ -68,12 +72,38 @@ def collapse(line):
     return " ".join(line.split())
 
 
+DECIMAL = re.compile(r"[-+]?(?:\d+\.\d+(?:[eE][-+]?\d+)?|\d+[eE][-+]?\d+)")
+
+
+def line_pattern(expected):
+    """A regular expression for an expected line (its decimals captured) and the decimals."""
+    parts, numbers, position = [], [], 0
+    for match in DECIMAL.finditer(expected):
+        parts.append(re.escape(expected[position:match.start()]))
+        parts.append(r"([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?)")
+        numbers.append(float(match.group()))
+        position = match.end()
+    parts.append(re.escape(expected[position:]))
+    return re.compile("".join(parts)), numbers
+
+
+def line_matches(pattern, numbers, line):
+    for match in pattern.finditer(line):
+        try:
+            printed = [float(group) for group in match.groups()]
+        except ValueError:
+            continue
+        if all(abs(a - b) <= 1e-6 * max(abs(a), abs(b)) for a, b in zip(numbers, printed)):
+            return True
+    return False
+
+
 def check_output(chapter, number, command, expected, stdout):
     lines = [collapse(line) for line in stdout.splitlines()]
     position = 0
     for wanted in expected:
-        target = collapse(wanted)
-        while position < len(lines) and target not in lines[position]:
+        pattern, numbers = line_pattern(collapse(wanted))
+        while position < len(lines) and not line_matches(pattern, numbers, lines[position]):
             position += 1
         if position == len(lines):
             print(f"{chapter}:{number}: `{command}` no longer prints (in this order):\n"
