@@ -15,10 +15,11 @@ output. Every expected line must occur, in order, in the command's stdout,
 each within one output line after runs of blanks are collapsed (so column
 alignment does not matter); a line `...` stands for lines left out and is
 skipped. Text must match exactly; a decimal number (one with a point or an
-exponent) matches a printed number that agrees with it to 1e-6 relative,
-so that the last of many printed digits (a residual of 9 significant
-digits, whose last digit is the rounding of six-digit coordinates) may
-differ between machines while every number keeps its six leading digits. Every command must exit with status 0.
+exponent) matches a printed number that differs from it by at most one
+unit of its last quoted digit or 1e-8 of its value, whichever is larger:
+a number's eighth and later significant digits are rounding (the last of
+the 9 digits of a GPS residual is the rounding of six-digit coordinates)
+and may differ between machines. Every command must exit with status 0.
 
 The commands of one chapter run one after the other in one fresh directory
 holding a symbolic link `examples` to the repository's examples, with
@@ -75,13 +76,22 @@ def collapse(line):
 DECIMAL = re.compile(r"[-+]?(?:\d+\.\d+(?:[eE][-+]?\d+)?|\d+[eE][-+]?\d+)")
 
 
+def last_digit_unit(text):
+    """The value of one unit in the last digit of a decimal as written: 1e-4 for 1.0300."""
+    mantissa, _, exponent = text.lower().partition("e")
+    decimals = len(mantissa.partition(".")[2])
+    return 10.0 ** (int(exponent or 0) - decimals)
+
+
 def line_pattern(expected):
-    """A regular expression for an expected line (its decimals captured) and the decimals."""
+    """A regular expression for an expected line (its decimals captured), and
+    each decimal with its tolerance."""
     parts, numbers, position = [], [], 0
     for match in DECIMAL.finditer(expected):
         parts.append(re.escape(expected[position:match.start()]))
         parts.append(r"([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?)")
-        numbers.append(float(match.group()))
+        value = float(match.group())
+        numbers.append((value, max(last_digit_unit(match.group()), 1e-8 * abs(value))))
         position = match.end()
     parts.append(re.escape(expected[position:]))
     return re.compile("".join(parts)), numbers
@@ -93,7 +103,8 @@ def line_matches(pattern, numbers, line):
             printed = [float(group) for group in match.groups()]
         except ValueError:
             continue
-        if all(abs(a - b) <= 1e-6 * max(abs(a), abs(b)) for a, b in zip(numbers, printed)):
+        if all(abs(value - b) <= tolerance
+               for (value, tolerance), b in zip(numbers, printed)):
             return True
     return False
 
