@@ -7,6 +7,7 @@
 #include "cli/check_command.hpp"
 #include "cli/compare_command.hpp"
 #include "cli/export_command.hpp"
+#include "cli/explain_command.hpp"
 #include "cli/georeference_command.hpp"
 #include "cli/import_command.hpp"
 #include "cli/simulate_command.hpp"
@@ -20,6 +21,7 @@ void add_all_commands(CLI::App& app, Action& action) {
   add_check_command(app, action);
   add_compare_command(app, action);
   add_export_command(app, action);
+  add_explain_command(app, action);
   add_georeference_command(app, action);
   add_import_command(app, action);
   add_simulate_command(app, action);
