@@ -157,6 +157,23 @@ struct EstimateRequest {
   SourceLocation where;
 };
 
+// `fix NAME...`: a photo, a point or one of their components (photo.ID,
+// photo.ID.Y, point.ID, point.ID.Z) held at its given value; resolved by the
+// problem builder like EstimateRequest.
+struct FixRequest {
+  std::string name;
+  SourceLocation where;
+};
+
+// `datum free [points=all|ID,...]`: a free-network adjustment whose datum is
+// given by inner constraints on the chosen points (docs/adjustment.md, "Free
+// networks"); `points` empty means all points of the adjustment.
+struct FreeNetwork {
+  bool free = false;
+  std::vector<std::string> points;
+  SourceLocation where;
+};
+
 // The `sigma` record: per-component sigmas of the records that give none
 // (image x, y; gps and control in frame axes; imu roll, pitch, heading).
 struct DefaultSigmas {
@@ -196,6 +213,8 @@ struct Block {
   ImuDrift imu_drift;
   DatumTransfer datum;
   std::vector<EstimateRequest> estimates;
+  std::vector<FixRequest> fixes;
+  FreeNetwork free_network;
   DefaultSigmas sigmas;
   AdjustSettings adjust;
 };

@@ -1,10 +1,12 @@
 // Block -> lsq::Problem; see problem_builder.hpp.
 #include "models/problem_builder.hpp"
 
+#include "models/free_network.hpp"
 #include "models/observations/control_observation.hpp"
 #include "models/observations/gps_observation.hpp"
 #include "models/observations/image_observation.hpp"
 #include "models/observations/imu_observation.hpp"
+#include "models/photo_point_requests.hpp"
 
 #include <algorithm>
 #include <map>
@@ -62,6 +64,8 @@ class Builder {
     add_auxiliary_blocks();
     apply_estimate_requests();
     add_photos_and_points();
+    apply_photo_point_requests(block_, out_);
+    if (block_.free_network.free) hold_minimal_datum(block_, out_);
     add_groups();
     add_image_observations();
     add_gps_observations();
@@ -159,6 +163,7 @@ class Builder {
   void apply_estimate_requests() {
     auto& problem = out_.problem;
     for (const auto& request : block_.estimates) {
+      if (names_photo_or_point(request.name)) continue;  // photo_point_requests.hpp
       bool matched = false;
       for (lsq::BlockId b : auxiliary_)
         for (int c = 0; c < problem.block_size(b); ++c) {
@@ -172,7 +177,7 @@ class Builder {
         }
       if (!matched)
         throw InputError(request.where,
-                         "no auxiliary parameter of this name (photos and points are always free)",
+                         "no parameter of this name (docs/results.md)",
                          request.name);
     }
   }

@@ -1,8 +1,8 @@
 // From a block to an lsq::Problem, and the estimates back.
 //
 // Parameter blocks and their names (docs/results.md):
-//   photo.ID            X Y Z omega phi kappa         always free
-//   point.ID            X Y Z                         free, eliminated (Schur)
+//   photo.ID            X Y Z omega phi kappa         free, fixed or weighted
+//   point.ID            X Y Z                         free, fixed or weighted, eliminated (Schur)
 //   camera.ID           c x0 y0 k1 k2 k3 p1 p2        (Brown) or c x0 y0 b1..b12 (Ebner)
 //   mount.ID.lever      x y z
 //   mount.ID.boresight  omega phi kappa
@@ -18,6 +18,11 @@
 // components. Blocks the project does not use (drifts without a drift
 // record, say) are held fixed at zero and marked unreported.
 //
+// Photos and points are free unless `fix` or `estimate ... sigma.NAME=`
+// names them (models/photo_point_requests.hpp); with `datum free` one photo
+// and one coordinate of another are held as the minimal datum of the free
+// network (models/free_network.hpp).
+//
 // Observation groups (variance components), named by the kinds' descriptions
 // (models/observations/observation_kind.hpp): image.CAMERA per camera, gps,
 // imu, control. Check points and their image observations stay out of the
@@ -27,6 +32,7 @@
 
 #include "lsq/problem.hpp"
 #include "models/block.hpp"
+#include "models/free_network_datum.hpp"
 #include "models/observations/observation_kind.hpp"
 
 #include <vector>
@@ -52,6 +58,7 @@ struct BlockProblem {
   std::vector<lsq::ObservationId> control_observation;  // per point, -1 when none
   std::vector<lsq::GroupId> image_group;                // per camera
   lsq::GroupId gps_group = -1, imu_group = -1, control_group = -1;
+  FreeNetworkDatum free_network;  // `datum free`: its minimal datum and chosen points
 };
 
 // Throws InputError (with the record's location) for what cannot be

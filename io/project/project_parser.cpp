@@ -27,7 +27,7 @@ std::vector<RecordReader> all_records() {
   std::vector<RecordReader> all;
   for (const std::span<const RecordReader> file :
        {observation_records(), point_records(), sensor_records(), setting_records(),
-        estimate_records()})
+        estimate_records(), datum_records()})
     all.insert(all.end(), file.begin(), file.end());
   return all;
 }

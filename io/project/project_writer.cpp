@@ -187,6 +187,12 @@ void write_settings(const models::Block& block, std::ostream& out) {
     if (request.sigma) out << fmt::format(" sigma.{}={}", request.name, number(*request.sigma));
     out << '\n';
   }
+  for (const models::FixRequest& fix : block.fixes) out << "fix " << fix.name << '\n';
+  if (block.free_network.free) {
+    std::string points;
+    for (const std::string& id : block.free_network.points) points += (points.empty() ? "" : ",") + id;
+    out << "datum free points=" << (points.empty() ? "all" : points) << '\n';
+  }
   const models::GpsDrift& gps = block.gps_drift;
   if (gps.scope != models::DriftScope::none && (gps.shift || gps.velocity))
     out << fmt::format("gps_drift scope={} estimate={}\n", scope_name(gps.scope),

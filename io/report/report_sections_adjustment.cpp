@@ -67,6 +67,7 @@ void write_summary(const models::AdjustmentResult& r, std::ostream& out) {
   if (r.frame.kind == models::FrameKind::utm)
     frame += fmt::format(", zone {}{}", r.frame.utm_zone, r.frame.northern ? "N" : "S");
   out << fmt::format("{:<28}{}\n", "frame", frame);
+  if (!r.datum.empty()) out << fmt::format("{:<28}{}: {}\n", "datum", r.datum, r.datum_detail);
   const auto row = [&](const char* label, std::int64_t n) {
     out << fmt::format("{:<28}{:>12}\n", label, n);
   };

@@ -166,6 +166,7 @@ json result_json(const models::AdjustmentResult& result) {
           {"iterations", result.summary.iterations},
           {"sigma0", result.summary.sigma0},
           {"redundancy", result.summary.redundancy},
+          {"datum", {{"kind", result.datum}, {"detail", result.datum_detail}}},
           {"global_test",
            {{"statistic", test.statistic},
             {"lower", test.lower},

@@ -2,6 +2,7 @@
 // lsq/procedures in the order of the project's adjust record, plus the
 // photogrammetric rule on rejections (RayCount) and the records of the result.
 #include "models/pipeline/adjust_block.hpp"
+#include "models/pipeline/free_network_result.hpp"
 #include "models/pipeline/map_frame_result.hpp"
 #include "models/pipeline/result_assembly.hpp"
 
@@ -211,6 +212,7 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
   compute_approximations(block);
   models::BlockProblem built = models::build_problem(block);
   fill_counts(block, result);
+  describe_datum(block, built, result);
   result.settings = test_settings(block);
   result.block = std::move(block);
   const models::AdjustSettings& adjust = result.block.adjust;
@@ -222,7 +224,12 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
       run.adjustment.assessed() && (adjust.robust == models::Robust::off || reweight(run)) &&
       (!adjust.vce || estimate_variance_factors(run)) && (!adjust.snooping || snoop(run));
   result.summary = run.solves.summary;
-  if (assessed) fill_result(run, given_values);
+  explain_missing_datum(result.block, result.summary);
+  if (assessed) {
+    express_in_free_network_datum(built, given_values);
+    fill_result(run, given_values);
+    fill_free_network_parameters(built, solver_options(result.block, options), result);
+  }
   return result;
 }
 

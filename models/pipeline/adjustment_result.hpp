@@ -138,6 +138,9 @@ struct AdjustmentResult {
   std::int64_t photos = 0, points = 0, image_observations = 0, gps_observations = 0,
                imu_observations = 0, control_points = 0, check_points = 0;
   lsq::SolverSummary summary;  // convergence, iterations, log, sigma0, redundancy
+  // How the datum is defined: "free", "fixed", "weighted", "observed" or
+  // "none", and in words (models/pipeline/free_network_result.hpp).
+  std::string datum, datum_detail;
   lsq::TestSettings settings;
   lsq::GlobalTest global_test;
   std::vector<GroupResult> groups;
