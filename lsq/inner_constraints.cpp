@@ -44,7 +44,8 @@ Eigen::VectorXd solve_full(const Problem& problem, const LinearizedSystem& syste
     Eigen::Vector3d rhs = g.segment<3>(offset);
     for (int k = 0; k < ne.point_slot_count(p); ++k) {
       const int r = ne.point_slot_reduced(p, k);
-      rhs -= ne.point_coupling(p, k).transpose() * reduced.segment(S.block_start(r), S.block_size(r));
+      rhs -=
+          ne.point_coupling(p, k).transpose() * reduced.segment(S.block_start(r), S.block_size(r));
     }
     x.segment<3>(offset) = ne.point_C_inverse(p) * rhs;
   }

@@ -18,19 +18,19 @@ constexpr int kDirections = 7;
 void require_free_network(const Block& block) {
   const SourceLocation& where = block.free_network.where;
   if (block.frame.kind != FrameKind::local)
-    throw InputError(where, "datum free needs frame local (a similarity of the object space "
-                            "leaves every observation unchanged only there)");
-  const bool control = std::any_of(block.points.begin(), block.points.end(), [](const Point& p) {
-    return p.kind == PointKind::control;
-  });
+    throw InputError(where,
+                     "datum free needs frame local (a similarity of the object space "
+                     "leaves every observation unchanged only there)");
+  const bool control = std::any_of(block.points.begin(), block.points.end(),
+                                   [](const Point& p) { return p.kind == PointKind::control; });
   if (!block.gps.empty() || !block.imu.empty() || control)
-    throw InputError(where, "datum free with GPS, IMU or control observations: they define the "
-                            "datum (remove the datum record)");
+    throw InputError(where,
+                     "datum free with GPS, IMU or control observations: they define the "
+                     "datum (remove the datum record)");
   if (!block.fixes.empty())
     throw InputError(block.fixes.front().where, "fix together with datum free: choose one datum",
                      block.fixes.front().name);
-  if (block.photos.size() < 2)
-    throw InputError(where, "datum free needs at least 2 photos");
+  if (block.photos.size() < 2) throw InputError(where, "datum free needs at least 2 photos");
 }
 
 Eigen::Vector3d position(const lsq::Problem& problem, lsq::BlockId b) {
@@ -142,7 +142,8 @@ Eigen::MatrixXd datum_directions(const BlockProblem& built) {
 std::vector<bool> chosen_components(const BlockProblem& built) {
   std::vector<bool> chosen(static_cast<std::size_t>(built.problem.parameter_count()), false);
   for (const lsq::BlockId b : built.free_network.points)
-    for (int c = 0; c < 3; ++c) chosen[static_cast<std::size_t>(built.problem.offset(b) + c)] = true;
+    for (int c = 0; c < 3; ++c)
+      chosen[static_cast<std::size_t>(built.problem.offset(b) + c)] = true;
   return chosen;
 }
 
@@ -170,8 +171,8 @@ void move_to_inner_constraint_datum(BlockProblem& built, const Eigen::VectorXd& 
     // The angle nearest the adjusted one (opk_from_rotation returns omega
     // and kappa in (-pi, pi]).
     for (int c = 0; c < 3; ++c)
-      v[3 + c] = opk[c] + 2 * std::numbers::pi *
-                              std::round((v[3 + c] - opk[c]) / (2 * std::numbers::pi));
+      v[3 + c] =
+          opk[c] + 2 * std::numbers::pi * std::round((v[3 + c] - opk[c]) / (2 * std::numbers::pi));
   }
 }
 

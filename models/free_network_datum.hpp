@@ -13,10 +13,10 @@
 namespace alidade::models {
 
 struct FreeNetworkDatum {
-  int directions = 0;                                // 0: not a free network; else 7
-  std::vector<lsq::BlockId> points;                  // the chosen points' blocks
-  std::vector<std::pair<lsq::BlockId, int>> held;    // the minimal datum: photo A, one of B
-  bool all_points = true;                            // points=all
+  int directions = 0;                              // 0: not a free network; else 7
+  std::vector<lsq::BlockId> points;                // the chosen points' blocks
+  std::vector<std::pair<lsq::BlockId, int>> held;  // the minimal datum: photo A, one of B
+  bool all_points = true;                          // points=all
 };
 
 }  // namespace alidade::models

@@ -1,6 +1,8 @@
 // Photo and point requests of `estimate` and `fix`; see photo_point_requests.hpp.
 #include "models/photo_point_requests.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -16,12 +18,14 @@ struct Target {
 class Requests {
  public:
   Requests(const Block& block, BlockProblem& built) : block_(block), built_(built) {
+    const bool any =
+        !block.fixes.empty() ||
+        std::any_of(block.estimates.begin(), block.estimates.end(),
+                    [](const EstimateRequest& r) { return names_photo_or_point(r.name); });
+    if (!any) return;
     for (const auto* list : {&built.photo, &built.point})
       for (const lsq::BlockId b : *list)
         if (b >= 0) block_of_name_.emplace(built.problem.block_name(b), b);
-    const auto n = static_cast<std::size_t>(built.problem.parameter_count());
-    fixed_at_.resize(n);
-    estimated_at_.resize(n);
   }
 
   void apply() {
@@ -65,8 +69,7 @@ class Requests {
     const Target target = resolve(request.name, request.where);
     lsq::Problem& problem = built_.problem;
     for (const int c : components(target)) {
-      const auto k = static_cast<std::size_t>(problem.offset(target.block) + c);
-      estimated_at_[k] = request.where;
+      estimated_at_.emplace(problem.offset(target.block) + c, request.where);
       if (request.sigma)
         problem.set_component_prior(target.block, c, problem.values(target.block)[c],
                                     *request.sigma);
@@ -77,14 +80,14 @@ class Requests {
     const Target target = resolve(request.name, request.where);
     lsq::Problem& problem = built_.problem;
     for (const int c : components(target)) {
-      const auto k = static_cast<std::size_t>(problem.offset(target.block) + c);
+      const std::int64_t k = problem.offset(target.block) + c;
       const std::string full = problem.component_name(target.block, c);
-      if (estimated_at_[k])
-        throw InputError(request.where, "fixed here but estimated at " + at(*estimated_at_[k]),
+      if (const auto estimated = estimated_at_.find(k); estimated != estimated_at_.end())
+        throw InputError(request.where, "fixed here but estimated at " + at(estimated->second),
                          full);
-      if (fixed_at_[k])
-        throw InputError(request.where, "fixed twice, first at " + at(*fixed_at_[k]), full);
-      fixed_at_[k] = request.where;
+      if (const auto fixed = fixed_at_.find(k); fixed != fixed_at_.end())
+        throw InputError(request.where, "fixed twice, first at " + at(fixed->second), full);
+      fixed_at_.emplace(k, request.where);
       problem.set_component_state(target.block, c, lsq::ComponentState::fixed);
     }
   }
@@ -92,7 +95,8 @@ class Requests {
   const Block& block_;
   BlockProblem& built_;
   std::unordered_map<std::string, lsq::BlockId> block_of_name_;
-  std::vector<std::optional<SourceLocation>> fixed_at_, estimated_at_;  // per lsq component
+  // Where each requested lsq component (by offset) was fixed or estimated.
+  std::unordered_map<std::int64_t, SourceLocation> fixed_at_, estimated_at_;
 };
 
 }  // namespace

@@ -176,8 +176,7 @@ class Builder {
             problem.set_component_state(b, c, lsq::ComponentState::free);
         }
       if (!matched)
-        throw InputError(request.where,
-                         "no parameter of this name (docs/results.md)",
+        throw InputError(request.where, "no parameter of this name (docs/results.md)",
                          request.name);
     }
   }

@@ -190,7 +190,8 @@ void write_settings(const models::Block& block, std::ostream& out) {
   for (const models::FixRequest& fix : block.fixes) out << "fix " << fix.name << '\n';
   if (block.free_network.free) {
     std::string points;
-    for (const std::string& id : block.free_network.points) points += (points.empty() ? "" : ",") + id;
+    for (const std::string& id : block.free_network.points)
+      points += (points.empty() ? "" : ",") + id;
     out << "datum free points=" << (points.empty() ? "all" : points) << '\n';
   }
   const models::GpsDrift& gps = block.gps_drift;

@@ -23,7 +23,7 @@ std::string free_network_detail(const Block& block, const BlockProblem& built) {
   const std::string on = built.free_network.all_points
                              ? "all " + std::to_string(built.free_network.points.size()) + " points"
                              : "the points " + listed(block.free_network.points);
-  return "free network: inner constraints (3 translations, 3 rotations, scale) on " + on +
+  return "inner constraints (3 translations, 3 rotations, scale) on " + on +
          ", minimum trace of their covariance";
 }
 
@@ -41,9 +41,8 @@ std::vector<std::string> weighted_photos_and_points(const BlockProblem& built) {
 
 void describe_datum(const Block& block, const BlockProblem& built, AdjustmentResult& result) {
   const std::vector<std::string> weighted = weighted_photos_and_points(built);
-  const bool control = std::any_of(block.points.begin(), block.points.end(), [](const Point& p) {
-    return p.kind == PointKind::control;
-  });
+  const bool control = std::any_of(block.points.begin(), block.points.end(),
+                                   [](const Point& p) { return p.kind == PointKind::control; });
   std::vector<std::string> fixed;
   for (const FixRequest& fix : block.fixes) fixed.push_back(fix.name);
   if (built.free_network.directions > 0) {

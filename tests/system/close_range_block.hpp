@@ -73,9 +73,10 @@ inline models::Block close_range_block(bool self_calibration, unsigned seed = 7)
     photo.id = "P" + std::to_string(p);
     photo.mount = 0;
     const double deg = std::numbers::pi / 180;
-    photo.eo = std::array<double, 6>{centre.x() + 0.03 * gauss(rng), centre.y() + 0.03 * gauss(rng),
-                                     centre.z() + 0.03 * gauss(rng), opk.x() + 0.2 * deg * gauss(rng),
-                                     opk.y() + 0.2 * deg * gauss(rng), opk.z() + 0.2 * deg * gauss(rng)};
+    photo.eo =
+        std::array<double, 6>{centre.x() + 0.03 * gauss(rng),   centre.y() + 0.03 * gauss(rng),
+                              centre.z() + 0.03 * gauss(rng),   opk.x() + 0.2 * deg * gauss(rng),
+                              opk.y() + 0.2 * deg * gauss(rng), opk.z() + 0.2 * deg * gauss(rng)};
     block.photos.push_back(photo);
     for (int q = 0; q < 40; ++q) {
       const Eigen::Vector3d u = r.transpose() * (truth[q] - centre);

@@ -52,7 +52,8 @@ TEST_CASE("datum requests: contradictions and unknown names name the record", "[
   const Block base = testing::close_range_block(false);
   Block unknown = base;
   unknown.fixes = {{"photo.P99", kFixLine}};
-  CHECK_THAT(build_error(unknown), Catch::Contains("block.adj:12:") && Catch::Contains("photo.P99"));
+  CHECK_THAT(build_error(unknown),
+             Catch::Contains("block.adj:12:") && Catch::Contains("photo.P99"));
   Block component = base;
   component.fixes = {{"point.p1.W", kFixLine}};
   CHECK_THAT(build_error(component), Catch::Contains("unknown component"));

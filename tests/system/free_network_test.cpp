@@ -47,8 +47,8 @@ std::map<std::string, ParameterResult> parameters_by_name(const AdjustmentResult
 // to those blocks, from the observation models' Jacobians.
 struct DenseNormals {
   Eigen::MatrixXd N;
-  std::vector<std::string> names;         // per column
-  std::map<lsq::BlockId, int> first;      // per photo/point block: its first column
+  std::vector<std::string> names;     // per column
+  std::map<lsq::BlockId, int> first;  // per photo/point block: its first column
 };
 
 DenseNormals dense_normals(const BlockProblem& built) {
@@ -58,7 +58,8 @@ DenseNormals dense_normals(const BlockProblem& built) {
   for (const auto* list : {&built.photo, &built.point})
     for (const lsq::BlockId b : *list) {
       out.first[b] = n;
-      for (int c = 0; c < problem.block_size(b); ++c) out.names.push_back(problem.component_name(b, c));
+      for (int c = 0; c < problem.block_size(b); ++c)
+        out.names.push_back(problem.component_name(b, c));
       n += problem.block_size(b);
     }
   out.N = Eigen::MatrixXd::Zero(n, n);
@@ -240,10 +241,9 @@ TEST_CASE("free network: inner-constraint covariance, S-transformation and minim
   alidade_trace /= r_free.summary.sigma0 * r_free.summary.sigma0;
   const double minimum = point_trace(dense, Q_points);
   CHECK(alidade_trace == Approx(minimum).epsilon(kSigmaAgreement));
-  const Eigen::MatrixXd S_other =
-      s_transformation(G0, selection(dense, {"photo.P0.X", "photo.P0.Y", "photo.P0.Z",
-                                             "photo.P0.omega", "photo.P0.phi", "photo.P0.kappa",
-                                             "photo.P4.X"}));
+  const Eigen::MatrixXd S_other = s_transformation(
+      G0, selection(dense, {"photo.P0.X", "photo.P0.Y", "photo.P0.Z", "photo.P0.omega",
+                            "photo.P0.phi", "photo.P0.kappa", "photo.P4.X"}));
   const Eigen::MatrixXd S_all = s_transformation(G0, inner_constraint_rows(dense, G0, "all"));
   for (const Eigen::MatrixXd* S : {&S_fixed, &S_other, &S_all}) {
     const double trace = point_trace(dense, *S * Q_points * S->transpose());
@@ -286,6 +286,7 @@ TEST_CASE("free network: a block without a datum names datum free and fix", "[sy
   const AdjustmentResult result =
       adjust_block(testing::close_range_block(/*self_calibration=*/false), options);
   CHECK(result.summary.termination == lsq::Termination::rank_deficient);
-  CHECK_THAT(result.summary.message, Catch::Contains("datum free") && Catch::Contains("fix photo."));
+  CHECK_THAT(result.summary.message,
+             Catch::Contains("datum free") && Catch::Contains("fix photo."));
   CHECK(result.datum == "none");
 }

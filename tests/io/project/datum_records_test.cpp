@@ -52,8 +52,7 @@ TEST_CASE("datum records: fix and datum free are read and written back", "[proje
   CHECK(again.free_network.points == block.free_network.points);
 }
 
-TEST_CASE("datum records: photo and point priors are read per component in SI units",
-          "[project]") {
+TEST_CASE("datum records: photo and point priors are read per component in SI units", "[project]") {
   const auto block = parse_project_text(
       "estimate photo.1001 sigma.photo.1001=1,1,2m,10,10,20arcsec\n"
       "estimate point.p7 sigma.point.p7=5mm\n",
@@ -68,8 +67,7 @@ TEST_CASE("datum records: photo and point priors are read per component in SI un
   CHECK(*block.estimates[8].sigma == Approx(0.005));
 }
 
-TEST_CASE("datum records: malformed fix and datum records name their line and token",
-          "[project]") {
+TEST_CASE("datum records: malformed fix and datum records name their line and token", "[project]") {
   const std::string wrong_name = error_of("title x\nfix camera.cam.c\n");
   CHECK(wrong_name.find("t.adj:2:") != std::string::npos);
   CHECK(wrong_name.find("camera.cam.c") != std::string::npos);
