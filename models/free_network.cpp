@@ -4,6 +4,7 @@
 #include "models/geometry/rotation.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,22 @@ void require_free_network(const Block& block) {
 Eigen::Vector3d position(const lsq::Problem& problem, lsq::BlockId b) {
   const auto v = problem.values(b);
   return {v[0], v[1], v[2]};
+}
+
+// The inner constraints need G^T W G regular: at least 3 chosen points, not
+// on a line (the rotation about that line would be free).
+void require_spread(const BlockProblem& built, const SourceLocation& where) {
+  const auto& points = built.free_network.points;
+  Eigen::Matrix3Xd x(3, points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) x.col(k) = position(built.problem, points[k]);
+  const Eigen::Matrix3Xd centred = x.colwise() - x.rowwise().mean();
+  // Spread below 1e-6 of the largest (a micrometre over a metre) counts as none.
+  constexpr double kFlat = 1e-6;
+  const Eigen::Vector3d spread = Eigen::JacobiSVD<Eigen::Matrix3Xd>(centred).singularValues();
+  if (points.size() < 3 || !(spread[1] > kFlat * spread[0]))
+    throw InputError(where,
+                     "datum free points=: the inner constraints need at least 3 points "
+                     "not on a line");
 }
 
 void choose_points(const Block& block, BlockProblem& built) {
@@ -121,6 +138,7 @@ void hold_minimal_datum(const Block& block, BlockProblem& built) {
                          "datum free together with a weighted point: choose one datum",
                          built.problem.component_name(p, c));
   choose_points(block, built);
+  require_spread(built, block.free_network.where);
   built.free_network.directions = kDirections;
   hold_photos(built, block.free_network.where);
 }

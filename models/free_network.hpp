@@ -35,8 +35,9 @@ namespace alidade::models {
 
 // Throws InputError at the datum record when the block is not a free
 // network (GPS, IMU or control observations, another frame than local,
-// `fix` or weighted photos and points, fewer than 2 photos), or a listed
-// point is unknown or not adjusted.
+// `fix` or weighted photos and points, fewer than 2 photos), a listed point
+// is unknown or not adjusted, or the chosen points are fewer than 3 or on a
+// line.
 void hold_minimal_datum(const Block& block, BlockProblem& built);
 
 Eigen::MatrixXd datum_directions(const BlockProblem& built);

@@ -83,6 +83,10 @@ TEST_CASE("datum requests: datum free refuses what defines a datum", "[system][d
   Block unknown_point = base;
   unknown_point.free_network.points = {"p1", "q9"};
   CHECK_THAT(build_error(unknown_point), Catch::Contains("q9"));
+  Block two_points = base;
+  two_points.free_network.points = {"p1", "p2"};
+  CHECK_THAT(build_error(two_points),
+             Catch::Contains("block.adj:20:") && Catch::Contains("at least 3 points"));
   Block utm = base;
   utm.frame.kind = FrameKind::utm;
   CHECK_THAT(build_error(utm), Catch::Contains("frame local"));
