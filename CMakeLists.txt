@@ -34,6 +34,7 @@ add_subdirectory(lsq)
 add_subdirectory(models)
 add_subdirectory(io)
 add_subdirectory(cli)
+include(alidade_install)
 
 if(ALIDADE_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)

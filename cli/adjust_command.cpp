@@ -2,10 +2,10 @@
 #include "cli/adjust_command.hpp"
 #include "cli/factorization_option.hpp"
 #include "cli/iteration_remark.hpp"
+#include "cli/output_directory.hpp"
 #include "cli/run_guarded.hpp"
 #include "cli/thread_count.hpp"
 
-#include "io/files/atomic_file.hpp"
 #include "io/project/project_parser.hpp"
 #include "io/report/report_text.hpp"
 #include "io/report/residuals_csv.hpp"
@@ -49,15 +49,12 @@ void warn_about_variance_components(const models::VarianceComponentResult& vce) 
                vce.rounds, 100 * vce.largest_change);
 }
 
-void write_outputs(const models::AdjustmentResult& result, const std::filesystem::path& directory) {
-  std::filesystem::create_directories(directory);
-  io::write_file_atomically(directory / "result.json",
-                            [&](std::ostream& out) { io::write_result_json(result, out); });
-  io::write_file_atomically(directory / "residuals.csv",
-                            [&](std::ostream& out) { io::write_residuals_csv(result, out); });
-  io::write_file_atomically(directory / "report.txt",
-                            [&](std::ostream& out) { io::write_report(result, out); });
-  io::write_plots(result, directory);
+// The output set of an adjustment (docs/command-line.md, "Output files").
+void write_outputs(const models::AdjustmentResult& result, io::OutputSet& set) {
+  set.write("result.json", [&](std::ostream& out) { io::write_result_json(result, out); });
+  set.write("residuals.csv", [&](std::ostream& out) { io::write_residuals_csv(result, out); });
+  set.write("report.txt", [&](std::ostream& out) { io::write_report(result, out); });
+  set.write_into([&](const std::filesystem::path& into) { io::write_plots(result, into); });
 }
 
 int run_adjust(const AdjustArguments& arguments) {
@@ -66,21 +63,25 @@ int run_adjust(const AdjustArguments& arguments) {
       arguments.out.empty() ? std::filesystem::path(arguments.project).replace_extension(".out")
                             : std::filesystem::path(arguments.out);
   models::AdjustmentResult result;
+  OutputDirectory outputs("adjust", directory);
   const auto adjust = [&] {
     models::AdjustOptions options;
     options.project = arguments.project;
     options.threads = threads;
     options.factorization = arguments.factorization;
     options.on_iteration = print_iteration;
-    result = models::adjust_block(io::parse_project(arguments.project), options);
+    models::Block block = io::parse_project(arguments.project);
+    outputs.prepare();  // an unwritable directory is found before the adjustment runs
+    result = models::adjust_block(std::move(block), options);
     return kSuccess;
   };
   const auto write = [&] {
-    write_outputs(result, directory);
+    write_outputs(result, outputs.set());
+    outputs.commit();
     return kSuccess;
   };
   if (const int status = run_guarded("adjust", adjust); status != kSuccess) return status;
-  if (const int status = run_guarded("adjust", write, kNotSolved); status != kSuccess)
+  if (const int status = run_guarded("adjust", write); status != kSuccess)
     return status;
   fmt::print("sigma0 {:.4f}, redundancy {}, {} iterations; written to {}\n", result.summary.sigma0,
              result.summary.redundancy, result.summary.iterations, directory.string());

@@ -1,19 +1,33 @@
 // The `alidade` command: sub-commands over the adjustment engine.
-// Exit status: 0 success, 1 bad input, 2 not solvable / not converged.
+// Exit status: 0 success, 1 bad input or a malformed command line, 2 not
+// solvable / not converged, 3 the outputs could not be written.
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
+#include "cli/interrupts.hpp"
+#include "cli/usage_error.hpp"
 #include "lsq/memory_policy.hpp"
 
 #include <iostream>
 
 int main(int argc, char** argv) {
+  alidade::cli::handle_interrupts();
   alidade::lsq::keep_freed_memory();
-  CLI::App app{"alidade: sparse least-squares adjustment for photogrammetry and geodesy"};
+  CLI::App app{"alidade: sparse least-squares adjustment for photogrammetry and geodesy",
+               "alidade"};
   app.set_version_flag("--version", "alidade 0.1.0");
   app.require_subcommand(1);
+  app.footer(
+      "Exit status: 0 success; 1 bad input or a malformed command line; 2 not solved (not\n"
+      "converged, rank deficient); 3 the outputs could not be written (the previous ones are\n"
+      "kept). An interrupted run (SIGINT, SIGTERM) ends by its signal and writes nothing.\n"
+      "Every sub-command takes --help.");
   alidade::cli::Action action;
   alidade::cli::add_all_commands(app, action);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return alidade::cli::report_parse_error(app, error);
+  }
   try {
     return action ? action() : alidade::cli::kSuccess;
   } catch (const std::exception& error) {

@@ -1,6 +1,7 @@
 // The errors of a sub-command's step as its exit status; see run_guarded.hpp.
 #include "cli/run_guarded.hpp"
 
+#include "io/files/output_error.hpp"
 #include "models/input_error.hpp"
 
 #include <fmt/core.h>
@@ -16,6 +17,9 @@ int run_guarded(std::string_view command, const std::function<int()>& step,
   } catch (const models::InputError& error) {
     fmt::print(stderr, "alidade {}: {}\n", command, error.what());
     return kBadInput;
+  } catch (const io::OutputError& error) {
+    fmt::print(stderr, "alidade {}: {}\n", command, error.what());
+    return kNotWritten;
   } catch (const std::exception& error) {
     if (!other_errors) throw;
     fmt::print(stderr, "alidade {}: {}\n", command, error.what());

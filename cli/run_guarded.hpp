@@ -3,10 +3,11 @@
 // run_guarded(command, step) runs `step` and returns the exit status it
 // returns. A models::InputError it throws (bad input: a file, a value, a
 // name) is printed on stderr as "alidade COMMAND: message" and gives
-// kBadInput. Any other std::exception gives `other_errors` with the same
-// message when that is set (the steps that write output files, whose
-// failures are std::runtime_error), and otherwise passes on to main(),
-// which prints "alidade: message" and exits with kNotSolved.
+// kBadInput. An io::OutputError (an output that cannot be written: its
+// file and the system's reason) is printed the same way and gives
+// kNotWritten. Any other std::exception gives `other_errors` with the same
+// message when that is set, and otherwise passes on to main(), which
+// prints "alidade: message" and exits with kNotSolved.
 #pragma once
 
 #include "cli/command.hpp"

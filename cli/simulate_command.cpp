@@ -1,8 +1,8 @@
 // The `simulate` sub-command (see simulate_command.hpp).
 #include "cli/simulate_command.hpp"
+#include "cli/output_directory.hpp"
 #include "cli/run_guarded.hpp"
 
-#include "io/files/atomic_file.hpp"
 #include "io/formats/simulation_spec.hpp"
 #include "io/formats/truth_json.hpp"
 #include "io/project/project_writer.hpp"
@@ -31,20 +31,23 @@ int run_simulate(const SimulateArguments& arguments) {
     return kSuccess;
   };
   const std::filesystem::path directory(arguments.out);
+  OutputDirectory outputs("simulate", directory);
   const auto write = [&] {
-    std::filesystem::create_directories(directory);
-    io::write_file_atomically(directory / "project.adj", [&](std::ostream& out) {
+    outputs.prepare();
+    io::OutputSet& set = outputs.set();
+    set.write("project.adj", [&](std::ostream& out) {
       out << "# simulated by `alidade simulate " << arguments.spec << "`\n";
       io::write_project(simulated.block, out);
     });
-    io::write_file_atomically(directory / "truth.json", [&](std::ostream& out) {
+    set.write("truth.json", [&](std::ostream& out) {
       out << io::truth_json(simulated, request.spec.seed).dump(2) << '\n';
     });
+    outputs.commit();
     return kSuccess;
   };
   if (const int status = run_guarded("simulate", simulate); status != kSuccess) return status;
   io::apply_request(request, simulated.block);
-  if (const int status = run_guarded("simulate", write, kBadInput); status != kSuccess)
+  if (const int status = run_guarded("simulate", write); status != kSuccess)
     return status;
   fmt::print("{} photos, {} points, {} image observations; written to {}\n",
              simulated.block.photos.size(), simulated.block.points.size(),

@@ -1,6 +1,7 @@
 // The one exception type for bad user input: it carries where (file and
 // line, when known) and the offending token, and formats as
 //     FILE:LINE: MESSAGE (got 'TOKEN')
+// or FILE: MESSAGE when there is no line (a file read whole, a JSON file).
 // Programming errors are assertions, never InputError.
 #pragma once
 
@@ -11,7 +12,7 @@ namespace alidade::models {
 
 struct SourceLocation {
   std::string file;  // as given on the command line or in `include`
-  int line = 0;      // 1-based; 0 when not from a file
+  int line = 0;      // 1-based; 0 when there is no line
 };
 
 class InputError : public std::runtime_error {
@@ -28,7 +29,11 @@ class InputError : public std::runtime_error {
   static std::string format(const SourceLocation& where, const std::string& message,
                             const std::string& token) {
     std::string text;
-    if (!where.file.empty()) text += where.file + ":" + std::to_string(where.line) + ": ";
+    if (!where.file.empty()) {
+      text += where.file;
+      if (where.line > 0) text.append(":").append(std::to_string(where.line));
+      text += ": ";
+    }
     text += message;
     if (!token.empty())
       text += " (got '" + (token.size() > 60 ? token.substr(0, 60) + "..." : token) + "')";

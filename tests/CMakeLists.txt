@@ -30,6 +30,7 @@ alidade_test_suite(alidade_system_tests system alidade::io)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+add_subdirectory(install)
 
 # The layers' include graph points down (docs/architecture.md); the fixture
 # with an upward include shows that the check fails when it should.

@@ -1,12 +1,11 @@
 #include "io/report/svg_plots_canvas.hpp"
+#include "io/files/atomic_file.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
-#include <system_error>
 
 namespace alidade::io::svg {
 
@@ -156,20 +155,7 @@ std::string Document::str() const {
 }
 
 void write_atomic(const std::filesystem::path& file, const std::string& content) {
-  auto temporary = file;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, file, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + file.string());
-  }
+  write_file_atomically(file, [&](std::ostream& out) { out << content; });
 }
 
 }  // namespace alidade::io::svg

@@ -51,7 +51,8 @@ class Document {
   std::string body_;
 };
 
-// Writes `content` to `file` through a temporary name in the same folder and a rename.
+// Writes `content` to `file` through a temporary name in the same folder and
+// a rename (io/files/atomic_file.hpp); throws io::OutputError.
 void write_atomic(const std::filesystem::path& file, const std::string& content);
 
 }  // namespace alidade::io::svg

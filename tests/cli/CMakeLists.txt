@@ -157,3 +157,39 @@ add_test(NAME "cli: test all strips' heading drifts jointly"
 set_tests_properties("cli: test all strips' heading drifts jointly" PROPERTIES
   FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "T = [0-9.]+, F\\(1 - 0\\.001; 8, 2933\\).*decision: ")
+
+# The output directory replaced as one set (docs/command-line.md, "Output
+# files"): killed at many points of writing, interrupted, on a full file
+# system, unwritable (tests/cli/output_set_test.py says what each checks).
+# Status 77: skipped (mount not permitted).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  foreach(mode kill signal full-disk unwritable)
+    set(name "cli: output set (${mode})")
+    add_test(NAME "${name}"
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/output_set_test.py
+                     $<TARGET_FILE:alidade> ${CMAKE_CURRENT_BINARY_DIR}/output-set ${mode})
+    set_tests_properties("${name}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                         RESOURCE_LOCK output_set)
+  endforeach()
+else()
+  message(STATUS "cli tests: no Python 3, the output-set tests are skipped")
+endif()
+
+# A malformed command line exits with status 1 and the sub-command's usage line.
+foreach(case "adjust" "adjust --no-such-option x.adj" "adjust a.adj b.adj" "no-such-command"
+        "adjust x.adj --threads -1")
+  add_test(NAME "cli: usage error '${case}'"
+           COMMAND sh -c "\"$0\" $1 2>&1; echo \"status $?\"" $<TARGET_FILE:alidade> "${case}")
+  set_tests_properties("cli: usage error '${case}'" PROPERTIES
+    PASS_REGULAR_EXPRESSION "\nUsage: alidade[a-z ]* \\[OPTIONS\\].*Run with --help for more information\\.\nstatus 1\n$")
+endforeach()
+
+# A result.json has no lines: its errors name the file without ':0:'.
+add_test(NAME "cli: errors in a result.json name the file without a line"
+         COMMAND sh -c "\"$0\" test \"$1\" mount.m1.nonexistent=0 2>&1"
+                 $<TARGET_FILE:alidade> "${tested_result_dir}/result.json")
+set_tests_properties("cli: errors in a result.json name the file without a line" PROPERTIES
+  FIXTURES_REQUIRED calibration_result
+  PASS_REGULAR_EXPRESSION "tested\\.out/result\\.json: no auxiliary parameter"
+  FAIL_REGULAR_EXPRESSION ":0:")

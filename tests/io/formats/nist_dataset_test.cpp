@@ -137,6 +137,6 @@ TEST_CASE("nist_dataset: bad input errors name the file and line") {
   }
   SECTION("a file that cannot be opened") {
     REQUIRE_THROWS_WITH(read_nist_dataset("/nonexistent/Misra1a.dat"),
-                        Contains("/nonexistent/Misra1a.dat:0: cannot open"));
+                        Contains("/nonexistent/Misra1a.dat: cannot open"));
   }
 }
