@@ -1,8 +1,12 @@
-// SIGINT and SIGTERM (see interrupts.hpp).
+// SIGINT and SIGTERM (see interrupts.hpp). The libraries start threads of
+// their own before main() (OpenBLAS), so a signal may arrive on any thread:
+// its handler writes the signal number to a pipe, and a thread of ours
+// reads it and does the work that a handler may not.
 #include "cli/interrupts.hpp"
 
-#include <pthread.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <mutex>
@@ -13,42 +17,41 @@ namespace {
 
 std::mutex cleanup_mutex;
 std::function<void(int)> registered_cleanup;
+int signal_pipe[2] = {-1, -1};
 
-sigset_t interrupt_signals() {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  return signals;
+// The handler only passes the signal on: write(2) is async-signal-safe.
+extern "C" void forward_signal(int signal) {
+  const unsigned char number = static_cast<unsigned char>(signal);
+  [[maybe_unused]] const ssize_t written = ::write(signal_pipe[1], &number, 1);
 }
 
-// The signal's default action on this thread (the only one where it is unblocked).
+// The signal's default action, from this thread.
 [[noreturn]] void end_by(int signal) {
   ::signal(signal, SIG_DFL);
-  sigset_t only;
-  sigemptyset(&only);
-  sigaddset(&only, signal);
-  pthread_sigmask(SIG_UNBLOCK, &only, nullptr);
   ::raise(signal);
   std::_Exit(128 + signal);
 }
 
 void wait_for_interrupts() {
-  const sigset_t signals = interrupt_signals();
-  int signal = 0;
-  while (sigwait(&signals, &signal) != 0) {
+  unsigned char number = 0;
+  while (::read(signal_pipe[0], &number, 1) != 1) {
   }
   const std::lock_guard lock(cleanup_mutex);  // held until the end: no new cleanup starts
-  if (registered_cleanup) registered_cleanup(signal);
-  end_by(signal);
+  if (registered_cleanup) registered_cleanup(number);
+  end_by(number);
 }
 
 }  // namespace
 
 void handle_interrupts() {
-  const sigset_t signals = interrupt_signals();
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  if (::pipe2(signal_pipe, O_CLOEXEC) != 0) return;  // then the signals keep their default
   std::thread(wait_for_interrupts).detach();
+  struct sigaction action {};
+  action.sa_handler = forward_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
 }
 
 InterruptCleanup::InterruptCleanup(std::function<void(int)> cleanup) {

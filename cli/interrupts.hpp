@@ -1,9 +1,8 @@
-// SIGINT and SIGTERM (docs/command-line.md, "Interrupting a run").
+// SIGINT and SIGTERM (docs/command-line.md, "Exit status").
 //
 // main() calls handle_interrupts() before anything else: both signals are
-// blocked in every thread (the adjustment's threads inherit the mask) and
-// waited for on a thread of their own. When one arrives, the cleanup of the
-// live InterruptCleanup runs with the signal number (a command removes its
+// caught and handed to a thread of their own. When one arrives, the
+// cleanup of the live InterruptCleanup runs with the signal number (a command removes its
 // partial output set and says so), then the process ends by the signal with
 // its default action, so a shell sees status 128 + number (130 for SIGINT,
 // 143 for SIGTERM). Without a live InterruptCleanup the process ends by the

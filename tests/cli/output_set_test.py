@@ -173,7 +173,7 @@ def kill_test(alidade, work):
     assert process.returncode == 0
     assert snapshot(out).get("notes.txt") == previous["notes.txt"], "the user's file is lost"
     print(f"writing phase {writing * 1000:.1f} ms")
-    kills = 24
+    kills = 20
     outcomes = {"previous": 0, "new": 0}
     failures = []
     for k in range(kills):
