@@ -120,7 +120,8 @@ TEST_CASE("output set: leftovers of dead processes are removed, nothing else") {
   const std::string alive = std::to_string(::getppid());
   for (const std::string& name :
        {".block.out.partial-" + dead, ".block.out.old-" + dead, ".block.out.partial-" + alive,
-        ".block.out.partial-x1", ".other.out.partial-" + dead, "block.out.partial-" + dead})
+        std::string(".block.out.partial-x1"), ".other.out.partial-" + dead,
+        "block.out.partial-" + dead})
     fs::create_directories(parent / name);
   write_set(out, "new");
   CHECK(entries(parent) ==
