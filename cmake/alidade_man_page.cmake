@@ -20,9 +20,10 @@ function(roff_block output text)
 endfunction()
 
 help_of(main_help)
-# The sub-commands: the indented names under SUBCOMMANDS: in the main help.
-string(REGEX REPLACE ".*SUBCOMMANDS:\n" "" commands_text "${main_help}")
-string(REGEX MATCHALL "\n?  [a-z]+ " command_lines "\n${commands_text}")
+# The sub-commands: the indented names under "Subcommands:" in the main help.
+string(REGEX REPLACE ".*Subcommands:\n" "" commands_text "${main_help}")
+string(REGEX REPLACE "\n\n.*" "" commands_text "${commands_text}")
+string(REGEX MATCHALL "(^|\n)  [a-z]+ " command_lines "${commands_text}")
 set(page ".TH ALIDADE 1 \"\" \"alidade ${VERSION}\" \"User Commands\"\n")
 string(APPEND page ".SH NAME\nalidade \\- sparse least-squares adjustment for photogrammetry and geodesy\n")
 string(APPEND page ".SH SYNOPSIS\n.B alidade\n\\fICOMMAND\\fR [\\fIARGUMENTS\\fR] [\\fIOPTIONS\\fR]\n")

@@ -47,9 +47,10 @@ endforeach()
 expect("${man_page}" "Exit status: 0 success" "the man page's exit status")
 
 set(completion ${prefix}/share/bash-completion/completions/alidade)
-run(bash -c "source '${completion}'; COMP_WORDS=(alidade sim); COMP_CWORD=1; _alidade; echo \"\${COMPREPLY[*]}\"")
+# (&& rather than ; between the commands: run() passes its arguments as a CMake list.)
+run(bash -c "source '${completion}' && COMP_WORDS=(alidade sim) && COMP_CWORD=1 && _alidade && echo \"\${COMPREPLY[*]}\"")
 expect("${output}" "^simulate\n$" "completion of a sub-command")
-run(bash -c "source '${completion}'; COMP_WORDS=(alidade adjust --factorization ''); COMP_CWORD=3; _alidade; echo \"\${COMPREPLY[*]}\"")
+run(bash -c "source '${completion}' && COMP_WORDS=(alidade adjust --factorization '') && COMP_CWORD=3 && _alidade && echo \"\${COMPREPLY[*]}\"")
 expect("${output}" "^tree cholmod\n$" "completion of --factorization")
 
 run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/consumer -DCMAKE_BUILD_TYPE=Release
