@@ -83,7 +83,7 @@ def sigma0_of_set(files):
     """(result.json's sigma0, report.txt's sigma0) of a set read as bytes."""
     result = json.loads(files["result.json"])
     report = files["report.txt"].decode()
-    match = re.search(r"sigma0[^0-9\n]*([0-9]+\.[0-9]+)", report)
+    match = re.search(r"sigma0 a posteriori +([0-9]+\.[0-9]+)", report)
     return result["sigma0"], float(match.group(1)) if match else None
 
 
@@ -173,20 +173,26 @@ def kill_test(alidade, work):
     assert process.returncode == 0
     assert snapshot(out).get("notes.txt") == previous["notes.txt"], "the user's file is lost"
     print(f"writing phase {writing * 1000:.1f} ms")
-    kills = 20
+    # Kill points: as each file of the set appears in the sibling (1 to 6 entries: a
+    # temporary being written, then renamed), then spread in time over 1.4 times the
+    # measured phase, so that the last ones fall after the swap.
+    points = [(files, 0.0) for files in range(1, len(SET) + 1)]
+    points += [(1, writing * 1.4 * k / 8) for k in range(9)]
     outcomes = {"previous": 0, "new": 0}
     failures = []
-    for k in range(kills):
+    for k, (files_seen, delay) in enumerate(points):
         restore(out, previous)
-        delay = writing * 1.1 * k / (kills - 1)
         process = adjust(alidade, big, out)
-        if wait_for_writing(process, out) is None:
-            failures.append(f"kill {k}: the run ended before writing")
+        if wait_for_staging(process, out, files_seen) is None:
+            failures.append(f"kill {k}: the run ended before {files_seen} files were written")
             continue
         time.sleep(delay)
+        written = staging_files(out, process.pid)
         process.send_signal(signal.SIGKILL)
         process.communicate()
         files = snapshot(out)
+        state = "the run had ended" if written is None else f"{written} files in the sibling"
+        print(f"kill {k:2d} at {files_seen} files +{delay * 1000:6.1f} ms: {state}")
         if files == previous:
             outcomes["previous"] += 1
             continue
@@ -195,7 +201,7 @@ def kill_test(alidade, work):
             failures.append(f"kill {k} at +{delay * 1000:.1f} ms: neither set: {why}")
         else:
             outcomes["new"] += 1
-    print(f"{kills} kills over the writing phase: {outcomes['previous']} left the previous set, "
+    print(f"{len(points)} kills over the writing phase: {outcomes['previous']} left the previous set, "
           f"{outcomes['new']} the new set; leftovers now {leftovers(out)}")
     status, _, stderr = run_adjust(alidade, big, out)
     if status != 0:
