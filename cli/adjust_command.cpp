@@ -81,8 +81,7 @@ int run_adjust(const AdjustArguments& arguments) {
     return kSuccess;
   };
   if (const int status = run_guarded("adjust", adjust); status != kSuccess) return status;
-  if (const int status = run_guarded("adjust", write); status != kSuccess)
-    return status;
+  if (const int status = run_guarded("adjust", write); status != kSuccess) return status;
   fmt::print("sigma0 {:.4f}, redundancy {}, {} iterations; written to {}\n", result.summary.sigma0,
              result.summary.redundancy, result.summary.iterations, directory.string());
   warn_about_variance_components(result.variance_components);

@@ -47,8 +47,7 @@ int run_simulate(const SimulateArguments& arguments) {
   };
   if (const int status = run_guarded("simulate", simulate); status != kSuccess) return status;
   io::apply_request(request, simulated.block);
-  if (const int status = run_guarded("simulate", write); status != kSuccess)
-    return status;
+  if (const int status = run_guarded("simulate", write); status != kSuccess) return status;
   fmt::print("{} photos, {} points, {} image observations; written to {}\n",
              simulated.block.photos.size(), simulated.block.points.size(),
              simulated.block.images.size(), directory.string());

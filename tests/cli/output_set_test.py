@@ -5,9 +5,10 @@
     output_set_test.py ALIDADE WORK_DIR kill|signal|full-disk|unwritable
 
 kill:       a block of a few hundred photos is adjusted into a directory that
-            holds the outputs of an earlier run (another block) and killed
-            with SIGKILL at many points of its writing phase, spread over its
-            measured duration. After each kill the directory must hold the
+            holds the outputs of an earlier run (another block) and a file of
+            the user's, and killed with SIGKILL at many points of its writing
+            phase: as each file of the set appears, then spread over the
+            phase's measured duration. After each kill the directory must hold the
             previous set byte for byte, or the new set complete and
             self-consistent (report.txt's sigma0 equals result.json's, and
             equals that of an uninterrupted run). A final run removes every
