@@ -17,13 +17,20 @@ namespace alidade::io {
 namespace fs = std::filesystem;
 namespace {
 
+// ".NAME.KIND-" (appended piece by piece: GCC 12 warns falsely on chained operator+).
+std::string sibling_prefix(const fs::path& target, std::string_view kind) {
+  std::string prefix(".");
+  prefix.append(target.filename().string()).append(".").append(kind).append("-");
+  return prefix;
+}
+
 std::string sibling_name(const fs::path& target, std::string_view kind, long pid) {
-  return "." + target.filename().string() + "." + std::string(kind) + "-" + std::to_string(pid);
+  return sibling_prefix(target, kind).append(std::to_string(pid));
 }
 
 // The process id of a sibling `.NAME.KIND-PID` of `target`, or 0 when `entry` is not one.
 long sibling_pid(const fs::path& target, std::string_view kind, const std::string& entry) {
-  const std::string prefix = "." + target.filename().string() + "." + std::string(kind) + "-";
+  const std::string prefix = sibling_prefix(target, kind);
   if (entry.size() <= prefix.size() || entry.compare(0, prefix.size(), prefix) != 0) return 0;
   const std::string digits = entry.substr(prefix.size());
   if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return 0;
@@ -77,6 +84,13 @@ void carry_over(const fs::path& from, const fs::path& to) {
   }
 }
 
+bool is_mount_point(const fs::path& directory) {
+  struct stat inside {
+  }, parent{};
+  return ::stat(directory.c_str(), &inside) == 0 &&
+         ::stat(directory.parent_path().c_str(), &parent) == 0 && inside.st_dev != parent.st_dev;
+}
+
 fs::path resolved(const fs::path& directory) {
   fs::path path = fs::absolute(directory).lexically_normal();
   if (!path.has_filename()) path = path.parent_path();
@@ -93,6 +107,10 @@ OutputSet::OutputSet(const fs::path& directory)
   const fs::file_status status = fs::status(target_, error);
   if (fs::exists(status) && !fs::is_directory(status))
     throw OutputError(directory_, "it exists and is not a directory");
+  if (fs::exists(status) && is_mount_point(target_))
+    throw OutputError(directory_,
+                      "it is a mount point, and a set is swapped in beside it; write into a "
+                      "directory inside it");
   create_parents();
   remove_leftovers(target_);
   staging_ = target_.parent_path() / sibling_name(target_, "partial", ::getpid());

@@ -17,7 +17,8 @@
 // sibling, and removes the leftovers of interrupted runs for DIR
 // (`.NAME.partial-PID` and `.NAME.old-PID` of processes no longer running;
 // nothing else). Failures throw io::OutputError naming DIR or its file and
-// the system's reason; DIR is then as it was. A set that is destroyed
+// the system's reason; DIR is then as it was. DIR may not be a mount point
+// (its sibling could not be renamed onto it). A set that is destroyed
 // without commit() removes its sibling and the parents it created;
 // abandon() does so from another thread (an interrupt), and is a no-op
 // once the set is committed.

@@ -21,7 +21,8 @@ full-disk:  the outputs go to a small tmpfs that holds the previous set of a
             message names a file of the set and "No space left on device",
             the previous set is intact and nothing partial is left (skipped
             with a message when mount is not permitted).
-unwritable: --out under a read-only file system, and --out naming a file:
+unwritable: --out under a read-only file system, naming a mount point, and
+            naming a file:
             exit status 3 before the adjustment runs (no iteration printed).
 
 Exit status 0 when the checks pass, 1 otherwise, 77 when skipped.
@@ -285,6 +286,7 @@ def unwritable_test(alidade, work):
                              capture_output=True, text=True)
     if mounted.returncode == 0:
         cases.append((os.path.join(read_only, "block.out"), "Read-only file system"))
+        cases.append((read_only, "it is a mount point"))
     else:
         print(f"read-only case skipped: cannot mount a tmpfs ({mounted.stderr.strip()})")
     try:
