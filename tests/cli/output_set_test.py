@@ -245,7 +245,7 @@ def full_disk_test(alidade, work):
     os.makedirs(mount_point, exist_ok=True)
     small = simulate(alidade, work, "small", 3, 2, 5)
     big = simulate(alidade, work, "big", 7, 12, 26)
-    # 600 kB: room for the small block's set (about 200 kB), not for the big one's beside it.
+    # 600 kB: room for the small block's set (430 kB), not for the big one's (9.6 MB) beside it.
     mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=600k", "tmpfs", mount_point],
                              capture_output=True, text=True)
     if mounted.returncode != 0:
