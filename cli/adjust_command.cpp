@@ -35,13 +35,14 @@ void print_iteration(const lsq::IterationInfo& info) {
              iteration_remark(info));
 }
 
-// vce=on: groups that kept their a priori factor, and factors that did not settle.
+// Every warning of the run (models/checks/warning.hpp), one line each.
+void print_warnings(const models::Warnings& warnings) {
+  for (const models::Warning& warning : warnings)
+    fmt::print(stderr, "alidade adjust: warning: {}: {}\n", warning.check, warning.message);
+}
+
+// vce=on: factors that did not settle (groups that kept theirs are warnings of the result).
 void warn_about_variance_components(const models::VarianceComponentResult& vce) {
-  for (const auto& group : vce.kept)
-    fmt::print(stderr,
-               "alidade adjust: variance factor of {} not estimated: redundancy below {:.0f}, a "
-               "priori factor kept\n",
-               group, vce.minimum_redundancy);
   if (vce.estimated && !vce.settled)
     fmt::print(stderr,
                "alidade adjust: variance factors NOT settled after {} re-solves (a factor still "
@@ -82,13 +83,19 @@ int run_adjust(const AdjustArguments& arguments) {
   if (const int status = run_guarded("adjust", adjust); status != kSuccess) return status;
   if (const int status = run_guarded("adjust", write, kNotSolved); status != kSuccess)
     return status;
-  fmt::print("sigma0 {:.4f}, redundancy {}, {} iterations; written to {}\n", result.summary.sigma0,
-             result.summary.redundancy, result.summary.iterations, directory.string());
   warn_about_variance_components(result.variance_components);
+  print_warnings(result.warnings);
   if (!result.summary.converged()) {
+    fmt::print("sigma0 {:.4f}, redundancy {}, {} iterations; the last state was written to {}; the "
+               "adjustment did not converge\n",
+               result.summary.sigma0, result.summary.redundancy, result.summary.iterations,
+               directory.string());
     fmt::print(stderr, "alidade adjust: not solved: {}\n", result.summary.message);
     return kNotSolved;
   }
+  fmt::print("sigma0 {:.4f}, redundancy {}, {} iterations; written to {}{}\n", result.summary.sigma0,
+             result.summary.redundancy, result.summary.iterations, directory.string(),
+             result.warnings.empty() ? "" : fmt::format(" ({} warnings, see report.txt)", result.warnings.size()));
   return kSuccess;
 }
 

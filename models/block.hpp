@@ -179,6 +179,9 @@ struct AdjustSettings {
   // Huber's k or the Danish c (robust=huber:K, danish:C; > 0 and finite);
   // absent: the function's default (lsq/robust_weights.hpp: k = 1.5, c = 3).
   std::optional<double> robust_constant;
+  // A group losing a larger share of its observations to rejections is
+  // warned about (models/pipeline/rejection_guard.hpp); 0 < share <= 1.
+  double max_rejected_share = 0.2;
 };
 
 struct Block {

@@ -223,9 +223,12 @@ void write_settings(const models::Block& block, std::ostream& out) {
     robust.append(":").append(number(*adjust.robust_constant));
   out << fmt::format(
       "adjust iterations={} tolerance={} vce={} snooping={} alpha={} beta={} "
-      "robust={}\n",
+      "robust={}{}\n",
       adjust.iterations, number(adjust.tolerance), adjust.vce ? "on" : "off",
-      adjust.snooping ? "on" : "off", number(adjust.alpha), number(adjust.beta), robust);
+      adjust.snooping ? "on" : "off", number(adjust.alpha), number(adjust.beta), robust,
+      adjust.max_rejected_share == models::AdjustSettings{}.max_rejected_share
+          ? std::string()
+          : " max_rejected_share=" + number(adjust.max_rejected_share));
 }
 
 }  // namespace

@@ -236,6 +236,11 @@ void read_adjust(Record& record, ParseState& state) {
     }
   }
   if (const Token* token = record.key("robust")) read_robust(*token, record, adjust);
+  if (const Token* token = record.key("max_rejected_share")) {
+    adjust.max_rejected_share = parse_number(token->value, at);
+    if (!(adjust.max_rejected_share > 0 && adjust.max_rejected_share <= 1))
+      record.fail("expected max_rejected_share above 0 and at most 1", token->text);
+  }
   record.finish();
 }
 

@@ -71,6 +71,7 @@ void write_rejections(const models::AdjustmentResult& r, std::ostream& out) {
 }
 
 void write_largest_residuals(const models::AdjustmentResult& r, std::ostream& out) {
+  if (!r.summary.converged()) return;  // no w-tests: the last state section lists v / sigma
   std::vector<Component> all;
   for (const auto& o : r.observations)
     for (int c = 0; c < static_cast<int>(o.residual.size()); ++c) {

@@ -7,11 +7,13 @@ namespace alidade::io {
 void write_report(const models::AdjustmentResult& result, std::ostream& out) {
   using namespace report;
   write_failure_banner(result, out);
+  write_warnings(result, out);
   write_summary(result, out);
   write_iterations(result, out);
   write_global_test(result, out);
   write_variance_components(result, out);
   write_residual_rms(result, out);
+  write_last_state(result, out);
   write_auxiliary_parameters(result, out);
   write_camera_calibration(result, out);
   write_hypothesis_tests(result, out);

@@ -1,5 +1,6 @@
 // result.json (see result_json.hpp).
 #include "io/report/result_json.hpp"
+#include "io/report/result_json_warnings.hpp"
 
 #include "models/observations/observation_kind.hpp"
 
@@ -163,6 +164,7 @@ json result_json(const models::AdjustmentResult& result) {
           {"converged", result.summary.converged()},
           {"termination", lsq::termination_name(result.summary.termination)},
           {"message", result.summary.message},
+          {"warnings", warnings_json(result)},
           {"iterations", result.summary.iterations},
           {"sigma0", result.summary.sigma0},
           {"redundancy", result.summary.redundancy},
@@ -177,6 +179,7 @@ json result_json(const models::AdjustmentResult& result) {
           {"observations", observations_json(result)},
           {"checkpoints", checkpoints_json(result)},
           {"rejections", rejections_json(result)},
+          {"rejection_check", rejection_check_json(result)},
           {"robust", robust_json(result)},
           {"variance_components", variance_components_json(result)},
           {"tests", tests_json(result)},

@@ -2,7 +2,9 @@
 // lsq/procedures in the order of the project's adjust record, plus the
 // photogrammetric rule on rejections (RayCount) and the records of the result.
 #include "models/pipeline/adjust_block.hpp"
+#include "models/pipeline/last_state.hpp"
 #include "models/pipeline/map_frame_result.hpp"
+#include "models/pipeline/rejection_guard.hpp"
 #include "models/pipeline/result_assembly.hpp"
 
 #include "lsq/procedures/assessed_adjustment.hpp"
@@ -11,6 +13,8 @@
 #include "lsq/procedures/solve_history.hpp"
 #include "lsq/procedures/variance_components.hpp"
 #include "lsq/statistics.hpp"
+#include "models/checks/plausibility.hpp"
+#include "models/checks/result_checks.hpp"
 #include "models/geometry/map_frame_block.hpp"
 #include "models/observations/observation_kind.hpp"
 #include "models/photogrammetry/approximations.hpp"
@@ -196,13 +200,12 @@ void fill_result(BlockRun& run, const Eigen::VectorXd& given_values) {
   fill_checkpoints(run.built, result);
 }
 
-}  // namespace
-
-AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options) {
+// Steps 1 to 6 in the block's own frame.
+AdjustmentResult adjust_in_frame(models::Block block, const AdjustOptions& options) {
   if (block.frame.kind == FrameKind::utm && block.frame.utm_model == UtmModel::rigorous) {
     // Adjusted in the Cartesian map frame, reported in UTM (docs/map-frames.md).
     const MapFrame map = block_map_frame(block);
-    AdjustmentResult result = adjust_block(cartesian_block(block, map), options);
+    AdjustmentResult result = adjust_in_frame(cartesian_block(block, map), options);
     utm_result_from_cartesian(map, block, result);
     return result;
   }
@@ -223,6 +226,21 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
       (!adjust.vce || estimate_variance_factors(run)) && (!adjust.snooping || snoop(run));
   result.summary = run.solves.summary;
   if (assessed) fill_result(run, given_values);
+  else fill_last_state(built, given_values, result);
+  guard_rejections(built, result);
+  hint_at_sigma0(result);
+  warn_about_groups_without_redundancy(result);
+  warn_about_kept_variance_factors(result);
+  return result;
+}
+
+}  // namespace
+
+AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options) {
+  Warnings warnings = check_plausibility(block);
+  AdjustmentResult result = adjust_in_frame(std::move(block), options);
+  warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
+  result.warnings = std::move(warnings);
   return result;
 }
 

@@ -8,6 +8,8 @@
 #include "lsq/solver.hpp"
 #include "lsq/statistics.hpp"
 #include "models/block.hpp"
+#include "models/checks/warning.hpp"
+#include "models/pipeline/rejection_check.hpp"
 #include "models/problem_builder.hpp"
 
 #include <Eigen/Core>
@@ -154,6 +156,10 @@ struct AdjustmentResult {
   std::vector<std::string> auxiliary_names;
   Eigen::MatrixXd auxiliary_cofactors;
   models::Block block;  // the block with the adjusted values
+  // What is suspect about the project or the run (models/checks/warning.hpp),
+  // in the order found: before the adjustment, then after it.
+  Warnings warnings;
+  RejectionCheck rejection_check;  // snooping=on: rejections against what alpha predicts
 };
 
 }  // namespace alidade::models

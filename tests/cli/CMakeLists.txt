@@ -157,3 +157,7 @@ add_test(NAME "cli: test all strips' heading drifts jointly"
 set_tests_properties("cli: test all strips' heading drifts jointly" PROPERTIES
   FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "T = [0-9.]+, F\\(1 - 0\\.001; 8, 2933\\).*decision: ")
+
+# adjust: the corpus of wrong-but-parseable projects, each with the message
+# naming its cause and its exit status (wrong_projects/README.md).
+include(wrong_projects/wrong_projects.cmake)

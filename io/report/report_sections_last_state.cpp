@@ -1,0 +1,175 @@
+// Report section "Last state" of an adjustment that was not solved (no
+// convergence, rank deficiency, cofactors not available): why, from the
+// residuals v = computed - observed at the last values
+// (models/pipeline/last_state.hpp) normalised by their a priori sigma
+// (v / sigma, no redundancy numbers being available):
+//   - per group: components, RMS and largest |v / sigma|, models undefined;
+//   - per photo: image rays and RMS of x, y (natural unit) and v / sigma,
+//     the worst first;
+//   - the largest |v / sigma| with their photo and point;
+//   - rank deficiency: each undetermined parameter with the remedy for its kind.
+#include "io/report/report_sections.hpp"
+
+#include "models/observations/observation_kind.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace alidade::io::report {
+namespace {
+
+constexpr std::size_t kWorstPhotos = 15;
+constexpr std::size_t kLargestResiduals = 20;
+
+struct Normalised {
+  const models::ObservationResult* observation;
+  int component;
+  double value;  // v / sigma
+};
+
+std::vector<Normalised> normalised_residuals(const models::AdjustmentResult& r) {
+  std::vector<Normalised> all;
+  for (const auto& o : r.observations)
+    for (std::size_t c = 0; c < o.residual.size() && c < o.sigma.size(); ++c)
+      all.push_back({&o, static_cast<int>(c), o.residual[c] / o.sigma[c]});
+  return all;
+}
+
+struct Sums {
+  double squares = 0, largest = 0;
+  std::int64_t count = 0, undefined = 0;
+  void add(double x) {
+    if (!std::isfinite(x)) {
+      ++undefined;
+      return;
+    }
+    squares += x * x;
+    largest = std::max(largest, std::fabs(x));
+    ++count;
+  }
+  double rms() const { return count > 0 ? std::sqrt(squares / static_cast<double>(count)) : NAN; }
+};
+
+void write_groups(const std::vector<Normalised>& all, std::ostream& out) {
+  std::map<std::string, Sums> groups;
+  for (const Normalised& n : all)
+    if (!n.observation->rejected) groups[models::describe(n.observation->kind).name].add(n.value);
+  out << "Normalised residuals v / sigma per kind (about 1 when the weights fit):\n";
+  out << fmt::format("{:<10} {:>10} {:>12} {:>12} {:>10}\n", "kind", "components", "RMS v/sigma",
+                     "max |v/s|", "undefined");
+  for (const auto& [name, s] : groups)
+    out << fmt::format("{:<10} {:>10} {:>12.3g} {:>12.3g} {:>10}\n", name, s.count, s.rms(),
+                       s.largest, s.undefined);
+}
+
+struct PhotoSums {
+  Sums x, y, normalised;
+  int rays = 0;
+};
+
+void write_photos(const models::AdjustmentResult& r, std::ostream& out) {
+  std::map<std::string, PhotoSums> photos;
+  for (const auto& o : r.observations) {
+    if (!models::describe(o.kind).ray || o.rejected || o.photo.empty()) continue;
+    PhotoSums& p = photos[o.photo];
+    ++p.rays;
+    for (std::size_t c = 0; c < o.residual.size(); ++c) {
+      (o.components[c] == 0 ? p.x : p.y).add(o.residual[c]);
+      p.normalised.add(o.residual[c] / o.sigma[c]);
+    }
+  }
+  if (photos.empty()) return;
+  std::vector<std::pair<std::string, PhotoSums>> worst(photos.begin(), photos.end());
+  std::sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) {
+    return a.second.normalised.rms() > b.second.normalised.rms();
+  });
+  const models::NaturalUnit& unit = models::describe(models::ObservationKind::image).unit;
+  out << fmt::format("\nImage residuals per photo (worst {} of {} by RMS v/sigma):\n",
+                     std::min(kWorstPhotos, worst.size()), worst.size());
+  out << fmt::format("{:<12} {:>6} {:>12} {:>12} {:>12}\n", "photo", "rays",
+                     fmt::format("RMS x ({})", unit.name), fmt::format("RMS y ({})", unit.name),
+                     "RMS v/sigma");
+  for (std::size_t k = 0; k < worst.size() && k < kWorstPhotos; ++k) {
+    const PhotoSums& p = worst[k].second;
+    out << fmt::format("{:<12} {:>6} {:>12.3g} {:>12.3g} {:>12.3g}\n", worst[k].first, p.rays,
+                       unit.from_si(p.x.rms()), unit.from_si(p.y.rms()), p.normalised.rms());
+  }
+}
+
+void write_largest(std::vector<Normalised> all, std::ostream& out) {
+  const auto magnitude = [](const Normalised& n) {
+    return std::isfinite(n.value) ? std::fabs(n.value) : -1.0;
+  };
+  const std::size_t n = std::min(all.size(), kLargestResiduals);
+  std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n), all.end(),
+                    [&](const auto& a, const auto& b) { return magnitude(a) > magnitude(b); });
+  out << fmt::format("\nLargest residuals (top {} by |v / sigma|):\n", n);
+  out << fmt::format("{:<8} {:<12} {:<16} {:<8} {:>14} {:>10} {}\n", "kind", "photo", "point",
+                     "comp", "v", "v/sigma", "unit");
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& o = *all[i].observation;
+    const models::ObservationKindInfo& kind = models::describe(o.kind);
+    const int c = all[i].component;
+    write_line(out, fmt::format("{:<8} {:<12} {:<16} {:<8} {:>14.4g} {:>10.3g} {:<7} {}", kind.name,
+                                o.photo.empty() ? "-" : o.photo, o.point.empty() ? "-" : o.point,
+                                kind.component_name(o.components[static_cast<std::size_t>(c)]),
+                                kind.unit.from_si(o.residual[static_cast<std::size_t>(c)]),
+                                all[i].value, kind.unit.name, o.rejected ? "rejected" : ""));
+  }
+}
+
+// The remedy for an undetermined parameter, by the first part of its name.
+const char* remedy(const std::string& name) {
+  const std::string kind = name.substr(0, name.find('.'));
+  if (kind == "point")
+    return "measured in fewer than two photos or with nearly parallel rays: measure it in "
+           "another photo, or delete its image records";
+  if (kind == "photo")
+    return "fewer than three usable image points and no GPS/IMU to hold it: measure more "
+           "points in it, or give it GPS and IMU observations";
+  if (kind == "camera")
+    return "the calibration is not determined by this block: remove it from estimate (or give "
+           "it a sigma, sigma.NAME=), or add control, cross strips or a second flying height";
+  if (kind == "mount")
+    return "lever arm, boresight or sync not determined: remove it from estimate or give it a "
+           "sigma (sigma.NAME=), or fly strips in opposite directions with control";
+  if (kind == "gps_drift" || kind == "imu_drift")
+    return "a drift no control holds: use scope=block, or add control or cross strips to every "
+           "strip";
+  if (kind == "datum")
+    return "the datum transfer needs at least three control points, spread in plan and height";
+  return "no observation determines it: fix it, give it a sigma, or add observations";
+}
+
+void write_undetermined(const models::AdjustmentResult& r, std::ostream& out) {
+  const auto& names = r.summary.undetermined_parameters;
+  if (names.empty()) return;
+  out << "\nUndetermined parameters and what to do:\n";
+  for (const std::string& name : names) write_line(out, fmt::format("  {:<28} {}", name, remedy(name)));
+  out << "A block needs a datum besides: GPS on the photos, or at least three control points "
+         "(two in plan and three in height).\n";
+}
+
+}  // namespace
+
+void write_last_state(const models::AdjustmentResult& r, std::ostream& out) {
+  if (r.summary.converged()) return;
+  heading(out, "Last state: why the adjustment was not solved");
+  out << fmt::format("{}\n", r.summary.message.empty() ? "(no message)" : r.summary.message);
+  write_undetermined(r, out);
+  if (r.observations.empty()) return;
+  out << '\n';
+  const std::vector<Normalised> all = normalised_residuals(r);
+  write_groups(all, out);
+  write_photos(r, out);
+  write_largest(all, out);
+  out << "v = computed - observed at the last values; sigma: a priori. Without a solution there "
+         "are no redundancy numbers, w-tests or parameter sigmas.\n";
+}
+
+}  // namespace alidade::io::report

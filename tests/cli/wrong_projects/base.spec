@@ -1,0 +1,15 @@
+title = wrong-projects base block
+seed = 7
+frame = utm
+utm_zone = 31N
+area_lat_deg = 41.5
+area_lon_deg = 2.0
+flight = 765, 2, 5, 0
+image_sigma_um = 3
+gps_sigma_m = 0.05
+imu_sigma_deg = 0.003
+control_sigma_m = 0.02
+check_points = 2
+boresight_arcsec = 300, -60, 200
+estimate = mount.m1.boresight
+snooping = on
