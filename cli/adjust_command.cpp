@@ -86,16 +86,20 @@ int run_adjust(const AdjustArguments& arguments) {
   warn_about_variance_components(result.variance_components);
   print_warnings(result.warnings);
   if (!result.summary.converged()) {
-    fmt::print("sigma0 {:.4f}, redundancy {}, {} iterations; the last state was written to {}; the "
-               "adjustment did not converge\n",
-               result.summary.sigma0, result.summary.redundancy, result.summary.iterations,
-               directory.string());
+    fmt::print(
+        "sigma0 {:.4f}, redundancy {}, {} iterations; the last state was written to {}; the "
+        "adjustment did not converge\n",
+        result.summary.sigma0, result.summary.redundancy, result.summary.iterations,
+        directory.string());
     fmt::print(stderr, "alidade adjust: not solved: {}\n", result.summary.message);
     return kNotSolved;
   }
-  fmt::print("sigma0 {:.4f}, redundancy {}, {} iterations; written to {}{}\n", result.summary.sigma0,
-             result.summary.redundancy, result.summary.iterations, directory.string(),
-             result.warnings.empty() ? "" : fmt::format(" ({} warnings, see report.txt)", result.warnings.size()));
+  fmt::print("sigma0 {:.4f}, redundancy {}, {} iterations; written to {}{}\n",
+             result.summary.sigma0, result.summary.redundancy, result.summary.iterations,
+             directory.string(),
+             result.warnings.empty()
+                 ? ""
+                 : fmt::format(" ({} warnings, see report.txt)", result.warnings.size()));
   return kSuccess;
 }
 

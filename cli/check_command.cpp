@@ -3,6 +3,7 @@
 #include "cli/run_guarded.hpp"
 
 #include "io/project/project_parser.hpp"
+#include "models/checks/plausibility.hpp"
 #include "models/photogrammetry/approximations.hpp"
 #include "models/problem_builder.hpp"
 
@@ -16,6 +17,8 @@ namespace {
 
 int run_check(const std::string& project) {
   models::Block block = io::parse_project(project);
+  for (const models::Warning& warning : models::check_plausibility(block))
+    fmt::print(stderr, "alidade check: warning: {}: {}\n", warning.check, warning.message);
   models::compute_approximations(block);
   const models::BlockProblem built = models::build_problem(block);
   const lsq::Problem& problem = built.problem;

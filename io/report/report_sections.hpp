@@ -43,7 +43,8 @@ void write_largest_residuals(const models::AdjustmentResult& r, std::ostream& ou
 void write_warnings(const models::AdjustmentResult& r, std::ostream& out);
 
 // report_sections_last_state.cpp
-void write_last_state(const models::AdjustmentResult& r, std::ostream& out);  // only when not solved
+void write_last_state(const models::AdjustmentResult& r,
+                      std::ostream& out);  // only when not solved
 
 // report_sections_robust.cpp
 void write_robust(const models::AdjustmentResult& r, std::ostream& out);  // only when robust is on

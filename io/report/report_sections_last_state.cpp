@@ -150,7 +150,8 @@ void write_undetermined(const models::AdjustmentResult& r, std::ostream& out) {
   const auto& names = r.summary.undetermined_parameters;
   if (names.empty()) return;
   out << "\nUndetermined parameters and what to do:\n";
-  for (const std::string& name : names) write_line(out, fmt::format("  {:<28} {}", name, remedy(name)));
+  for (const std::string& name : names)
+    write_line(out, fmt::format("  {:<28} {}", name, remedy(name)));
   out << "A block needs a datum besides: GPS on the photos, or at least three control points "
          "(two in plan and three in height).\n";
 }

@@ -36,11 +36,11 @@ void check_principal_distance(const Camera& camera) {
 void check_principal_point(const Camera& camera) {
   const double offset = std::hypot(camera.x0, camera.y0);
   if (offset <= 0.5 * camera.c) return;
-  throw InputError(camera.where, "camera " + camera.id + ": principal point x0, y0 = " +
-                                     millimetres(camera.x0) + ", " + millimetres(camera.y0) +
-                                     " lies more than c/2 from the centre of the format (c = " +
-                                     millimetres(camera.c) +
-                                     "): x0, y0 measured from a corner, or in another unit?");
+  throw InputError(
+      camera.where,
+      "camera " + camera.id + ": principal point x0, y0 = " + millimetres(camera.x0) + ", " +
+          millimetres(camera.y0) + " lies more than c/2 from the centre of the format (c = " +
+          millimetres(camera.c) + "): x0, y0 measured from a corner, or in another unit?");
 }
 
 }  // namespace

@@ -21,7 +21,9 @@
 namespace alidade::models {
 namespace {
 
-bool fits_geocentric(const Eigen::Vector3d& p) { return p.norm() >= 6.2e6 && p.norm() <= 6.5e6; }
+bool fits_geocentric(const Eigen::Vector3d& p) {
+  return p.norm() >= 6.2e6 && p.norm() <= 6.5e6;
+}
 
 bool fits_utm(const Eigen::Vector3d& p) {
   return p.x() >= 0 && p.x() <= 1e6 && std::abs(p.y()) <= 1e7 && p.z() >= -1e3 && p.z() <= 2e4;
@@ -99,9 +101,10 @@ void check_frame_coordinates(const Block& block) {
       require_fit(frame, *point.approx, "point " + point.id + ": approximation", point.where);
   }
   for (const GpsObservation& gps : block.gps)
-    require_fit(frame, given_part(frame, gps.position_m, gps.observed),
-                "gps " + block.photos[static_cast<std::size_t>(gps.photo)].id + ": antenna position",
-                gps.where);
+    require_fit(
+        frame, given_part(frame, gps.position_m, gps.observed),
+        "gps " + block.photos[static_cast<std::size_t>(gps.photo)].id + ": antenna position",
+        gps.where);
   for (const Photo& photo : block.photos)
     if (photo.eo)
       require_fit(frame, Eigen::Vector3d((*photo.eo)[0], (*photo.eo)[1], (*photo.eo)[2]),

@@ -26,8 +26,8 @@ bool outside_format(const Block& block, const ImageObservation& image) {
 
 std::string describe(const Block& block, const ImageObservation& image, std::size_t count) {
   const Photo& photo = block.photos[static_cast<std::size_t>(image.photo)];
-  const Camera& camera =
-      block.cameras[static_cast<std::size_t>(block.mounts[static_cast<std::size_t>(photo.mount)].camera)];
+  const Camera& camera = block.cameras[static_cast<std::size_t>(
+      block.mounts[static_cast<std::size_t>(photo.mount)].camera)];
   char text[512];
   std::snprintf(text, sizeof text,
                 "image coordinates x, y = %.6g, %.6g mm of point %s in photo %s lie %.1f times "

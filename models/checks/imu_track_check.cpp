@@ -60,7 +60,8 @@ std::vector<Segment> track_segments(const Block& block) {
   std::vector<const GpsObservation*> gps(block.photos.size(), nullptr);
   std::vector<const ImuObservation*> imu(block.photos.size(), nullptr);
   for (const GpsObservation& g : block.gps)
-    if (g.observed[0] && g.observed[1] && g.observed[2]) gps[static_cast<std::size_t>(g.photo)] = &g;
+    if (g.observed[0] && g.observed[1] && g.observed[2])
+      gps[static_cast<std::size_t>(g.photo)] = &g;
   for (const ImuObservation& m : block.imu)
     if (m.observed[2]) imu[static_cast<std::size_t>(m.photo)] = &m;
   std::vector<std::size_t> order(block.photos.size());

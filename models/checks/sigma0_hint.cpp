@@ -1,11 +1,10 @@
-// sigma0 far from 1, or one group's own sigma0 far from 1 (see result_checks.hpp). sigma0^2 = v^T P v / r
-// estimates the factor by which the a priori variances are wrong; a group's
-// own factor is its Foerstner estimate over the factor in use
-// (GroupResult::estimated_factor / variance_factor, its v^T P v over its
-// redundancy). The group farthest from 1 (on a log scale) is the likely
-// culprit; its sigma ratio sqrt(factor) within a factor 1.5 of 10, 100 or 1000
-// (or their inverses) points at a unit: a sigma given in mm where m was
-// meant is 1000 times too large, image sigmas in um read as mm likewise.
+// sigma0 far from 1, or one group's own sigma0 far from 1 (see result_checks.hpp). sigma0^2 = v^T P
+// v / r estimates the factor by which the a priori variances are wrong; a group's own factor is its
+// Foerstner estimate over the factor in use (GroupResult::estimated_factor / variance_factor, its
+// v^T P v over its redundancy). The group farthest from 1 (on a log scale) is the likely culprit;
+// its sigma ratio sqrt(factor) within a factor 1.5 of 10, 100 or 1000 (or their inverses) points at
+// a unit: a sigma given in mm where m was meant is 1000 times too large, image sigmas in um read as
+// mm likewise.
 #include "models/checks/result_checks.hpp"
 
 #include <cmath>
@@ -42,9 +41,10 @@ std::string unit_hint(double ratio) {
   const double decades = std::round(std::log10(ratio));
   if (decades == 0 || std::abs(std::log10(ratio) - decades) > std::log10(1.5)) return "";
   char text[160];
-  std::snprintf(text, sizeof text,
-                " (about %g times: a sigma or a coordinate in the wrong unit, mm for m or um for mm?)",
-                std::pow(10.0, decades));
+  std::snprintf(
+      text, sizeof text,
+      " (about %g times: a sigma or a coordinate in the wrong unit, mm for m or um for mm?)",
+      std::pow(10.0, decades));
   return text;
 }
 

@@ -20,7 +20,8 @@ namespace {
 
 void warn_photos_without_images(const Block& block, Warnings& warnings) {
   std::vector<int> images(block.photos.size(), 0), sensors(block.photos.size(), 0);
-  for (const ImageObservation& image : block.images) ++images[static_cast<std::size_t>(image.photo)];
+  for (const ImageObservation& image : block.images)
+    ++images[static_cast<std::size_t>(image.photo)];
   for (const GpsObservation& gps : block.gps) ++sensors[static_cast<std::size_t>(gps.photo)];
   for (const ImuObservation& imu : block.imu) ++sensors[static_cast<std::size_t>(imu.photo)];
   for (std::size_t p = 0; p < block.photos.size(); ++p)
@@ -75,11 +76,11 @@ bool fixed_everywhere(const Point& point) {
 void warn_fixed_control(const Block& block, Warnings& warnings) {
   for (const Point& point : block.points)
     if (fixed_everywhere(point))
-      warnings.push_back({"control_fixed",
-                          location_prefix(point.where) + "control " + point.id +
-                              " has sigma 0 in every coordinate: it is held fixed and gets no "
-                              "residual and no test (sigma 0 meant as the default? leave sigma= "
-                              "out for the sigma record's value)"});
+      warnings.push_back(
+          {"control_fixed", location_prefix(point.where) + "control " + point.id +
+                                " has sigma 0 in every coordinate: it is held fixed and gets no "
+                                "residual and no test (sigma 0 meant as the default? leave sigma= "
+                                "out for the sigma record's value)"});
 }
 
 }  // namespace

@@ -225,8 +225,10 @@ AdjustmentResult adjust_in_frame(models::Block block, const AdjustOptions& optio
       run.adjustment.assessed() && (adjust.robust == models::Robust::off || reweight(run)) &&
       (!adjust.vce || estimate_variance_factors(run)) && (!adjust.snooping || snoop(run));
   result.summary = run.solves.summary;
-  if (assessed) fill_result(run, given_values);
-  else fill_last_state(built, given_values, result);
+  if (assessed)
+    fill_result(run, given_values);
+  else
+    fill_last_state(built, given_values, result);
   guard_rejections(built, result);
   hint_at_sigma0(result);
   warn_about_groups_without_redundancy(result);

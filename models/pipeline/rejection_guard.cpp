@@ -35,7 +35,8 @@ std::string percent(double share) {
 void warn_groups(const lsq::Problem& problem, const Tally& groups, double max_share,
                  Warnings& warnings) {
   for (std::size_t g = 0; g < groups.total.size(); ++g) {
-    const double share = static_cast<double>(groups.rejected[g]) / static_cast<double>(groups.total[g]);
+    const double share =
+        static_cast<double>(groups.rejected[g]) / static_cast<double>(groups.total[g]);
     if (groups.rejected[g] < 2 || share <= max_share) continue;
     warnings.push_back(
         {"group_rejections",
@@ -55,7 +56,8 @@ void warn_photos(const Block& block, const Tally& photos, std::int64_t all_rejec
     const std::int64_t k = photos.rejected[p];
     if (k < kFewestClustered) continue;
     const bool of_all = static_cast<double>(k) >= kClusterShare * static_cast<double>(all_rejected);
-    const bool of_photo = static_cast<double>(k) > kClusterShare * static_cast<double>(photos.total[p]);
+    const bool of_photo =
+        static_cast<double>(k) > kClusterShare * static_cast<double>(photos.total[p]);
     if (!of_all && !of_photo) continue;
     warnings.push_back({"photo_rejections",
                         location_prefix(block.photos[p].where) + "photo " + block.photos[p].id +

@@ -161,3 +161,11 @@ set_tests_properties("cli: test all strips' heading drifts jointly" PROPERTIES
 # adjust: the corpus of wrong-but-parseable projects, each with the message
 # naming its cause and its exit status (wrong_projects/README.md).
 include(wrong_projects/wrong_projects.cmake)
+
+# check: the plausibility checks of adjust run before the approximations
+# (IMU headings in gon under angle=deg are bad input, exit status 1).
+add_test(NAME "cli: check runs the plausibility checks"
+         COMMAND sh -c "\"$0\" check \"$1\" 2>&1; test $? -eq 1 && echo bad-input"
+                 $<TARGET_FILE:alidade> "${PROJECT_SOURCE_DIR}/tests/cli/wrong_projects/09_heading_gon.adj")
+set_tests_properties("cli: check runs the plausibility checks" PROPERTIES
+  PASS_REGULAR_EXPRESSION "09_heading_gon\\.imu\\.adj:1: IMU headings do not follow the GPS track.*bad-input")
