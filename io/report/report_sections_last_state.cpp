@@ -123,15 +123,22 @@ void write_largest(std::vector<Normalised> all, std::ostream& out) {
   }
 }
 
-// The remedy for an undetermined parameter, by the first part of its name.
-const char* remedy(const std::string& name) {
-  const std::string kind = name.substr(0, name.find('.'));
+// The first part of a parameter's name: photo, point, camera, mount, gps_drift, ...
+std::string kind_of(const std::string& name) { return name.substr(0, name.find('.')); }
+
+bool is_photo_or_point(const std::string& kind) { return kind == "photo" || kind == "point"; }
+
+// The remedy for undetermined parameters of one kind; photos and points that
+// move together with auxiliary parameters follow those.
+const char* remedy(const std::string& kind, bool with_auxiliary) {
+  if (is_photo_or_point(kind) && with_auxiliary)
+    return "they move together with the parameters above: their remedy first";
   if (kind == "point")
-    return "measured in fewer than two photos or with nearly parallel rays: measure it in "
-           "another photo, or delete its image records";
+    return "measured in fewer than two photos or with nearly parallel rays: measure them in "
+           "another photo, or delete their image records";
   if (kind == "photo")
-    return "fewer than three usable image points and no GPS/IMU to hold it: measure more "
-           "points in it, or give it GPS and IMU observations";
+    return "fewer than three usable image points and no GPS/IMU to hold them: measure more "
+           "points, or give them GPS and IMU observations";
   if (kind == "camera")
     return "the calibration is not determined by this block: remove it from estimate (or give "
            "it a sigma, sigma.NAME=), or add control, cross strips or a second flying height";
@@ -146,12 +153,38 @@ const char* remedy(const std::string& name) {
   return "no observation determines it: fix it, give it a sigma, or add observations";
 }
 
+// The names of one kind, the first few of them.
+std::string names_of(const std::vector<std::string>& names, const std::string& kind) {
+  constexpr std::size_t kShown = 6;
+  std::string text;
+  std::size_t count = 0;
+  for (const std::string& name : names)
+    if (kind_of(name) == kind && count++ < kShown) text += (text.empty() ? "" : ", ") + name;
+  if (count > kShown) text += fmt::format(", ... ({} more)", count - kShown);
+  return fmt::format("{} ({}): {}", kind, count, text);
+}
+
+// Kinds in order of first appearance, auxiliary kinds before photos and points.
+std::vector<std::string> kinds_of(const std::vector<std::string>& names) {
+  std::vector<std::string> kinds;
+  for (const std::string& name : names)
+    if (std::find(kinds.begin(), kinds.end(), kind_of(name)) == kinds.end())
+      kinds.push_back(kind_of(name));
+  std::stable_partition(kinds.begin(), kinds.end(),
+                        [](const std::string& kind) { return !is_photo_or_point(kind); });
+  return kinds;
+}
+
 void write_undetermined(const models::AdjustmentResult& r, std::ostream& out) {
   const auto& names = r.summary.undetermined_parameters;
   if (names.empty()) return;
+  const std::vector<std::string> kinds = kinds_of(names);
+  const bool with_auxiliary = !is_photo_or_point(kinds.front());
   out << "\nUndetermined parameters and what to do:\n";
-  for (const std::string& name : names)
-    write_line(out, fmt::format("  {:<28} {}", name, remedy(name)));
+  for (const std::string& kind : kinds) {
+    write_line(out, "  " + names_of(names, kind));
+    write_line(out, std::string("      ") + remedy(kind, with_auxiliary));
+  }
   out << "A block needs a datum besides: GPS on the photos, or at least three control points "
          "(two in plan and three in height).\n";
 }

@@ -7,11 +7,12 @@
 //   utm:        0 <= E <= 1000 km, -10000 km <= N <= 10000 km, -1 km <= h <= 20 km
 //               (eastings lie within 170 .. 830 km in the zone, northings
 //               within 0 .. 10000 km with the southern false northing);
-//   local:      |E|, |N| <= 300 km from the origin, -10 km <= U <= 50 km.
+//   local:      a geodetic height of -10 .. 100 km (from E N U and the origin).
 // Outside, the coordinates belong to another frame (UTM values in a
 // geocentric project, ECEF values in a UTM one) or another unit; the message
 // names the record and the likely frame.
 #include "models/checks/plausibility.hpp"
+#include "models/geometry/frames.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -29,8 +30,13 @@ bool fits_utm(const Eigen::Vector3d& p) {
   return p.x() >= 0 && p.x() <= 1e6 && std::abs(p.y()) <= 1e7 && p.z() >= -1e3 && p.z() <= 2e4;
 }
 
-bool fits_local(const Eigen::Vector3d& p) {
-  return std::abs(p.x()) <= 3e5 && std::abs(p.y()) <= 3e5 && p.z() >= -1e4 && p.z() <= 5e4;
+// The local tangent plane holds any point, but one on or above the Earth
+// lies at a geodetic height of -10 .. 100 km (U alone would reject blocks far
+// from the origin, whose U follows the Earth's curvature).
+bool fits_local(const Frame& frame, const Eigen::Vector3d& p) {
+  const Geodetic origin{frame.origin_lat, frame.origin_lon, frame.origin_h};
+  const double h_m = geodetic_from_local(origin, p).h_m;
+  return h_m >= -1e4 && h_m <= 1e5;
 }
 
 bool fits(const Frame& frame, const Eigen::Vector3d& p) {
@@ -42,7 +48,7 @@ bool fits(const Frame& frame, const Eigen::Vector3d& p) {
     case FrameKind::local:
       break;
   }
-  return fits_local(p);
+  return fits_local(frame, p);
 }
 
 // The frame the coordinates look like, for the message.
@@ -61,18 +67,17 @@ const char* range(const Frame& frame) {
     case FrameKind::local:
       break;
   }
-  return "frame local: |E|, |N| <= 300 km, -10 km <= U <= 50 km";
+  return "frame local: a geodetic height of -10 .. 100 km";
 }
 
 // A coordinate triple with its unobserved components set to the middle of
 // the frame's range, so that only what is given is checked; none in the
-// geocentric frame, whose range is on the norm of all three.
+// geocentric and local frames, whose ranges need all three.
 std::optional<Eigen::Vector3d> given_part(const Frame& frame, const Eigen::Vector3d& p,
                                           const std::array<bool, 3>& observed) {
   const bool all = observed[0] && observed[1] && observed[2];
-  if (frame.kind == FrameKind::geocentric && !all) return std::nullopt;
-  const Eigen::Vector3d middle =
-      frame.kind == FrameKind::utm ? Eigen::Vector3d(5e5, 0, 0) : Eigen::Vector3d::Zero();
+  if (frame.kind != FrameKind::utm && !all) return std::nullopt;
+  const Eigen::Vector3d middle(5e5, 0, 0);  // utm
   Eigen::Vector3d q = p;
   for (int k = 0; k < 3; ++k)
     if (!observed[static_cast<std::size_t>(k)]) q[k] = middle[k];

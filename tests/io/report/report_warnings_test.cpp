@@ -66,8 +66,12 @@ TEST_CASE("report: a rank deficiency lists each undetermined parameter with its 
   r.summary.undetermined_parameters = {"point.t9", "datum.scale"};
   const std::string report = report_of(r);
   CHECK_THAT(report, Catch::Contains("Undetermined parameters and what to do:"));
-  CHECK_THAT(report,
-             Catch::Matches("[\\s\\S]*\n  point\\.t9 +measured in fewer than two photos[\\s\\S]*"));
-  CHECK_THAT(report, Catch::Matches("[\\s\\S]*\n  datum\\.scale +the datum transfer needs at least "
-                                    "three control points[\\s\\S]*"));
+  // The datum first; the point moves with it.
+  CHECK_THAT(report, Catch::Contains("  datum (1): datum.scale\n      the datum transfer needs at "
+                                     "least three control points"));
+  CHECK_THAT(report, Catch::Contains("  point (1): point.t9\n      they move together with the "
+                                     "parameters above"));
+  r.summary.undetermined_parameters = {"point.t9", "point.t10"};
+  CHECK_THAT(report_of(r), Catch::Contains("  point (2): point.t9, point.t10\n      measured in "
+                                           "fewer than two photos"));
 }

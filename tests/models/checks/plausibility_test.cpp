@@ -4,6 +4,7 @@
 // given the user's mistake. The thresholds are those stated in the check
 // files' headers; the test values lie well on either side of them.
 #include "models/checks/plausibility.hpp"
+#include "models/geometry/frames.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -168,4 +169,15 @@ TEST_CASE("plausibility: suspect records are warnings naming their record") {
   CHECK_THAT(warnings[3].message,
              Catch::StartsWith("block.adj:21: estimate mount.m1.boresight.kappa"));
   CHECK(warnings[4].check == "control_fixed");
+}
+
+TEST_CASE("plausibility: a local frame holds points far from its origin, not UTM values") {
+  Block block = two_strip_block();  // origin 0 N, 0 E, 0 m
+  const Geodetic site{41.5 * kDeg, 2.0 * kDeg, 300.0};
+  block.points[0].approx = local_from_geodetic(Geodetic{}, site);  // U follows the curvature
+  for (GpsObservation& gps : block.gps) gps.position_m += *block.points[0].approx;
+  CHECK(message_of(check_frame_coordinates, block).empty());
+  block.points[0].approx = Eigen::Vector3d(415270, 4594762, 276);  // UTM E N h of the site
+  CHECK_THAT(message_of(check_frame_coordinates, block),
+             Catch::Contains("outside frame local") && Catch::Contains("look like UTM E N h"));
 }
