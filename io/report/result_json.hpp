@@ -11,7 +11,8 @@
 // auxiliary blocks: hypothesis, parameters, statistic, critical, p_value,
 // rejected), and
 // auxiliary_cofactors {names, matrix} (null where a cofactor is not
-// available). Non-finite numbers are written as null.
+// available), warnings and rejection_check (result_json_warnings.hpp).
+// Non-finite numbers are written as null.
 #pragma once
 
 #include "models/pipeline/adjustment_result.hpp"
