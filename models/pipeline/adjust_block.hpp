@@ -2,6 +2,9 @@
 // AdjustmentResult every report renders from (models/pipeline/adjustment_result.hpp).
 //
 // adjust_block(block, options):
+//  first, the plausibility checks (models/checks/plausibility.hpp): a value
+//     no real project has throws models::InputError naming its record and
+//     the likely cause; what is suspect becomes a warning of the result;
 //  0. frame utm (model rigorous): the block is converted to its Cartesian
 //     map frame (models/geometry/map_frame_block.hpp), adjusted there by the
 //     steps below, and the result converted back to UTM terms
@@ -46,9 +49,14 @@
 //     correlations |rho| >= 0.9 among auxiliary parameters, the auxiliary
 //     cofactor matrix, an F-test per auxiliary block of H0 "the block keeps
 //     its given value", observation results, group RMS, check points.
+//  7. the rejection guard (models/pipeline/rejection_guard.hpp) and the
+//     checks of the finished adjustment (models/checks/result_checks.hpp)
+//     add their warnings to AdjustmentResult::warnings.
 // A solve that does not converge (or is rank deficient) still returns a
-// result: summary.termination and summary.message say why, and the
-// statistics that need a solution are left empty. So does a state whose
+// result: summary.termination and summary.message say why, the
+// observations, groups and parameters are those of the last state
+// (models/pipeline/last_state.hpp), and the statistics that need a
+// solution are left empty. So does a state whose
 // cofactors are not available (termination invalid_state, message
 // "cofactors not available: ..."; lsq/procedures/assessed_adjustment.hpp),
 // e.g. a rejected observation that cannot be tested as a prediction. Every
