@@ -93,8 +93,9 @@ void warn_count(const RejectionCheck& check, Warnings& warnings) {
   char text[512];
   std::snprintf(text, sizeof text,
                 "%lld observations rejected where alpha0 = %g alone rejects about %.1f of the "
-                "%lld tested components (at most %lld with probability 99.9 %%): more than chance "
-                "and a few blunders; a systematic error or a priori sigmas too small?",
+                "%lld tested components (at most %lld with probability 99.9 %%): they are not "
+                "chance: a few may be blunders, but many, or alike ones, point at a systematic "
+                "error or a priori sigmas too small",
                 static_cast<long long>(check.rejected), check.alpha0, check.expected,
                 static_cast<long long>(check.tested), static_cast<long long>(check.upper_bound));
   warnings.push_back({"too_many_rejections", text});
