@@ -125,6 +125,12 @@ def main(alidade):
     for part in BASE_FILES:
         write(os.path.join(HERE, "base", f"{part}.adj"), utm[part],
               f"# Base block of the wrong projects (make_wrong_projects.py).\n{UNITS}")
+    write(os.path.join(HERE, "base", "base.adj"),
+          ["# The base block itself: it adjusts without a warning (the runner's own check).",
+           UNITS, 'title "base"', "frame utm 31N model=plane",
+           "sigma image=3um gps=0.05 imu=0.003 control=0.02"]
+          + [f'include "{part}.adj"' for part in BASE_FILES]
+          + ["estimate mount.m1.boresight", "adjust snooping=on"])
     images, imu, points, sensors, gps = utm["images"], utm["imu"], utm["points"], utm["sensors"], utm["gps"]
     angles = lambda f: (lambda t: t[:2] + [f"{f(float(v)):.5f}" for v in t[2:5]])
 

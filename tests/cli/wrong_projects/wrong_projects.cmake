@@ -22,3 +22,14 @@ foreach(row IN LISTS wrong_project_rows)
                    -DSTATUS=${status} "-DMESSAGE=${message}" "-DREPORT=${report}"
                    -P "${wrong_projects_dir}/run_wrong_project.cmake")
 endforeach()
+
+# The runner fails what it should: the base block adjusts without a warning,
+# so "exit status 0 and a warning" does not hold for it.
+add_test(NAME "cli: wrong-project runner fails a project without a warning"
+         COMMAND ${CMAKE_COMMAND} -DALIDADE=$<TARGET_FILE:alidade>
+                 "-DPROJECT=${wrong_projects_dir}/base/base.adj"
+                 "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/wrong_projects/base.out"
+                 -DSTATUS=0 "-DMESSAGE=written to" -DREPORT=
+                 -P "${wrong_projects_dir}/run_wrong_project.cmake")
+set_tests_properties("cli: wrong-project runner fails a project without a warning" PROPERTIES
+                     WILL_FAIL TRUE)
