@@ -186,6 +186,18 @@ def main(alidade):
                                                         for x in t])})
     case("24_gps_epochs_shifted", "GPS epochs assigned to the next photo of each strip.",
          {"gps": shift_gps(gps)})
+    case("25_points_mislabelled_on_one_photo",
+         "On one photo the operator labelled four points with each other's IDs (two pairs swapped).",
+         {"images": mislabel(images, "f1s1_03", 2)})
+
+
+def mislabel(images, photo, pairs):
+    """The point IDs of the photo's first 2 * pairs image records swapped pairwise."""
+    rows = [k for k, line in enumerate(images) if line.split()[1] == photo][:2 * pairs]
+    out = [line.split() for line in images]
+    for a, b in zip(rows[0::2], rows[1::2]):
+        out[a][2], out[b][2] = out[b][2], out[a][2]
+    return [" ".join(t) for t in out]
 
 
 def shift_gps(gps):
