@@ -170,7 +170,7 @@ set_tests_properties("cli: import colmap writes a project" PROPERTIES PASS_REGUL
 foreach(case "truncated_record:images.txt:3: truncated image record"
              "nan:points3D.txt:1: X Y Z is not a finite number .got 'nan'."
              "unknown_model:cameras.txt:1: camera 1: camera model FULL_OPENCV is not converted"
-             "missing_file:points3D.txt:0: cannot read this file")
+             "missing_file:points3D.txt: cannot read this file")
   string(FIND "${case}" ":" colon)
   string(SUBSTRING "${case}" 0 ${colon} name)
   math(EXPR colon "${colon} + 1")
@@ -296,3 +296,14 @@ set_tests_properties("cli: errors in a result.json name the file without a line"
   FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "tested\\.out/result\\.json: no auxiliary parameter"
   FAIL_REGULAR_EXPRESSION ":0:")
+# adjust: the corpus of wrong-but-parseable projects, each with the message
+# naming its cause and its exit status (wrong_projects/README.md).
+include(wrong_projects/wrong_projects.cmake)
+
+# check: the plausibility checks of adjust run before the approximations
+# (IMU headings in gon under angle=deg are bad input, exit status 1).
+add_test(NAME "cli: check runs the plausibility checks"
+         COMMAND sh -c "\"$0\" check \"$1\" 2>&1; test $? -eq 1 && echo bad-input"
+                 $<TARGET_FILE:alidade> "${PROJECT_SOURCE_DIR}/tests/cli/wrong_projects/09_heading_gon.adj")
+set_tests_properties("cli: check runs the plausibility checks" PROPERTIES
+  PASS_REGULAR_EXPRESSION "09_heading_gon\\.imu\\.adj:1: IMU headings do not follow the GPS track.*bad-input")
