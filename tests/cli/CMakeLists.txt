@@ -212,7 +212,7 @@ if(COLMAP_EXECUTABLE)
                    $<TARGET_FILE:alidade> "${colmap_fixtures}/valid" "${CMAKE_CURRENT_BINARY_DIR}/colmap-truncated-bin"
                    "${COLMAP_EXECUTABLE}")
   set_tests_properties("cli: import colmap rejects a truncated images.bin" PROPERTIES
-    PASS_REGULAR_EXPRESSION "cut/images.bin:0: truncated image record 1 \\(id [12]\\).*exit status 1"
+    PASS_REGULAR_EXPRESSION "cut/images.bin: truncated image record 1 \\(id [12]\\).*exit status 1"
     FAIL_REGULAR_EXPRESSION "written")
 else()
   message(STATUS "cli tests: colmap not installed (Debian package colmap), the COLMAP round trip is skipped")
@@ -244,7 +244,7 @@ add_test(NAME "cli: explain rejects an unknown observation"
                  $<TARGET_FILE:alidade> "${explained_result}")
 set_tests_properties("cli: explain rejects an unknown observation" PROPERTIES
   FIXTURES_REQUIRED calibration_result
-  PASS_REGULAR_EXPRESSION "result.json:0: no such observation in result.json.*rejected")
+  PASS_REGULAR_EXPRESSION "result.json: no such observation in result.json.*rejected")
 
 # The course (docs/course): every command a chapter quotes in a ```console
 # block is run, and the lines it quotes must still be printed

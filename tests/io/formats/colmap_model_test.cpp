@@ -176,7 +176,7 @@ TEST_CASE("colmap binary: malformed files name the file, the record and the byte
   truncated.resize(truncated.size() - 3);
   CHECK_THROWS_WITH(
       parse_colmap_images_binary(truncated, "images.bin"),
-      Contains("images.bin:0: truncated image record 0 (id 3)") && Contains("points2D do not fit"));
+      Contains("images.bin: truncated image record 0 (id 3)") && Contains("points2D do not fit"));
   std::string unknown = cameras_binary();
   unknown[12] = 6;  // MODEL_ID 6: FULL_OPENCV
   CHECK_THROWS_WITH(parse_colmap_cameras_binary(unknown, "cameras.bin"),
