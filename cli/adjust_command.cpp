@@ -7,6 +7,7 @@
 
 #include "io/files/atomic_file.hpp"
 #include "io/project/project_parser.hpp"
+#include "io/report/estimates_csv.hpp"
 #include "io/report/report_text.hpp"
 #include "io/report/residuals_csv.hpp"
 #include "io/report/result_json.hpp"
@@ -55,6 +56,10 @@ void write_outputs(const models::AdjustmentResult& result, const std::filesystem
                             [&](std::ostream& out) { io::write_result_json(result, out); });
   io::write_file_atomically(directory / "residuals.csv",
                             [&](std::ostream& out) { io::write_residuals_csv(result, out); });
+  io::write_file_atomically(directory / "eo.csv",
+                            [&](std::ostream& out) { io::write_eo_csv(result, out); });
+  io::write_file_atomically(directory / "points.csv",
+                            [&](std::ostream& out) { io::write_points_csv(result, out); });
   io::write_file_atomically(directory / "report.txt",
                             [&](std::ostream& out) { io::write_report(result, out); });
   io::write_plots(result, directory);

@@ -2,61 +2,97 @@
 #include "cli/georeference_command.hpp"
 #include "cli/run_guarded.hpp"
 
+#include "io/files/atomic_file.hpp"
+#include "io/project/calibration_carry_over.hpp"
 #include "io/project/project_parser.hpp"
-#include "models/photogrammetry/direct_georeferencing.hpp"
+#include "io/report/estimates_csv.hpp"
+#include "io/report/georeference_report.hpp"
+#include "io/report/result_json.hpp"
+#include "io/report/svg_plots.hpp"
+#include "models/pipeline/georeference_block.hpp"
 
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
 namespace alidade::cli {
 namespace {
 
-void print_differences(const models::Block& block, const char* title,
-                       const std::vector<models::PointDifference>& differences,
-                       const models::AxisRms& rms) {
-  fmt::print("\n{} points: given - intersected (m)\n", title);
-  fmt::print("{:<16} {:>5} {:>10} {:>10} {:>10}\n", "point", "rays", "X", "Y", "H");
-  for (const auto& d : differences) {
-    const auto& id = block.points[d.point].id;
-    if (!d.difference_m) {
-      fmt::print("{:<16} {:>5}   not intersected: {}\n", id, d.rays, d.failure);
-      continue;
-    }
-    std::string line = fmt::format("{:<16} {:>5}", id, d.rays);
-    for (int c = 0; c < 3; ++c)
-      line += d.observed[c] ? fmt::format(" {:>10.3f}", (*d.difference_m)[c])
-                            : fmt::format(" {:>10}", "-");
-    fmt::print("{}\n", line);
-  }
-  fmt::print("{:<16} {:>5} {:>10.3f} {:>10.3f} {:>10.3f}\n", "RMS", "", rms.rms_m.x(),
-             rms.rms_m.y(), rms.rms_m.z());
+struct GeoreferenceArguments {
+  std::string project;
+  std::string out;
+  std::string calibration;  // a result.json, or empty
+  std::string use = "camera,mount,sync";
+  bool weighted = false;
+};
+
+void write_outputs(const models::AdjustmentResult& result, const std::filesystem::path& directory) {
+  std::filesystem::create_directories(directory);
+  io::write_file_atomically(directory / "result.json",
+                            [&](std::ostream& out) { io::write_result_json(result, out); });
+  io::write_file_atomically(directory / "eo.csv",
+                            [&](std::ostream& out) { io::write_eo_csv(result, out); });
+  io::write_file_atomically(directory / "points.csv",
+                            [&](std::ostream& out) { io::write_points_csv(result, out); });
+  io::write_file_atomically(directory / "report.txt",
+                            [&](std::ostream& out) { io::write_georeference_report(result, out); });
+  io::write_plots(result, directory);
 }
 
-int run_georeference(const std::string& project) {
-  const models::Block block = io::parse_project(project);
-  const models::DirectGeoreferencing result = models::direct_georeferencing(block);
-  int oriented = 0;
-  for (const auto& eo : result.eo) oriented += eo.has_value();
-  fmt::print("{}: {} of {} photos oriented from GPS/IMU and the given auxiliary parameters\n",
-             project, oriented, block.photos.size());
-  print_differences(block, "Control", result.control, result.control_rms);
-  print_differences(block, "Check", result.check, result.check_rms);
+models::Block read_block(const GeoreferenceArguments& arguments) {
+  models::Block block = io::parse_project(arguments.project);
+  if (arguments.calibration.empty()) return block;
+  io::CalibrationRequest request;
+  request.file = arguments.calibration;
+  request.weighted = arguments.weighted;
+  request.where = {"--calibration " + arguments.calibration, 0};
+  io::set_calibration_groups(arguments.use, request);
+  io::carry_calibration(request, arguments.project, block);
+  return block;
+}
+
+void print_summary(const models::AdjustmentResult& result, const std::filesystem::path& directory) {
+  const io::CheckpointRms rms = io::checkpoint_rms(result);
+  fmt::print("check-point RMS X Y H {:.3f} {:.3f} {:.3f} m, predicted {:.3f} {:.3f} {:.3f} m; "
+             "written to {}\n",
+             rms.observed.x(), rms.observed.y(), rms.observed.z(), rms.predicted.x(),
+             rms.predicted.y(), rms.predicted.z(), directory.string());
+}
+
+int run_georeference(const GeoreferenceArguments& arguments) {
+  const std::filesystem::path directory =
+      arguments.out.empty()
+          ? std::filesystem::path(arguments.project).replace_extension(".georeference")
+          : std::filesystem::path(arguments.out);
+  const models::AdjustmentResult result =
+      models::georeference_block(read_block(arguments), arguments.project);
+  write_outputs(result, directory);
+  print_summary(result, directory);
   return kSuccess;
 }
 
 }  // namespace
 
 void add_georeference_command(CLI::App& app, Action& action) {
-  auto project = std::make_shared<std::string>();
-  CLI::App* command = app.add_subcommand("georeference",
-                                         "direct georeferencing: orient photos from GPS/IMU only, "
-                                         "intersect, compare with check points");
-  command->add_option("project", *project, "PROJECT.adj")->required();
-  command->callback([&action, project] {
-    action = [project] {
-      return run_guarded("georeference", [&] { return run_georeference(*project); });
+  auto arguments = std::make_shared<GeoreferenceArguments>();
+  CLI::App* command = app.add_subcommand(
+      "georeference",
+      "direct georeferencing: orient photos from GPS/IMU only, intersect, compare with check "
+      "points; writes result.json, eo.csv, points.csv, report.txt and SVG plots");
+  command->add_option("project", arguments->project, "PROJECT.adj")->required();
+  command->add_option("--out", arguments->out,
+                      "output directory (default: PROJECT.georeference)");
+  command->add_option("--calibration", arguments->calibration,
+                      "result.json of a calibration whose auxiliary parameters are used");
+  command->add_option("--use", arguments->use,
+                      "groups taken from --calibration: camera,mount,sync (default: all)");
+  command->add_flag("--weighted", arguments->weighted,
+                    "propagate the calibration's covariance into the precision");
+  command->callback([&action, arguments] {
+    action = [arguments] {
+      return run_guarded("georeference", [&] { return run_georeference(*arguments); });
     };
   });
 }

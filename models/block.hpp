@@ -181,6 +181,18 @@ struct AdjustSettings {
   std::optional<double> robust_constant;
 };
 
+// `calibration FILE [use=camera,mount,sync] [weighted]` (docs/project-format.md):
+// auxiliary parameters carried over from a stored result. Their values are
+// already in the block's cameras and mounts; `weighted` keeps the stored
+// result's covariance of them for the precision of direct georeferencing.
+struct CalibrationCarryOver {
+  std::string file;                // the stored result.json
+  std::vector<std::string> names;  // parameters taken, result.json names
+  bool weighted = false;
+  Eigen::MatrixXd covariance;      // weighted: sigma0^2 Q of the stored result, SI^2
+  SourceLocation where;
+};
+
 struct Block {
   std::string title;
   Frame frame;
@@ -198,6 +210,7 @@ struct Block {
   std::vector<EstimateRequest> estimates;
   DefaultSigmas sigmas;
   AdjustSettings adjust;
+  std::optional<CalibrationCarryOver> calibration;
 };
 
 }  // namespace alidade::models

@@ -5,12 +5,14 @@
 // order). Internal to io.
 #pragma once
 
+#include "io/project/calibration_carry_over.hpp"
 #include "io/project/id_index.hpp"
 #include "io/project/source_position.hpp"
 #include "models/block.hpp"
 
 #include <cstddef>
 #include <deque>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -62,6 +64,9 @@ struct ParseState {
   std::vector<std::pair<std::string_view, SourcePosition>> singular_records;
   // Parameter names of `estimate` records, with where they were given.
   std::unordered_map<std::string, SourcePosition> estimated;
+
+  // The `calibration` record, carried over when the parse ends.
+  std::optional<CalibrationRequest> calibration;
 
   std::size_t record_count = 0;
 };

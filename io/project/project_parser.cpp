@@ -27,7 +27,7 @@ std::vector<RecordReader> all_records() {
   std::vector<RecordReader> all;
   for (const std::span<const RecordReader> file :
        {observation_records(), point_records(), sensor_records(), setting_records(),
-        estimate_records()})
+        estimate_records(), calibration_records()})
     all.insert(all.end(), file.begin(), file.end());
   return all;
 }
@@ -111,6 +111,7 @@ class ProjectReader {
       fail(SourcePosition{&top_file, 1}, "empty project: no records (only blanks or comments)");
     }
     resolve_references(state_);
+    if (state_.calibration) carry_calibration(*state_.calibration, top_file, state_.block);
     return std::move(state_.block);
   }
 

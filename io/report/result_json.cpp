@@ -110,6 +110,9 @@ json checkpoints_json(const models::AdjustmentResult& result) {
          {checkpoint.difference.x(), checkpoint.difference.y(), checkpoint.difference.z()}},
         {"rays", checkpoint.rays}};
     if (!checkpoint.failure.empty()) entry["failure"] = checkpoint.failure;
+    if (checkpoint.predicted_sigma.allFinite())
+      entry["predicted_sigma"] = {checkpoint.predicted_sigma.x(), checkpoint.predicted_sigma.y(),
+                                  checkpoint.predicted_sigma.z()};
     checkpoints.push_back(std::move(entry));
   }
   return checkpoints;
@@ -150,6 +153,14 @@ json cofactors_json(const models::AdjustmentResult& result) {
   return {{"names", result.auxiliary_names}, {"matrix", std::move(matrix)}};
 }
 
+// The calibration carried over (the `calibration` record), or null.
+json calibration_json(const models::Block& block) {
+  if (!block.calibration) return nullptr;
+  return {{"file", block.calibration->file},
+          {"parameters", block.calibration->names},
+          {"weighted", block.calibration->weighted}};
+}
+
 }  // namespace
 
 json result_json(const models::AdjustmentResult& result) {
@@ -158,7 +169,9 @@ json result_json(const models::AdjustmentResult& result) {
     correlations.push_back({{"a", correlation.a}, {"b", correlation.b}, {"rho", correlation.rho}});
   const auto& test = result.global_test;
   return {{"format", "alidade-result/1"},
+          {"method", result.method},
           {"project", result.project},
+          {"calibration", calibration_json(result.block)},
           {"title", result.title},
           {"converged", result.summary.converged()},
           {"termination", lsq::termination_name(result.summary.termination)},

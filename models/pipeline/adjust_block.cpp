@@ -199,6 +199,11 @@ void fill_result(BlockRun& run, const Eigen::VectorXd& given_values) {
 }  // namespace
 
 AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options) {
+  if (block.calibration && block.calibration->weighted)
+    throw InputError(block.calibration->where,
+                     "calibration ... weighted: the carried covariance is propagated by `alidade "
+                     "georeference`; adjust takes the calibration as given values (drop "
+                     "`weighted`, or weight single parameters with sigma.NAME=)");
   if (block.frame.kind == FrameKind::utm && block.frame.utm_model == UtmModel::rigorous) {
     // Adjusted in the Cartesian map frame, reported in UTM (docs/map-frames.md).
     const MapFrame map = block_map_frame(block);

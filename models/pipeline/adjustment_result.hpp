@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -66,6 +68,10 @@ struct CheckpointResult {
   Eigen::Vector3d difference = Eigen::Vector3d::Zero();  // given - intersected, X Y H (frame axes)
   int rays = 0;
   std::string failure;  // non-empty: could not be intersected, and why
+  // Direct georeferencing: the a priori sigma of the difference in X Y H,
+  // propagated from the GPS, IMU and image sigmas (and a weighted
+  // calibration); NaN after an adjustment.
+  Eigen::Vector3d predicted_sigma = Eigen::Vector3d::Constant(std::nan(""));
 };
 
 struct Rejection {
@@ -131,6 +137,9 @@ struct TestResult {
 };
 
 struct AdjustmentResult {
+  // "adjustment", or "direct georeferencing" (alidade georeference: no
+  // adjustment; photos from GPS/IMU, points intersected, sigmas a priori).
+  std::string method = "adjustment";
   std::string title;
   std::string project;  // the project file
   models::Frame frame;
