@@ -44,7 +44,8 @@ std::map<std::string, std::pair<double, double>> json_parameters(
   std::ostringstream out;
   io::write_result_json(result, out);
   std::map<std::string, std::pair<double, double>> parameters;
-  for (const auto& p : nlohmann::json::parse(out.str())["parameters"])
+  const nlohmann::json document = nlohmann::json::parse(out.str());
+  for (const auto& p : document["parameters"])
     parameters[p["name"]] = {p["value"], p["sigma"]};
   return parameters;
 }
