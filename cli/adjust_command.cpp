@@ -7,6 +7,7 @@
 #include "cli/thread_count.hpp"
 
 #include "io/project/project_parser.hpp"
+#include "io/report/estimates_csv.hpp"
 #include "io/report/report_text.hpp"
 #include "io/report/residuals_csv.hpp"
 #include "io/report/result_json.hpp"
@@ -54,6 +55,8 @@ void warn_about_variance_components(const models::VarianceComponentResult& vce) 
 void write_outputs(const models::AdjustmentResult& result, io::OutputSet& set) {
   set.write("result.json", [&](std::ostream& out) { io::write_result_json(result, out); });
   set.write("residuals.csv", [&](std::ostream& out) { io::write_residuals_csv(result, out); });
+  set.write("eo.csv", [&](std::ostream& out) { io::write_eo_csv(result, out); });
+  set.write("points.csv", [&](std::ostream& out) { io::write_points_csv(result, out); });
   set.write("report.txt", [&](std::ostream& out) { io::write_report(result, out); });
   set.write_into([&](const std::filesystem::path& into) { io::write_plots(result, into); });
 }

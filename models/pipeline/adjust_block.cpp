@@ -245,6 +245,11 @@ AdjustmentResult adjust_in_frame(models::Block block, const AdjustOptions& optio
 }  // namespace
 
 AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options) {
+  if (block.calibration && block.calibration->weighted)
+    throw InputError(block.calibration->where,
+                     "calibration ... weighted: the carried covariance is propagated by `alidade "
+                     "georeference`; adjust takes the calibration as given values (drop "
+                     "`weighted`, or weight single parameters with sigma.NAME=)");
   Warnings warnings = check_plausibility(block);
   AdjustmentResult result = adjust_in_frame(std::move(block), options);
   warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
