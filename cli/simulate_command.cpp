@@ -3,6 +3,7 @@
 #include "cli/run_guarded.hpp"
 
 #include "io/files/atomic_file.hpp"
+#include "io/formats/flight_files.hpp"
 #include "io/formats/simulation_spec.hpp"
 #include "io/formats/truth_json.hpp"
 #include "io/project/project_writer.hpp"
@@ -33,9 +34,16 @@ int run_simulate(const SimulateArguments& arguments) {
   const std::filesystem::path directory(arguments.out);
   const auto write = [&] {
     std::filesystem::create_directories(directory);
+    const std::string flight_records =
+        request.trajectory_rate_hz
+            ? io::write_flight_files(simulated.block, directory, *request.trajectory_rate_hz,
+                                     request.trajectory_wander_rad)
+            : std::string();
     io::write_file_atomically(directory / "project.adj", [&](std::ostream& out) {
       out << "# simulated by `alidade simulate " << arguments.spec << "`\n";
-      io::write_project(simulated.block, out);
+      if (flight_records.empty()) return io::write_project(simulated.block, out);
+      io::write_project(io::without_trajectory_observations(simulated.block), out);
+      out << flight_records;
     });
     io::write_file_atomically(directory / "truth.json", [&](std::ostream& out) {
       out << io::truth_json(simulated, request.spec.seed).dump(2) << '\n';

@@ -198,6 +198,9 @@ struct Block {
   std::vector<EstimateRequest> estimates;
   DefaultSigmas sigmas;
   AdjustSettings adjust;
+  // What the reading of the project did beyond its records, for the report
+  // (e.g. the observations interpolated from a trajectory).
+  std::vector<std::string> notes;
 };
 
 }  // namespace alidade::models

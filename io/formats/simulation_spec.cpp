@@ -277,6 +277,13 @@ void add_mount_keys(Setters& s) {
     r.spec.boresight_given_rad = v.vector3(kArcsec);
   };
   s["sync_s"] = [](const Value& v, SimulationRequest& r) { r.spec.sync_s = v.number(); };
+  s["trajectory_rate_hz"] = [](const Value& v, SimulationRequest& r) {
+    r.trajectory_rate_hz = v.number();
+    if (!(*r.trajectory_rate_hz >= 1)) v.fail("expected a trajectory rate of at least 1 Hz");
+  };
+  s["trajectory_wander_deg"] = [](const Value& v, SimulationRequest& r) {
+    r.trajectory_wander_rad = v.number() * kDeg;
+  };
 }
 
 // GPS and IMU drift truth and what the project estimates of them.

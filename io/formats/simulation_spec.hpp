@@ -28,6 +28,11 @@ struct SimulationRequest {
   models::AdjustSettings adjust;
   // The block's nominal camera (given_c_mm, given_x0_mm, given_y0_mm); unset: the truth.
   std::optional<double> given_c_m, given_x0_m, given_y0_m;
+  // trajectory_rate_hz, trajectory_wander_deg: write the flight as an SBET
+  // trajectory at this rate with this wander angle plus an events file, and
+  // a project that reads its GPS and IMU from them (docs/simulation.md).
+  std::optional<double> trajectory_rate_hz;
+  double trajectory_wander_rad = 0;
 };
 
 SimulationRequest read_simulation_spec(const std::filesystem::path& path);

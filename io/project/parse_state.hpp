@@ -7,6 +7,7 @@
 
 #include "io/project/id_index.hpp"
 #include "io/project/source_position.hpp"
+#include "io/project/trajectory_records.hpp"
 #include "models/block.hpp"
 
 #include <cstddef>
@@ -62,6 +63,10 @@ struct ParseState {
   std::vector<std::pair<std::string_view, SourcePosition>> singular_records;
   // Parameter names of `estimate` records, with where they were given.
   std::unordered_map<std::string, SourcePosition> estimated;
+
+  // `trajectory` and `events` records, read once every file is parsed.
+  std::vector<TrajectoryRecord> trajectories;
+  std::vector<EventsRecord> events;
 
   std::size_t record_count = 0;
 };

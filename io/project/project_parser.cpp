@@ -9,6 +9,7 @@
 #include "io/project/record_parsers.hpp"
 #include "io/project/reference_resolver.hpp"
 #include "io/project/tokenizer.hpp"
+#include "io/project/trajectory_attachment.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -27,7 +28,7 @@ std::vector<RecordReader> all_records() {
   std::vector<RecordReader> all;
   for (const std::span<const RecordReader> file :
        {observation_records(), point_records(), sensor_records(), setting_records(),
-        estimate_records()})
+        estimate_records(), trajectory_records()})
     all.insert(all.end(), file.begin(), file.end());
   return all;
 }
@@ -110,7 +111,9 @@ class ProjectReader {
     if (state_.record_count == 0) {
       fail(SourcePosition{&top_file, 1}, "empty project: no records (only blanks or comments)");
     }
+    apply_exposure_events(state_);
     resolve_references(state_);
+    attach_trajectories(state_);
     return std::move(state_.block);
   }
 

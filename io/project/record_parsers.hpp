@@ -38,6 +38,7 @@ std::span<const RecordReader> sensor_records();       // photo strip camera moun
 std::span<const RecordReader> setting_records();      // units title frame sigma adjust gps_drift
                                                       // imu_drift datum_transfer
 std::span<const RecordReader> estimate_records();     // estimate NAME... sigma.NAME=
+std::span<const RecordReader> trajectory_records();   // trajectory events
 
 // The full a priori covariance of a gps, imu or control record from cov=:
 // the 6 upper-triangle entries row by row (xx,xy,xz,yy,yz,zz), plain numbers

@@ -22,6 +22,8 @@ void write_line(std::ostream& out, const std::string& text);
 void write_failure_banner(const models::AdjustmentResult& r,
                           std::ostream& out);  // only when not converged
 void write_summary(const models::AdjustmentResult& r, std::ostream& out);
+// report_sections_input.cpp
+void write_input_notes(const models::AdjustmentResult& r, std::ostream& out);
 void write_iterations(const models::AdjustmentResult& r, std::ostream& out);
 void write_global_test(const models::AdjustmentResult& r, std::ostream& out);
 void write_variance_components(const models::AdjustmentResult& r, std::ostream& out);

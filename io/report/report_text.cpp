@@ -8,6 +8,7 @@ void write_report(const models::AdjustmentResult& result, std::ostream& out) {
   using namespace report;
   write_failure_banner(result, out);
   write_summary(result, out);
+  write_input_notes(result, out);
   write_iterations(result, out);
   write_global_test(result, out);
   write_variance_components(result, out);

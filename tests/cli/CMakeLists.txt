@@ -157,3 +157,13 @@ add_test(NAME "cli: test all strips' heading drifts jointly"
 set_tests_properties("cli: test all strips' heading drifts jointly" PROPERTIES
   FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "T = [0-9.]+, F\\(1 - 0\\.001; 8, 2933\\).*decision: ")
+
+# simulate, adjust: a block written as an SBET trajectory and an events file
+# adjusts from them; malformed flight data files are bad input (exit status 1)
+# naming the file and its record or line, with nothing written.
+add_test(NAME "cli: flight data files adjust, malformed ones are rejected"
+         COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/trajectory_files.sh" $<TARGET_FILE:alidade>
+                 "${CMAKE_CURRENT_SOURCE_DIR}/trajectory.spec"
+                 "${CMAKE_CURRENT_BINARY_DIR}/trajectory-files")
+set_tests_properties("cli: flight data files adjust, malformed ones are rejected" PROPERTIES
+  PASS_REGULAR_EXPRESSION "adjusted from the trajectory.*all malformed flight data rejected")
