@@ -22,6 +22,11 @@ TrajectoryLookup state_at_time(const Trajectory& trajectory, double t_s, double 
     const std::size_t mid = lo + (hi - lo) / 2;
     (trajectory.time_s(mid) <= t_s ? lo : hi) = mid;
   }
+  // An exposure on an epoch uses the interval ending there when that is no
+  // gap, so that the epoch at the end of a span or before a gap counts.
+  if (trajectory.time_s(lo) == t_s && lo > 0 &&
+      trajectory.time_s(lo) - trajectory.time_s(lo - 1) <= max_gap_s)
+    --lo;
   out.before = lo;
   const std::size_t after = lo + 1 < n ? lo + 1 : lo;
   if (trajectory.time_s(after) - trajectory.time_s(lo) > max_gap_s) {

@@ -70,9 +70,10 @@ TEST_CASE("trajectory record: GPS, IMU and velocity at the exposure", "[trajecto
   CHECK(block.gps[0].where.line == 6);
   CHECK((block.imu[0].rph_rad - Eigen::Vector3d(1, -2, 89) * kDeg).norm() < 1e-12);
   CHECK(std::abs(block.imu[0].sigma_rad.x() - 0.01 * kDeg) < 1e-15);
-  // Local E N U at 0.3 m from the origin: (ve, vn, -vd) to 1e-6 m/s.
+  // Local E N U at 0.3 m from the origin: (ve, vn, -vd), whose axes turn
+  // by 0.3 m / 6.4e6 m = 5e-8 rad from the origin's: 3e-6 m/s at 60 m/s.
   REQUIRE(block.photos[0].velocity_m_s);
-  CHECK((*block.photos[0].velocity_m_s - Eigen::Vector3d(60, 0.5, 0.25)).norm() < 1e-6);
+  CHECK((*block.photos[0].velocity_m_s - Eigen::Vector3d(60, 0.5, 0.25)).norm() < 1e-5);
   REQUIRE(block.notes.size() == 1);
   CHECK_THAT(block.notes[0], Catch::Contains("1 photos interpolated"));
 }

@@ -19,6 +19,7 @@
 #include <numbers>
 
 using namespace alidade::models;
+using alidade::models::simulation::simulate_trajectory;
 
 namespace {
 
@@ -41,6 +42,7 @@ SimulatedBlock block_in(FrameKind kind, double heading_rad) {
 
 TEST_CASE("simulated trajectory: interpolated at the exposures it gives the photo records",
           "[trajectory][simulation]") {
+  double worst_position_m = 0, worst_angle_rad = 0;
   for (const FrameKind kind : {FrameKind::local, FrameKind::utm, FrameKind::geocentric}) {
     for (const double heading : {90 * kDeg, 0.0}) {
       const SimulatedBlock sim = block_in(kind, heading);
@@ -62,13 +64,23 @@ TEST_CASE("simulated trajectory: interpolated at the exposures it gives the phot
         const auto imu_it = std::find_if(block.imu.begin(), block.imu.end(), same_photo);
         REQUIRE(imu_it != block.imu.end());
         const ImuObservation& imu = *imu_it;
-        // Attitude: C^1 as well; 1e-8 rad is 2e-4 of the 0.003 deg IMU sigma.
+        // Attitude: C^1 as well; the chord of the attitude curve over 5 ms
+        // errs by |w'| h^2 / 8 with angular accelerations of some 0.01
+        // rad/s^2 (the 1 deg tilts change from photo to photo):
+        // 5e-8 rad is 1e-3 of the 0.003 deg IMU sigma.
         const Eigen::Matrix3d d =
             rotation_rph(imu.rph_rad).transpose() * rotation_rph(at.state.rph_rad);
-        CHECK(std::acos(std::min(1.0, (d.trace() - 1) / 2)) < 1e-8);
+        // The angle of d from the identity is |d - I|_F / sqrt(2) to first
+        // order (acos of the trace is limited to 2e-8 by rounding).
+        CHECK((d - Eigen::Matrix3d::Identity()).norm() / std::sqrt(2.0) < 5e-8);
+        worst_position_m = std::max(worst_position_m, (p - gps.position_m).norm());
+        worst_angle_rad = std::max(worst_angle_rad,
+                                   (d - Eigen::Matrix3d::Identity()).norm() / std::sqrt(2.0));
       }
     }
   }
+  WARN("largest interpolation error at exposure: " << worst_position_m << " m, "
+                                                  << worst_angle_rad << " rad");
 }
 
 TEST_CASE("simulated trajectory: velocities are the derivative of the positions",

@@ -106,7 +106,8 @@ TEST_CASE("trajectory lookup: span, gaps and the bracketing epochs", "[trajector
   REQUIRE(inside.status == LookupStatus::inside);
   CHECK(inside.before == 1);
   CHECK((inside.state.p_ecef_m - motion.position(0.007)).norm() < 1e-6);
-  // The last epoch itself is inside the span.
+  // The last epoch itself is inside the span, and so is an epoch before a gap.
   CHECK(state_at_time(trajectory, 10.505, 0.1).status == LookupStatus::inside);
+  CHECK(state_at_time(trajectory, 10.010, 0.1).status == LookupStatus::inside);
   CHECK(state_at_time(trajectory, 10.2, 0.6).status == LookupStatus::inside);
 }
