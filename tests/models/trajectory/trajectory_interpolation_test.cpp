@@ -67,7 +67,7 @@ TEST_CASE("trajectory interpolation: the attitude turns through heading 0/360 on
   TrajectoryEpoch a, b;
   a.position = b.position = kSite;
   b.t_s = 1.0;
-  a.rph_rad = {2 * kDeg, -1 * kDeg, 359 * kDeg - 2 * std::numbers::pi};  // -1 deg
+  a.rph_rad = {2 * kDeg, -1 * kDeg, 359 * kDeg};
   b.rph_rad = {2 * kDeg, -1 * kDeg, 1 * kDeg};
   const ExposureState s = interpolate_epochs(a, b, 0.5);
   // A rotation about the local vertical by 2 deg: halfway is heading 0 with
