@@ -44,11 +44,24 @@ void write_synthetic(const std::filesystem::path& path, long epochs) {
   for (long i = 0; i < epochs; ++i) {
     const double t = 300000.0 + static_cast<double>(i) / 200;
     const double s = t - 300000.0;
-    const std::array<double, 17> r{t, lat, 2 * kDeg + 60 * s / radius, 1500 + std::sin(s / 30),
-                                   0, -60, std::cos(s / 30) / 30,
-                                   2 * kDeg * std::sin(s / 7), 1 * kDeg * std::cos(s / 11),
-                                   std::remainder(90 * kDeg + 3 * kDeg * std::sin(s / 13), 2 * std::numbers::pi),
-                                   0, 0, 0, 0, 0, 0, 0};
+    const std::array<double, 17> r{
+        t,
+        lat,
+        2 * kDeg + 60 * s / radius,
+        1500 + std::sin(s / 30),
+        0,
+        -60,
+        std::cos(s / 30) / 30,
+        2 * kDeg * std::sin(s / 7),
+        1 * kDeg * std::cos(s / 11),
+        std::remainder(90 * kDeg + 3 * kDeg * std::sin(s / 13), 2 * std::numbers::pi),
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0};
     buffer.insert(buffer.end(), r.begin(), r.end());
     if (buffer.size() == buffer.capacity() || i + 1 == epochs) {
       if (std::fwrite(buffer.data(), sizeof(double), buffer.size(), file) != buffer.size())
@@ -102,10 +115,14 @@ int main(int argc, char** argv) {
   std::string sbet;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--epochs" && i + 1 < argc) epochs = std::stol(argv[++i]);
-    else if (arg == "--exposures" && i + 1 < argc) exposures = std::stoi(argv[++i]);
-    else if (arg == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
-    else sbet = arg;
+    if (arg == "--epochs" && i + 1 < argc)
+      epochs = std::stol(argv[++i]);
+    else if (arg == "--exposures" && i + 1 < argc)
+      exposures = std::stoi(argv[++i]);
+    else if (arg == "--runs" && i + 1 < argc)
+      runs = std::stoi(argv[++i]);
+    else
+      sbet = arg;
   }
   std::filesystem::path directory;
   std::filesystem::path path = sbet;
@@ -130,12 +147,13 @@ int main(int argc, char** argv) {
     total_s.push_back(run.open_s + run.interpolate_s);
   }
   const double size_gb = static_cast<double>(std::filesystem::file_size(path)) / 1e9;
-  fmt::print("median: open and check {:.3f} s ({:.2f} GB/s, {:.1f} M epochs/s), "
-             "interpolation {:.4f} s ({:.1f} us per exposure), total {:.3f} s\n",
-             median(open_s), size_gb / median(open_s),
-             static_cast<double>(std::filesystem::file_size(path) / alidade::io::kSbetRecordBytes) /
-                 1e6 / median(open_s),
-             median(interpolate_s), 1e6 * median(interpolate_s) / exposures, median(total_s));
+  fmt::print(
+      "median: open and check {:.3f} s ({:.2f} GB/s, {:.1f} M epochs/s), "
+      "interpolation {:.4f} s ({:.1f} us per exposure), total {:.3f} s\n",
+      median(open_s), size_gb / median(open_s),
+      static_cast<double>(std::filesystem::file_size(path) / alidade::io::kSbetRecordBytes) / 1e6 /
+          median(open_s),
+      median(interpolate_s), 1e6 * median(interpolate_s) / exposures, median(total_s));
   if (!directory.empty()) std::filesystem::remove_all(directory);
   return 0;
 }

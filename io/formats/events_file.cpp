@@ -16,8 +16,9 @@ double time_system_offset(const std::vector<std::string_view>& fields, const std
                           int line) {
   const models::SourceLocation at{name, line};
   if (fields[0] != "time_system")
-    throw models::InputError(at, "an events file starts with `time_system gps` or "
-                                 "`time_system utc leap_seconds=N`",
+    throw models::InputError(at,
+                             "an events file starts with `time_system gps` or "
+                             "`time_system utc leap_seconds=N`",
                              std::string(fields[0]));
   if (fields.size() == 2 && fields[1] == "gps") return 0;
   if (fields.size() == 3 && fields[1] == "utc" && fields[2].starts_with("leap_seconds="))

@@ -13,7 +13,8 @@ namespace alidade::io {
 
 std::string events_text(const models::Block& block) {
   std::string text = "# exposure events: photo, GPS seconds of the week\ntime_system gps\n";
-  for (const models::Photo& photo : block.photos) text += fmt::format("{} {:.17g}\n", photo.id, photo.t_s);
+  for (const models::Photo& photo : block.photos)
+    text += fmt::format("{} {:.17g}\n", photo.id, photo.t_s);
   return text;
 }
 

@@ -48,8 +48,8 @@ SbetFile::SbetFile(const std::filesystem::path& path, std::string name) : name_(
   records_ = bytes_ / kSbetRecordBytes;
   if (records_ < 2) {
     ::close(fd);
-    fail_file(name_, "an SBET trajectory needs at least 2 records, found " +
-                         std::to_string(records_));
+    fail_file(name_,
+              "an SBET trajectory needs at least 2 records, found " + std::to_string(records_));
   }
   void* mapped = ::mmap(nullptr, bytes_, PROT_READ, MAP_PRIVATE, fd, 0);
   ::close(fd);
@@ -76,15 +76,15 @@ double SbetFile::value(std::size_t record, std::size_t column) const {
 }
 
 std::string SbetFile::describe(std::size_t i) const {
-  return "record " + std::to_string(i + 1) + " (byte " + std::to_string(i * kSbetRecordBytes) +
-         ")";
+  return "record " + std::to_string(i + 1) + " (byte " + std::to_string(i * kSbetRecordBytes) + ")";
 }
 
 void SbetFile::validate() const {
   static constexpr std::array<const char*, kSbetValuesPerRecord> kNames{
-      "time", "latitude", "longitude", "height", "velocity x", "velocity y", "velocity z",
-      "roll", "pitch", "platform heading", "wander angle", "acceleration x", "acceleration y",
-      "acceleration z", "angular rate x", "angular rate y", "angular rate z"};
+      "time",           "latitude",       "longitude",      "height",         "velocity x",
+      "velocity y",     "velocity z",     "roll",           "pitch",          "platform heading",
+      "wander angle",   "acceleration x", "acceleration y", "acceleration z", "angular rate x",
+      "angular rate y", "angular rate z"};
   double previous = -INFINITY;
   for (std::size_t r = 0; r < records_; ++r) {
     std::array<double, kSbetValuesPerRecord> v;
@@ -98,8 +98,8 @@ void SbetFile::validate() const {
                            " rad is beyond +-pi/2 (degrees instead of radians?)");
     if (!(v[0] > previous))
       fail_file(name_, describe(r) + ": time " + std::to_string(v[0]) +
-                           " s does not follow the previous record's " +
-                           std::to_string(previous) + " s (times out of order)");
+                           " s does not follow the previous record's " + std::to_string(previous) +
+                           " s (times out of order)");
     previous = v[0];
   }
 }
@@ -124,10 +124,23 @@ void write_sbet_file(const std::filesystem::path& path,
       const Eigen::Vector3d v = e.v_ned_m_s.value_or(Eigen::Vector3d::Zero());
       // The wander rotation of sbet_file.hpp is its own inverse.
       const std::array<double, kSbetValuesPerRecord> record{
-          e.t_s, e.position.lat_rad, e.position.lon_rad, e.position.h_m,
-          v.x() * cw - v.y() * sw, -v.x() * sw - v.y() * cw, -v.z(),
-          e.rph_rad.x(), e.rph_rad.y(), std::remainder(e.rph_rad.z() + wander_rad, 2 * std::numbers::pi), wander_rad,
-          0, 0, 0, 0, 0, 0};
+          e.t_s,
+          e.position.lat_rad,
+          e.position.lon_rad,
+          e.position.h_m,
+          v.x() * cw - v.y() * sw,
+          -v.x() * sw - v.y() * cw,
+          -v.z(),
+          e.rph_rad.x(),
+          e.rph_rad.y(),
+          std::remainder(e.rph_rad.z() + wander_rad, 2 * std::numbers::pi),
+          wander_rad,
+          0,
+          0,
+          0,
+          0,
+          0,
+          0};
       out.write(reinterpret_cast<const char*>(record.data()), kSbetRecordBytes);
     }
   });

@@ -17,9 +17,8 @@ namespace {
 enum Column { time, lat, lon, h, roll, pitch, heading, vn, ve, vd, sn, se, sd, sr, sp, sh, count };
 
 constexpr std::array<std::string_view, count> kColumnNames{
-    "time", "lat",     "lon",     "h",       "roll",       "pitch",       "heading",
-    "vn",   "ve",      "vd",      "sigma_n", "sigma_e",    "sigma_d",     "sigma_roll",
-    "sigma_pitch",     "sigma_heading"};
+    "time", "lat", "lon",     "h",       "roll",    "pitch",      "heading",     "vn",
+    "ve",   "vd",  "sigma_n", "sigma_e", "sigma_d", "sigma_roll", "sigma_pitch", "sigma_heading"};
 
 enum class Dimension { time, angle, length, velocity };
 
@@ -33,8 +32,10 @@ Dimension dimension_of(int column) {
 std::optional<double> unit_scale(Dimension dimension, std::string_view unit) {
   constexpr double deg = std::numbers::pi / 180;
   switch (dimension) {
-    case Dimension::time: return unit == "s" ? std::optional(1.0) : std::nullopt;
-    case Dimension::velocity: return unit == "m/s" ? std::optional(1.0) : std::nullopt;
+    case Dimension::time:
+      return unit == "s" ? std::optional(1.0) : std::nullopt;
+    case Dimension::velocity:
+      return unit == "m/s" ? std::optional(1.0) : std::nullopt;
     case Dimension::length:
       if (unit == "m") return 1.0;
       if (unit == "cm") return 0.01;
@@ -50,8 +51,8 @@ std::optional<double> unit_scale(Dimension dimension, std::string_view unit) {
 }
 
 struct Header {
-  std::vector<int> column;     // per field of a line: its quantity
-  std::vector<double> scale;   // per field: SI units per written unit
+  std::vector<int> column;    // per field of a line: its quantity
+  std::vector<double> scale;  // per field: SI units per written unit
   std::array<bool, count> present{};
 };
 
@@ -65,11 +66,13 @@ void add_column(std::string_view token, const std::string& name, int line, Heade
   const std::string_view unit = token.substr(open + 1, token.size() - open - 2);
   int column = 0;
   while (column < count && kColumnNames[static_cast<std::size_t>(column)] != column_name) ++column;
-  if (column == count) throw models::InputError(at, "unknown trajectory column", std::string(token));
+  if (column == count)
+    throw models::InputError(at, "unknown trajectory column", std::string(token));
   if (header.present[static_cast<std::size_t>(column)])
     throw models::InputError(at, "column given twice", std::string(token));
   const std::optional<double> scale = unit_scale(dimension_of(column), unit);
-  if (!scale) throw models::InputError(at, "unknown or wrong unit for the column", std::string(token));
+  if (!scale)
+    throw models::InputError(at, "unknown or wrong unit for the column", std::string(token));
   header.column.push_back(column);
   header.scale.push_back(*scale);
   header.present[static_cast<std::size_t>(column)] = true;
@@ -103,10 +106,9 @@ Header parse_header(const std::vector<std::string_view>& fields, const std::stri
 models::TrajectoryEpoch parse_epoch(const std::vector<std::string_view>& fields,
                                     const Header& header, const std::string& name, int line) {
   if (fields.size() != header.column.size())
-    throw models::InputError({name, line},
-                             "expected " + std::to_string(header.column.size()) +
-                                 " values as the header names, found " +
-                                 std::to_string(fields.size()));
+    throw models::InputError({name, line}, "expected " + std::to_string(header.column.size()) +
+                                               " values as the header names, found " +
+                                               std::to_string(fields.size()));
   std::array<double, count> v{};
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const int column = header.column[i];
@@ -145,9 +147,9 @@ models::EpochTrajectory parse_text_trajectory(std::string_view text, const std::
     lines.push_back(number);
   });
   if (epochs.size() < 2)
-    throw models::InputError({name, lines.empty() ? 1 : lines.back()},
-                             "a trajectory needs at least 2 epochs, found " +
-                                 std::to_string(epochs.size()));
+    throw models::InputError(
+        {name, lines.empty() ? 1 : lines.back()},
+        "a trajectory needs at least 2 epochs, found " + std::to_string(epochs.size()));
   return models::EpochTrajectory(name, std::move(epochs), std::move(lines));
 }
 

@@ -2,8 +2,9 @@
 // a comment; the first record is the header naming the columns with their
 // units in brackets, then one epoch per line in that column order:
 //
-//   columns time[s] lat[deg] lon[deg] h[m] roll[deg] pitch[deg] heading[deg] vn[m/s] ve[m/s] vd[m/s]
-//   381200.000  41.512345678  2.012345678  1650.213  0.512  -1.204  89.731  0.12  59.98  -0.03
+//   columns time[s] lat[deg] lon[deg] h[m] roll[deg] pitch[deg] heading[deg] vn[m/s] ve[m/s]
+//   vd[m/s] 381200.000  41.512345678  2.012345678  1650.213  0.512  -1.204  89.731  0.12  59.98
+//   -0.03
 //
 // Columns (each at most once, any order):
 //   required: time [s] (GPS seconds of the week), lat and lon [deg|rad]

@@ -59,17 +59,16 @@ std::string seconds(double t_s) {
 [[noreturn]] void fail_lookup(const models::Photo& photo, double t_s,
                               const models::TrajectoryLookup& lookup,
                               const models::Trajectory& trajectory, double max_gap_s) {
-  std::string message = "photo " + photo.id + " exposed at trajectory time " + seconds(t_s) +
-                        " s ";
+  std::string message = "photo " + photo.id + " exposed at trajectory time " + seconds(t_s) + " s ";
   if (lookup.status == models::LookupStatus::in_gap) {
     message += "falls in a gap between " + trajectory.describe(lookup.before) + " and " +
                trajectory.describe(lookup.before + 1) + " of " + trajectory.name() + " (" +
                seconds(trajectory.time_s(lookup.before + 1) - trajectory.time_s(lookup.before)) +
                " s, longer than max_gap=" + seconds(max_gap_s) + " s)";
   } else {
-    message += std::string(lookup.status == models::LookupStatus::before_span ? "before"
-                                                                              : "after") +
-               " the span of " + trajectory.name() + ": " + models::describe_span(trajectory);
+    message +=
+        std::string(lookup.status == models::LookupStatus::before_span ? "before" : "after") +
+        " the span of " + trajectory.name() + ": " + models::describe_span(trajectory);
   }
   fail(SourcePosition{&photo.where.file, photo.where.line}, message, photo.id);
 }
@@ -139,11 +138,17 @@ Attached attach_one(const TrajectoryRecord& record, ParseState& state) {
       fail_lookup(photo, t_s, lookup, *trajectory, record.max_gap_s);
     ++attached.photos;
     const int index = static_cast<int>(p);
-    if (has_gps[p]) ++attached.kept_gps; else add_gps(record, lookup.state, index, block);
-    if (has_imu[p]) ++attached.kept_imu; else add_imu(record, lookup.state, index, block);
+    if (has_gps[p])
+      ++attached.kept_gps;
+    else
+      add_gps(record, lookup.state, index, block);
+    if (has_imu[p])
+      ++attached.kept_imu;
+    else
+      add_imu(record, lookup.state, index, block);
     if (!photo.velocity_m_s)
-      photo.velocity_m_s = models::frame_velocity(block.frame, lookup.state.p_ecef_m,
-                                                  lookup.state.v_ecef_m_s);
+      photo.velocity_m_s =
+          models::frame_velocity(block.frame, lookup.state.p_ecef_m, lookup.state.v_ecef_m_s);
   }
   return attached;
 }
@@ -163,15 +168,22 @@ void note(const TrajectoryRecord& record, const Attached& attached, models::Bloc
 void apply_exposure_events(ParseState& state) {
   std::vector<const EventsRecord*> timed_by(state.block.photos.size(), nullptr);
   for (const EventsRecord& record : state.events) {
-    const std::vector<ExposureEvent> events =
-        at_record(record.where, "events", [&] { return read_events_file(record.path, record.path); });
+    const std::vector<ExposureEvent> events = at_record(
+        record.where, "events", [&] { return read_events_file(record.path, record.path); });
     for (const ExposureEvent& event : events) {
       const models::SourceLocation line{record.path, event.line};
       const int photo = state.photos.find(event.photo);
-      if (photo < 0) fail(record.where, "events: " + std::string(models::InputError(line, "undeclared photo", event.photo).what()));
+      if (photo < 0)
+        fail(record.where,
+             "events: " +
+                 std::string(models::InputError(line, "undeclared photo", event.photo).what()));
       const EventsRecord*& first = timed_by[static_cast<std::size_t>(photo)];
       if (first)
-        fail(record.where, "events: " + std::string(models::InputError(line, "photo already timed by " + first->path, event.photo).what()));
+        fail(
+            record.where,
+            "events: " + std::string(models::InputError(
+                                         line, "photo already timed by " + first->path, event.photo)
+                                         .what()));
       first = &record;
       state.block.photos[static_cast<std::size_t>(photo)].t_s = event.t_gps_s;
     }
@@ -183,8 +195,9 @@ void attach_trajectories(ParseState& state) {
   for (const TrajectoryRecord& record : state.trajectories) {
     const int mount = trajectory_mount(record, state);
     if (std::find(mounts.begin(), mounts.end(), mount) != mounts.end())
-      fail(record.where, "trajectory: a second trajectory for mount " +
-                             state.block.mounts[static_cast<std::size_t>(mount)].id,
+      fail(record.where,
+           "trajectory: a second trajectory for mount " +
+               state.block.mounts[static_cast<std::size_t>(mount)].id,
            record.path);
     mounts.push_back(mount);
     note(record, attach_one(record, state), state.block);

@@ -23,10 +23,10 @@ inline constexpr double kDefaultMaxGapS = 0.1;
 struct TrajectoryRecord {
   std::string path;  // the including file's directory joined with FILE; names it in messages
   TrajectoryFormat format = TrajectoryFormat::sbet;
-  std::string_view mount;                  // empty: the project's only mount
+  std::string_view mount;                        // empty: the project's only mount
   std::optional<Eigen::Vector3d> sigma_gps_m;    // frame axes
   std::optional<Eigen::Vector3d> sigma_imu_rad;  // roll, pitch, heading
-  double time_offset_s = 0;                // trajectory time = exposure time t + offset
+  double time_offset_s = 0;                      // trajectory time = exposure time t + offset
   double max_gap_s = kDefaultMaxGapS;
   SourcePosition where;
 };

@@ -32,9 +32,9 @@ Eigen::Matrix3d right_jacobian_inverse(const Eigen::Vector3d& r) {
   const double theta = r.norm();
   const Eigen::Matrix3d k = cross_matrix(r);
   // Series below 1e-4 rad: 1/theta^2 - (1 + cos)/(2 theta sin) = 1/12 + theta^2/720.
-  const double c = theta < 1e-4
-                       ? 1.0 / 12 + theta * theta / 720
-                       : 1 / (theta * theta) - (1 + std::cos(theta)) / (2 * theta * std::sin(theta));
+  const double c =
+      theta < 1e-4 ? 1.0 / 12 + theta * theta / 720
+                   : 1 / (theta * theta) - (1 + std::cos(theta)) / (2 * theta * std::sin(theta));
   return Eigen::Matrix3d::Identity() + 0.5 * k + c * k * k;
 }
 

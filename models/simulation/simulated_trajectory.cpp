@@ -77,10 +77,10 @@ MotionState between(const Knot& a, const Knot& b, double t_s) {
   const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s,
                d11 = 3 * s2 - 2 * s;
   MotionState out;
-  out.p_frame_m = h00 * a.p_frame_m + h10 * h * a.v_frame_m_s + h01 * b.p_frame_m +
-                  h11 * h * b.v_frame_m_s;
-  out.v_frame_m_s = (d00 * a.p_frame_m + d01 * b.p_frame_m) / h + d10 * a.v_frame_m_s +
-                    d11 * b.v_frame_m_s;
+  out.p_frame_m =
+      h00 * a.p_frame_m + h10 * h * a.v_frame_m_s + h01 * b.p_frame_m + h11 * h * b.v_frame_m_s;
+  out.v_frame_m_s =
+      (d00 * a.p_frame_m + d01 * b.p_frame_m) / h + d10 * a.v_frame_m_s + d11 * b.v_frame_m_s;
   const Eigen::Vector3d theta = log_rotation(a.ecef_from_body.transpose() * b.ecef_from_body);
   const Eigen::Vector3d r = h10 * h * a.w_body_rad_s + h01 * theta +
                             h11 * h * (right_jacobian_inverse(theta) * b.w_body_rad_s);

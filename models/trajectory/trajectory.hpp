@@ -52,8 +52,7 @@ class EpochTrajectory final : public Trajectory {
   double time_s(std::size_t i) const override { return epochs_[i].t_s; }
   TrajectoryEpoch epoch(std::size_t i) const override { return epochs_[i]; }
   std::string describe(std::size_t i) const override {
-    return lines_.empty() ? "epoch " + std::to_string(i + 1)
-                          : "line " + std::to_string(lines_[i]);
+    return lines_.empty() ? "epoch " + std::to_string(i + 1) : "line " + std::to_string(lines_[i]);
   }
   const std::string& name() const override { return name_; }
 

@@ -11,7 +11,9 @@ Geodetic local_origin(const Frame& frame) {
   return {frame.origin_lat, frame.origin_lon, frame.origin_h};
 }
 
-UtmZone utm_zone(const Frame& frame) { return {frame.utm_zone, frame.northern}; }
+UtmZone utm_zone(const Frame& frame) {
+  return {frame.utm_zone, frame.northern};
+}
 
 }  // namespace
 

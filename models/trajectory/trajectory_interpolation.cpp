@@ -17,8 +17,7 @@ struct Endpoint {
 };
 
 Endpoint endpoint(const TrajectoryEpoch& e) {
-  const Eigen::Matrix3d ecef_from_ned_here =
-      ecef_from_ned(e.position.lat_rad, e.position.lon_rad);
+  const Eigen::Matrix3d ecef_from_ned_here = ecef_from_ned(e.position.lat_rad, e.position.lon_rad);
   Endpoint out{ecef_from_geodetic(e.position), std::nullopt,
                ecef_from_ned_here * rotation_rph(e.rph_rad)};
   if (e.v_ned_m_s) out.v_ecef_m_s = ecef_from_ned_here * *e.v_ned_m_s;
@@ -41,8 +40,8 @@ void interpolate_position(const Endpoint& a, const Endpoint& b, double h, double
   // d/dt = (1/h) d/ds
   const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1;
   const double d01 = -6 * s2 + 6 * s, d11 = 3 * s2 - 2 * s;
-  out.v_ecef_m_s = (d00 * a.p_ecef_m + d01 * b.p_ecef_m) / h + d10 * *a.v_ecef_m_s +
-                   d11 * *b.v_ecef_m_s;
+  out.v_ecef_m_s =
+      (d00 * a.p_ecef_m + d01 * b.p_ecef_m) / h + d10 * *a.v_ecef_m_s + d11 * *b.v_ecef_m_s;
 }
 
 template <class Vector>
@@ -59,8 +58,7 @@ Eigen::Matrix3d slerp_rotation(const Eigen::Matrix3d& a, const Eigen::Matrix3d& 
   return qa.slerp(s, qb).normalized().toRotationMatrix();
 }
 
-ExposureState interpolate_epochs(const TrajectoryEpoch& a, const TrajectoryEpoch& b,
-                                 double t_s) {
+ExposureState interpolate_epochs(const TrajectoryEpoch& a, const TrajectoryEpoch& b, double t_s) {
   const double h = b.t_s - a.t_s;
   const double s = h > 0 ? (t_s - a.t_s) / h : 0.0;
   const Endpoint ea = endpoint(a), eb = endpoint(b);

@@ -67,9 +67,9 @@ double largest_normalised_difference(const testing::AdjustedBlock& a,
     const auto xa = a.built->problem.values(id);
     const auto xb = b.built->problem.values(id);
     for (int c = 0; c < static_cast<int>(xa.size()); ++c)
-      worst = std::max(worst, std::abs(xa[static_cast<std::size_t>(c)] -
-                                       xb[static_cast<std::size_t>(c)]) /
-                                  a.sigma(id, c));
+      worst = std::max(worst,
+                       std::abs(xa[static_cast<std::size_t>(c)] - xb[static_cast<std::size_t>(c)]) /
+                           a.sigma(id, c));
   }
   return worst;
 }

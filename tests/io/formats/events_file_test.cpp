@@ -29,8 +29,7 @@ TEST_CASE("events: photo and GPS time per line", "[trajectory][events]") {
 }
 
 TEST_CASE("events: UTC times become GPS times by the leap seconds", "[trajectory][events]") {
-  const auto events =
-      io::parse_events("time_system utc leap_seconds=18\np1 100.25\n", "e.txt");
+  const auto events = io::parse_events("time_system utc leap_seconds=18\np1 100.25\n", "e.txt");
   CHECK(events[0].t_gps_s == 118.25);
 }
 

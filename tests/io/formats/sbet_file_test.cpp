@@ -26,8 +26,8 @@ using RawRecord = std::array<double, 17>;
 
 RawRecord raw(double t, double wander_rad) {
   // time, lat, lon, h, vx, vy, vz, roll, pitch, platform heading, wander, 6 unused
-  return {t, 41.5 * kDeg, 2.0 * kDeg, 1650.0, 30.0, -40.0, 1.5, 1 * kDeg, -2 * kDeg,
-          100 * kDeg, wander_rad, 0.1, 0.2, 9.8, 0.01, 0.02, 0.03};
+  return {t,          41.5 * kDeg, 2.0 * kDeg, 1650.0, 30.0, -40.0, 1.5,  1 * kDeg, -2 * kDeg,
+          100 * kDeg, wander_rad,  0.1,        0.2,    9.8,  0.01,  0.02, 0.03};
 }
 
 void write_raw(const std::filesystem::path& path, const std::vector<RawRecord>& records,

@@ -61,8 +61,8 @@ TEST_CASE("text trajectory: without velocities", "[trajectory][text]") {
 }
 
 TEST_CASE("text trajectory: malformed files name the line", "[trajectory][text]") {
-  CHECK_THAT(error_of("1 41 2 100 0 0 90\n"), Catch::Contains("flight.txt:1:") &&
-                                                   Catch::Contains("columns"));
+  CHECK_THAT(error_of("1 41 2 100 0 0 90\n"),
+             Catch::Contains("flight.txt:1:") && Catch::Contains("columns"));
   CHECK_THAT(error_of("columns time[s] lat[deg] lon[deg] h[m] roll[deg] pitch[deg] heading[deg] "
                       "speed[m/s]\n"),
              Catch::Contains("flight.txt:1:") && Catch::Contains("unknown trajectory column") &&

@@ -33,8 +33,7 @@ const std::string kTrajectory =
     "100.010 41.5 2.0000072 1500.0 1.0 -2.0 89.0 0.5 60.0 -0.25\n"
     "101.010 41.5 2.0007272 1500.0 1.0 -2.0 89.0 0.5 60.0 -0.25\n";
 
-const std::string kPrelude =
-    "units angle=deg\ncamera c c=153\nmount m1 camera=c\n";
+const std::string kPrelude = "units angle=deg\ncamera c c=153\nmount m1 camera=c\n";
 
 struct Project {
   testing::ScratchDirectory dir{"trajectory-project"};
@@ -108,14 +107,15 @@ TEST_CASE("trajectory record: errors name the photo, its time and the span, or t
                  Catch::Contains("100.000000 .. 101.010000 s"));
   CHECK_THAT(Project(frame + "photo p1 t=101.5\n" + record).error(),
              Catch::Contains("after the span"));
-  CHECK_THAT(Project(frame + "photo p1 t=100.5\n" + record).error(),
-             Catch::Contains("gap between line 4 and line 5") &&
-                 Catch::Contains("max_gap=0.100000"));
-  CHECK(Project(frame + "photo p1 t=100.5\ntrajectory flight.txt format=text max_gap=2\n")
-            .error() == "no error");
-  CHECK_THAT(Project(frame + "photo p1 t=100\ntrajectory flight.txt format=text mount=m9\n")
-                 .error(),
-             Catch::Contains("block.adj:6:") && Catch::Contains("undeclared mount"));
+  CHECK_THAT(
+      Project(frame + "photo p1 t=100.5\n" + record).error(),
+      Catch::Contains("gap between line 4 and line 5") && Catch::Contains("max_gap=0.100000"));
+  CHECK(
+      Project(frame + "photo p1 t=100.5\ntrajectory flight.txt format=text max_gap=2\n").error() ==
+      "no error");
+  CHECK_THAT(
+      Project(frame + "photo p1 t=100\ntrajectory flight.txt format=text mount=m9\n").error(),
+      Catch::Contains("block.adj:6:") && Catch::Contains("undeclared mount"));
   CHECK_THAT(Project(frame + "photo p1 t=100\ntrajectory none.txt format=text\n").error(),
              Catch::Contains("block.adj:6:") && Catch::Contains("none.txt") &&
                  Catch::Contains("cannot read"));
@@ -128,9 +128,9 @@ TEST_CASE("trajectory record: errors name the photo, its time and the span, or t
                  Catch::Contains("whole number"));
   CHECK_THAT(Project(frame + "photo p1 t=100\n" + record + record).error(),
              Catch::Contains("block.adj:7:") && Catch::Contains("second trajectory"));
-  CHECK_THAT(Project(frame + "photo p1\n" + record + "events events.txt\n",
-                     "time_system gps\np7 100\n")
-                 .error(),
-             Catch::Contains("block.adj:7:") && Catch::Contains("events.txt:2:") &&
-                 Catch::Contains("undeclared photo"));
+  CHECK_THAT(
+      Project(frame + "photo p1\n" + record + "events events.txt\n", "time_system gps\np7 100\n")
+          .error(),
+      Catch::Contains("block.adj:7:") && Catch::Contains("events.txt:2:") &&
+          Catch::Contains("undeclared photo"));
 }

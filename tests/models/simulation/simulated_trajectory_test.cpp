@@ -74,13 +74,13 @@ TEST_CASE("simulated trajectory: interpolated at the exposures it gives the phot
         // order (acos of the trace is limited to 2e-8 by rounding).
         CHECK((d - Eigen::Matrix3d::Identity()).norm() / std::sqrt(2.0) < 5e-8);
         worst_position_m = std::max(worst_position_m, (p - gps.position_m).norm());
-        worst_angle_rad = std::max(worst_angle_rad,
-                                   (d - Eigen::Matrix3d::Identity()).norm() / std::sqrt(2.0));
+        worst_angle_rad =
+            std::max(worst_angle_rad, (d - Eigen::Matrix3d::Identity()).norm() / std::sqrt(2.0));
       }
     }
   }
-  WARN("largest interpolation error at exposure: " << worst_position_m << " m, "
-                                                  << worst_angle_rad << " rad");
+  WARN("largest interpolation error at exposure: " << worst_position_m << " m, " << worst_angle_rad
+                                                   << " rad");
 }
 
 TEST_CASE("simulated trajectory: velocities are the derivative of the positions",

@@ -94,7 +94,8 @@ TEST_CASE("trajectory interpolation: slerp follows a constant-rate rotation", "[
 TEST_CASE("trajectory lookup: span, gaps and the bracketing epochs", "[trajectory]") {
   const CubicMotion motion;
   std::vector<TrajectoryEpoch> epochs;
-  for (const double t : {10.0, 10.005, 10.010, 10.5, 10.505}) epochs.push_back(motion.epoch(t - 10, true));
+  for (const double t : {10.0, 10.005, 10.010, 10.5, 10.505})
+    epochs.push_back(motion.epoch(t - 10, true));
   for (std::size_t i = 0; i < epochs.size(); ++i) epochs[i].t_s += 10;
   const EpochTrajectory trajectory("t.txt", epochs);
   CHECK(state_at_time(trajectory, 9.999, 0.1).status == LookupStatus::before_span);
