@@ -6,8 +6,9 @@
 //
 // Without SBET it writes a synthetic trajectory of EPOCHS records (default
 // 10^7: 13.9 hours at 200 Hz, 1.36 GB) into a temporary directory (removed
-// afterwards): a straight flight east at 60 m/s over 41.5 N 2 E with
-// sinusoidal roll, pitch and heading, written in blocks of 65536 records.
+// afterwards): a flight back and forth along 40 km east-west at up to 60 m/s
+// over 41.5 N 2 E with sinusoidal height, roll, pitch and heading, written
+// in blocks of 65536 records.
 // It then opens the file and interpolates at EXPOSURES times (default 10^4,
 // spread evenly over the span) RUNS times (default 5) and prints each wall
 // time, split into open (check) and interpolation, and the medians.
@@ -34,6 +35,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kDeg = std::numbers::pi / 180;
+constexpr double kPeriodS = 20000.0 / 60;
 
 void write_synthetic(const std::filesystem::path& path, long epochs) {
   std::FILE* file = std::fopen(path.c_str(), "wb");
@@ -45,23 +47,13 @@ void write_synthetic(const std::filesystem::path& path, long epochs) {
     const double t = 300000.0 + static_cast<double>(i) / 200;
     const double s = t - 300000.0;
     const std::array<double, 17> r{
-        t,
-        lat,
-        2 * kDeg + 60 * s / radius,
-        1500 + std::sin(s / 30),
-        0,
-        -60,
-        std::cos(s / 30) / 30,
-        2 * kDeg * std::sin(s / 7),
+        t, lat,
+        // east = 20 km sin(s / T), T = 20000 / 60 s: v_E = 60 cos(s / T) = -vy
+        2 * kDeg + 20000 * std::sin(s / kPeriodS) / radius, 1500 + std::sin(s / 30), 0,
+        -60 * std::cos(s / kPeriodS), std::cos(s / 30) / 30, 2 * kDeg * std::sin(s / 7),
         1 * kDeg * std::cos(s / 11),
-        std::remainder(90 * kDeg + 3 * kDeg * std::sin(s / 13), 2 * std::numbers::pi),
-        0,
-        0,
-        0,
-        0,
-        0,
-        0,
-        0};
+        std::remainder(90 * kDeg + 3 * kDeg * std::sin(s / 13), 2 * std::numbers::pi), 0, 0, 0, 0,
+        0, 0, 0};
     buffer.insert(buffer.end(), r.begin(), r.end());
     if (buffer.size() == buffer.capacity() || i + 1 == epochs) {
       if (std::fwrite(buffer.data(), sizeof(double), buffer.size(), file) != buffer.size())
