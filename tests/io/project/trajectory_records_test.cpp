@@ -134,3 +134,26 @@ TEST_CASE("trajectory record: errors name the photo, its time and the span, or t
       Catch::Contains("block.adj:7:") && Catch::Contains("events.txt:2:") &&
           Catch::Contains("undeclared photo"));
 }
+
+TEST_CASE("trajectory record: per-epoch sigmas of a text trajectory", "[trajectory][project]") {
+  testing::ScratchDirectory dir("trajectory-sigmas");
+  std::ofstream(dir.path() / "flight.txt")
+      << "columns time[s] lat[deg] lon[deg] h[m] roll[deg] pitch[deg] heading[deg] sigma_n[cm] "
+         "sigma_e[cm] sigma_d[cm] sigma_roll[arcsec] sigma_pitch[arcsec] sigma_heading[arcsec]\n"
+         "10.0 41.5 2.0 1500 0 0 0 2 3 6 10 10 30\n"
+         "10.1 41.5 2.0 1500 0 0 0 4 3 6 10 10 50\n";
+  std::ofstream(dir.path() / "block.adj")
+      << "frame local 41.5 2.0 0\n" << kPrelude
+      << "photo p1 t=10.05\ntrajectory flight.txt format=text\n";
+  const models::Block block = io::parse_project(dir.path() / "block.adj");
+  REQUIRE(block.gps.size() == 1);
+  REQUIRE(block.gps[0].covariance_m2);
+  // Halfway: sigma_n 3 cm, sigma_e 3 cm, sigma_d 6 cm; above the origin the
+  // local frame's E N U are the epoch's E N -D, so C = diag(9, 9, 36) cm^2
+  // up to the central difference of the frame map over +-1 cm, whose
+  // coordinates round at 1e-9 m: 1e-7 relative, 4e-10 m^2 here.
+  const Eigen::Matrix3d expected = Eigen::Vector3d(9e-4, 9e-4, 36e-4).asDiagonal();
+  CHECK((*block.gps[0].covariance_m2 - expected).norm() < 4e-9);
+  const double arcsec = kDeg / 3600;
+  CHECK((block.imu[0].sigma_rad - Eigen::Vector3d(10, 10, 40) * arcsec).norm() < 1e-15);
+}

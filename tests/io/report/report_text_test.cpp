@@ -151,3 +151,17 @@ TEST_CASE("report of an empty result still has its frame sections") {
   CHECK(has(text, "Sigma0 and global test"));
   CHECK(has(text, "no observation rejected"));
 }
+
+TEST_CASE("report lists the flight data notes after the summary, and only when there are some") {
+  auto result = alidade::test::hand_built_result();
+  CHECK_FALSE(has(report_of(result), "Flight data\n"));
+  result.block.notes.push_back(
+      "trajectory flight.sbet (block.adj:12): GPS and IMU of 40 photos interpolated; their own "
+      "records win for 2 gps and 0 imu");
+  const auto text = report_of(result);
+  const auto section = text.find("Flight data\n");
+  REQUIRE(section != std::string::npos);
+  CHECK(text.find("Project summary") < section);
+  CHECK(section < text.find("Iterations"));
+  CHECK(has(text, "their own records win for 2 gps and 0 imu\n"));
+}
