@@ -77,6 +77,19 @@ TEST_CASE("trajectory record: GPS, IMU and velocity at the exposure", "[trajecto
   CHECK_THAT(block.notes[0], Catch::Contains("1 photos interpolated"));
 }
 
+TEST_CASE("trajectory record: time_offset shifts the exposure into trajectory time",
+          "[trajectory][project]") {
+  const Project shifted("frame local 41.5 2.0 0\n" + kPrelude +
+                        "photo p1 t=99.0\n"
+                        "trajectory flight.txt format=text time_offset=1.005s\n");
+  const Project direct("frame local 41.5 2.0 0\n" + kPrelude +
+                       "photo p1 t=100.005\ntrajectory flight.txt format=text\n");
+  const models::Block a = shifted.parse(), b = direct.parse();
+  CHECK(a.photos[0].t_s == 99.0);
+  // 1e-9 m: the two times differ in their last bits only.
+  CHECK((a.gps[0].position_m - b.gps[0].position_m).norm() < 1e-9);
+}
+
 TEST_CASE("trajectory record: geocentric coordinates, events, own records win",
           "[trajectory][project]") {
   const Project project("frame geocentric\n" + kPrelude +
@@ -151,7 +164,8 @@ TEST_CASE("trajectory record: per-epoch sigmas of a text trajectory", "[trajecto
   // Halfway: sigma_n 3 cm, sigma_e 3 cm, sigma_d 6 cm; above the origin the
   // local frame's E N U are the epoch's E N -D, so C = diag(9, 9, 36) cm^2
   // up to the central difference of the frame map over +-1 cm, whose
-  // coordinates round at 1e-9 m: 1e-7 relative, 4e-10 m^2 here.
+  // coordinates round at 1e-9 m: up to 1e-6 relative, 4e-9 m^2 here
+  // (6e-10 m^2 measured).
   const Eigen::Matrix3d expected = Eigen::Vector3d(9e-4, 9e-4, 36e-4).asDiagonal();
   CHECK((*block.gps[0].covariance_m2 - expected).norm() < 4e-9);
   const double arcsec = kDeg / 3600;
