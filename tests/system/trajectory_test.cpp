@@ -24,9 +24,10 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-SimulationSpec flight_spec(double heading_rad, std::vector<double> velocities_m_s) {
+SimulationSpec flight_spec(double heading_rad, std::vector<double> velocities_m_s,
+                           FrameKind frame = FrameKind::utm) {
   SimulationSpec spec = testing::small_spec(7);
-  spec.frame.kind = FrameKind::utm;
+  spec.frame.kind = frame;
   spec.frame.utm_zone = 31;
   spec.flights[0].strips = 4;
   spec.flights[0].photos_per_strip = 8;
@@ -74,8 +75,9 @@ double largest_normalised_difference(const testing::AdjustedBlock& a,
   return worst;
 }
 
-void compare_with_records(double heading_rad, double wander_rad) {
-  SimulatedBlock sim = simulate(flight_spec(heading_rad, {60}));
+void compare_with_records(double heading_rad, double wander_rad,
+                          FrameKind frame = FrameKind::utm) {
+  SimulatedBlock sim = simulate(flight_spec(heading_rad, {60}, frame));
   free_mount(sim.block);
   const testing::ScratchDirectory dir("trajectory-system");
   const Block from_trajectory = through_flight_files(sim.block, dir.path(), wander_rad);
@@ -103,6 +105,10 @@ TEST_CASE("trajectory: an SBET flight with a 30 deg wander angle adjusts as its 
 TEST_CASE("trajectory: strips across heading 0/360 adjust as their records",
           "[system][trajectory]") {
   compare_with_records(0.0, 0.0);
+}
+
+TEST_CASE("trajectory: a geocentric block adjusts as its records", "[system][trajectory]") {
+  compare_with_records(90 * kDeg, 30 * kDeg, FrameKind::geocentric);
 }
 
 TEST_CASE("trajectory: dt from the trajectory's velocities at 35 and 95 m/s",
