@@ -89,8 +89,8 @@ void compare_with_records(double heading_rad, double wander_rad,
   REQUIRE(records.built->problem.block_count() == trajectory.built->problem.block_count());
   const double worst = largest_normalised_difference(records, trajectory);
   INFO("largest difference " << worst << " sigma");
-  // The interpolation error at 200 Hz is below 1e-5 m and 1e-8 rad
-  // (tests/models/simulation/simulated_trajectory_test.cpp), 2e-4 of the
+  // The interpolation error at 200 Hz is below 1e-5 m and 5e-8 rad
+  // (tests/models/simulation/simulated_trajectory_test.cpp), 2e-4 and 1e-3 of the
   // GPS and IMU sigmas: far below the 0.01 sigma asked for.
   CHECK(worst < 0.01);
 }
