@@ -33,8 +33,9 @@ std::vector<ExposureEvent> parse_events(std::string_view text, const std::string
   std::vector<ExposureEvent> events;
   std::optional<double> offset_s;
   std::unordered_map<std::string, int> first_line;
+  std::vector<std::string_view> fields;
   for_each_line(text, [&](std::string_view line, int number) {
-    const std::vector<std::string_view> fields = split_fields(line);
+    split_fields(line, fields);
     if (fields.empty()) return;
     if (!offset_s) return void(offset_s = time_system_offset(fields, name, number));
     if (fields.size() != 2)

@@ -8,9 +8,9 @@
 
 namespace alidade::io {
 
-std::vector<std::string_view> split_fields(std::string_view line) {
+void split_fields(std::string_view line, std::vector<std::string_view>& fields) {
   line = line.substr(0, line.find('#'));
-  std::vector<std::string_view> fields;
+  fields.clear();
   std::size_t i = 0;
   while (true) {
     i = line.find_first_not_of(" \t", i);
@@ -20,7 +20,6 @@ std::vector<std::string_view> split_fields(std::string_view line) {
     if (end == std::string_view::npos) break;
     i = end;
   }
-  return fields;
 }
 
 double finite_number(std::string_view field, const std::string& name, int line,

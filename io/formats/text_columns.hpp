@@ -9,8 +9,10 @@
 
 namespace alidade::io {
 
-// The blank-separated fields of `line` before a `#` comment.
-std::vector<std::string_view> split_fields(std::string_view line);
+// The blank-separated fields of `line` before a `#` comment, into `fields`
+// (cleared first; reused from line to line, so that reading allocates
+// nothing per line once it has grown).
+void split_fields(std::string_view line, std::vector<std::string_view>& fields);
 
 // The finite number `field`; throws models::InputError at name:line otherwise.
 double finite_number(std::string_view field, const std::string& name, int line,

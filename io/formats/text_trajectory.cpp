@@ -134,8 +134,9 @@ models::EpochTrajectory parse_text_trajectory(std::string_view text, const std::
   std::optional<Header> header;
   std::vector<models::TrajectoryEpoch> epochs;
   std::vector<int> lines;
+  std::vector<std::string_view> fields;
   for_each_line(text, [&](std::string_view line, int number) {
-    const std::vector<std::string_view> fields = split_fields(line);
+    split_fields(line, fields);
     if (fields.empty()) return;
     if (!header) return void(header = parse_header(fields, name, number));
     models::TrajectoryEpoch e = parse_epoch(fields, *header, name, number);
