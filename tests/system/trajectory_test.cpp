@@ -75,8 +75,7 @@ double largest_normalised_difference(const testing::AdjustedBlock& a,
   return worst;
 }
 
-void compare_with_records(double heading_rad, double wander_rad,
-                          FrameKind frame = FrameKind::utm) {
+void compare_with_records(double heading_rad, double wander_rad, FrameKind frame = FrameKind::utm) {
   SimulatedBlock sim = simulate(flight_spec(heading_rad, {60}, frame));
   free_mount(sim.block);
   const testing::ScratchDirectory dir("trajectory-system");

@@ -156,8 +156,8 @@ TEST_CASE("trajectory record: per-epoch sigmas of a text trajectory", "[trajecto
          "10.0 41.5 2.0 1500 0 0 0 2 3 6 10 10 30\n"
          "10.1 41.5 2.0 1500 0 0 0 4 3 6 10 10 50\n";
   std::ofstream(dir.path() / "block.adj")
-      << "frame local 41.5 2.0 0\n" << kPrelude
-      << "photo p1 t=10.05\ntrajectory flight.txt format=text\n";
+      << "frame local 41.5 2.0 0\n"
+      << kPrelude << "photo p1 t=10.05\ntrajectory flight.txt format=text\n";
   const models::Block block = io::parse_project(dir.path() / "block.adj");
   REQUIRE(block.gps.size() == 1);
   REQUIRE(block.gps[0].covariance_m2);
