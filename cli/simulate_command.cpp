@@ -3,6 +3,7 @@
 #include "cli/output_directory.hpp"
 #include "cli/run_guarded.hpp"
 
+#include "io/formats/flight_files.hpp"
 #include "io/formats/simulation_spec.hpp"
 #include "io/formats/truth_json.hpp"
 #include "io/project/project_writer.hpp"
@@ -35,9 +36,17 @@ int run_simulate(const SimulateArguments& arguments) {
   const auto write = [&] {
     outputs.prepare();
     io::OutputSet& set = outputs.set();
+    std::string flight_records;  // the trajectory and events records, with a trajectory
+    if (request.trajectory_rate_hz)
+      set.write_into([&](const std::filesystem::path& into) {
+        flight_records = io::write_flight_files(simulated.block, into, *request.trajectory_rate_hz,
+                                                 request.trajectory_wander_rad);
+      });
     set.write("project.adj", [&](std::ostream& out) {
       out << "# simulated by `alidade simulate " << arguments.spec << "`\n";
-      io::write_project(simulated.block, out);
+      if (flight_records.empty()) return io::write_project(simulated.block, out);
+      io::write_project(io::without_trajectory_observations(simulated.block), out);
+      out << flight_records;
     });
     set.write("truth.json", [&](std::ostream& out) {
       out << io::truth_json(simulated, request.spec.seed).dump(2) << '\n';

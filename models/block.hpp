@@ -233,6 +233,9 @@ struct Block {
   DefaultSigmas sigmas;
   AdjustSettings adjust;
   std::optional<CalibrationCarryOver> calibration;
+  // What the reading of the project did beyond its records, for the report
+  // (e.g. the observations interpolated from a trajectory).
+  std::vector<std::string> notes;
 };
 
 }  // namespace alidade::models

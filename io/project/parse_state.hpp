@@ -8,6 +8,7 @@
 #include "io/project/calibration_carry_over.hpp"
 #include "io/project/id_index.hpp"
 #include "io/project/source_position.hpp"
+#include "io/project/trajectory_records.hpp"
 #include "models/block.hpp"
 
 #include <cstddef>
@@ -67,6 +68,9 @@ struct ParseState {
 
   // The `calibration` record, carried over when the parse ends.
   std::optional<CalibrationRequest> calibration;
+  // `trajectory` and `events` records, read once every file is parsed.
+  std::vector<TrajectoryRecord> trajectories;
+  std::vector<EventsRecord> events;
 
   std::size_t record_count = 0;
 };

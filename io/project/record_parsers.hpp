@@ -40,6 +40,7 @@ std::span<const RecordReader> setting_records();      // units title frame sigma
 std::span<const RecordReader> estimate_records();     // estimate NAME... sigma.NAME=
 std::span<const RecordReader> datum_records();        // fix NAME..., datum free [points=]
 std::span<const RecordReader> calibration_records();  // calibration FILE
+std::span<const RecordReader> trajectory_records();   // trajectory events
 
 // The full a priori covariance of a gps, imu or control record from cov=:
 // the 6 upper-triangle entries row by row (xx,xy,xz,yy,yz,zz), plain numbers

@@ -307,3 +307,12 @@ add_test(NAME "cli: check runs the plausibility checks"
                  $<TARGET_FILE:alidade> "${PROJECT_SOURCE_DIR}/tests/cli/wrong_projects/09_heading_gon.adj")
 set_tests_properties("cli: check runs the plausibility checks" PROPERTIES
   PASS_REGULAR_EXPRESSION "09_heading_gon\\.imu\\.adj:1: IMU headings do not follow the GPS track.*bad-input")
+# simulate, adjust: a block written as an SBET trajectory and an events file
+# adjusts from them; malformed flight data files are bad input (exit status 1)
+# naming the file and its record or line, with nothing written.
+add_test(NAME "cli: flight data files adjust, malformed ones are rejected"
+         COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/trajectory_files.sh" $<TARGET_FILE:alidade>
+                 "${CMAKE_CURRENT_SOURCE_DIR}/trajectory.spec"
+                 "${CMAKE_CURRENT_BINARY_DIR}/trajectory-files")
+set_tests_properties("cli: flight data files adjust, malformed ones are rejected" PROPERTIES
+  PASS_REGULAR_EXPRESSION "adjusted from the trajectory.*all malformed flight data rejected")
