@@ -316,3 +316,22 @@ add_test(NAME "cli: flight data files adjust, malformed ones are rejected"
                  "${CMAKE_CURRENT_BINARY_DIR}/trajectory-files")
 set_tests_properties("cli: flight data files adjust, malformed ones are rejected" PROPERTIES
   PASS_REGULAR_EXPRESSION "adjusted from the trajectory.*all malformed flight data rejected")
+
+# The examples (examples/*/README.md): every command an example's README
+# quotes in a ```console block is run, and the lines it quotes must still be
+# printed (tests/cli/course_examples.py says how); the minimal aerial
+# triangulation recovers the simulated heading drifts and the camera of the
+# full triangulation (tests/cli/minimal_at_test.py).
+if(Python3_Interpreter_FOUND)
+  file(GLOB example_readmes CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*/README.md")
+  foreach(readme ${example_readmes})
+    get_filename_component(example_dir "${readme}" DIRECTORY)
+    get_filename_component(example_name "${example_dir}" NAME)
+    add_test(NAME "cli: the quoted output of examples/${example_name}"
+             COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/course_examples.py"
+                     $<TARGET_FILE:alidade> "${PROJECT_SOURCE_DIR}" "${readme}")
+  endforeach()
+  add_test(NAME "cli: minimal AT recovers the heading drifts and the camera"
+           COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/minimal_at_test.py"
+                   $<TARGET_FILE:alidade> "${PROJECT_SOURCE_DIR}")
+endif()
