@@ -1,9 +1,10 @@
 // The `adjust` sub-command (see adjust_command.hpp).
 #include "cli/adjust_command.hpp"
 #include "cli/factorization_option.hpp"
-#include "cli/iteration_remark.hpp"
+#include "cli/progress_printer.hpp"
 #include "cli/run_guarded.hpp"
 #include "cli/thread_count.hpp"
+#include "cli/version.hpp"
 
 #include "io/files/atomic_file.hpp"
 #include "io/project/project_parser.hpp"
@@ -12,12 +13,15 @@
 #include "io/report/result_json.hpp"
 #include "io/report/svg_plots.hpp"
 #include "models/pipeline/adjust_block.hpp"
+#include "models/pipeline/run_record.hpp"
 
 #include <fmt/core.h>
 
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace alidade::cli {
 namespace {
@@ -27,12 +31,21 @@ struct AdjustArguments {
   std::string out;
   int threads = 0;
   lsq::Factorization factorization = lsq::Factorization::tree;
+  bool ray_fan = false;  // block_layout.svg with the ray fan
 };
 
-void print_iteration(const lsq::IterationInfo& info) {
-  fmt::print(stderr, "{:3d}  sigma0 {:.4f}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s{}\n",
-             info.iteration, info.sigma0, info.max_correction_ratio, info.lambda, info.seconds,
-             iteration_remark(info));
+// The command as run: "alidade adjust PROJECT --out DIR --threads N --factorization F".
+models::RunInformation run_information(const AdjustArguments& arguments) {
+  models::RunInformation run;
+  run.version = kVersion;
+  run.started_utc = models::utc_now_iso8601();
+  run.command_line = "alidade adjust " + arguments.project;
+  if (!arguments.out.empty()) run.command_line += " --out " + arguments.out;
+  const bool cholmod = arguments.factorization == lsq::Factorization::cholmod;
+  run.command_line += fmt::format(" --threads {} --factorization {}", arguments.threads,
+                                  cholmod ? "cholmod" : "tree");
+  if (arguments.ray_fan) run.command_line += " --ray-fan";
+  return run;
 }
 
 // vce=on: groups that kept their a priori factor, and factors that did not settle.
@@ -49,7 +62,8 @@ void warn_about_variance_components(const models::VarianceComponentResult& vce) 
                vce.rounds, 100 * vce.largest_change);
 }
 
-void write_outputs(const models::AdjustmentResult& result, const std::filesystem::path& directory) {
+void write_outputs(const models::AdjustmentResult& result, const std::filesystem::path& directory,
+                   const io::PlotOptions& plots) {
   std::filesystem::create_directories(directory);
   io::write_file_atomically(directory / "result.json",
                             [&](std::ostream& out) { io::write_result_json(result, out); });
@@ -57,7 +71,30 @@ void write_outputs(const models::AdjustmentResult& result, const std::filesystem
                             [&](std::ostream& out) { io::write_residuals_csv(result, out); });
   io::write_file_atomically(directory / "report.txt",
                             [&](std::ostream& out) { io::write_report(result, out); });
-  io::write_plots(result, directory);
+  io::write_plots(result, directory, plots);
+}
+
+models::ProgressCallback progress_of(ProgressPrinter& printer) {
+  return [&printer](const models::ProgressEvent& event) { printer.phase(event); };
+}
+
+// Reads the project and adjusts it, every phase timed in the result and on stderr.
+models::AdjustmentResult read_and_adjust(const AdjustArguments& arguments, int threads,
+                                         ProgressPrinter& printer) {
+  models::AdjustOptions options;
+  options.project = arguments.project;
+  options.threads = threads;
+  options.factorization = arguments.factorization;
+  options.on_iteration = [&printer](const lsq::IterationInfo& info) { printer.iteration(info); };
+  options.on_progress = progress_of(printer);
+  std::vector<models::PhaseTime> reading;
+  models::Block block =
+      models::Progress(options.on_progress, reading).phase("reading the project", [&] {
+        return io::parse_project(arguments.project);
+      });
+  models::AdjustmentResult result = models::adjust_block(std::move(block), options);
+  result.phases.insert(result.phases.begin(), reading.begin(), reading.end());
+  return result;
 }
 
 int run_adjust(const AdjustArguments& arguments) {
@@ -66,17 +103,18 @@ int run_adjust(const AdjustArguments& arguments) {
       arguments.out.empty() ? std::filesystem::path(arguments.project).replace_extension(".out")
                             : std::filesystem::path(arguments.out);
   models::AdjustmentResult result;
+  ProgressPrinter printer;
+  const models::RunInformation run = run_information(arguments);
   const auto adjust = [&] {
-    models::AdjustOptions options;
-    options.project = arguments.project;
-    options.threads = threads;
-    options.factorization = arguments.factorization;
-    options.on_iteration = print_iteration;
-    result = models::adjust_block(io::parse_project(arguments.project), options);
+    result = read_and_adjust(arguments, threads, printer);
+    result.run = run;
     return kSuccess;
   };
   const auto write = [&] {
-    write_outputs(result, directory);
+    std::vector<models::PhaseTime> writing;  // after the outputs: on stderr only
+    models::Progress(progress_of(printer), writing).phase("writing the outputs", [&] {
+      write_outputs(result, directory, {arguments.ray_fan});
+    });
     return kSuccess;
   };
   if (const int status = run_guarded("adjust", adjust); status != kSuccess) return status;
@@ -105,6 +143,8 @@ void add_adjust_command(CLI::App& app, Action& action) {
                    "threads of the adjustment (0: all processors; at most the processors)")
       ->check(CLI::NonNegativeNumber);
   add_factorization_option(*command, arguments->factorization);
+  command->add_flag("--ray-fan", arguments->ray_fan,
+                    "draw the ray fan (photo centre to point) in block_layout.svg");
   command->callback(
       [&action, arguments] { action = [arguments] { return run_adjust(*arguments); }; });
 }

@@ -164,6 +164,7 @@ struct DefaultSigmas {
   Eigen::Vector3d gps_m = Eigen::Vector3d::Constant(0.05);
   Eigen::Vector3d imu_rad = Eigen::Vector3d::Constant(0.003 * 3.14159265358979323846 / 180.0);
   Eigen::Vector3d control_m = Eigen::Vector3d::Constant(0.02);
+  SourceLocation where;  // of the `sigma` record; line 0: none, the values above are built in
 };
 
 enum class Robust { off, huber, danish };

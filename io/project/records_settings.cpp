@@ -194,6 +194,7 @@ void read_sigma(Record& record, const Units& units, ParseState& state) {
   claim_once(record, state);
   record.expect_fields(0, 0, "only keys image= gps= imu= control=");
   models::DefaultSigmas& sigmas = state.block.sigmas;
+  sigmas.where = record.position().location();
   const auto set = [&](std::string_view key, Kind kind, auto& sigma) {
     const Token* token = record.key(key);
     if (!token) return;

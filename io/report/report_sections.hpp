@@ -42,4 +42,20 @@ void write_largest_residuals(const models::AdjustmentResult& r, std::ostream& ou
 // report_sections_robust.cpp
 void write_robust(const models::AdjustmentResult& r, std::ostream& out);  // only when robust is on
 
+// report_sections_run.cpp
+void write_run_information(const models::AdjustmentResult& r, std::ostream& out);  // always
+void write_timing(const models::AdjustmentResult& r, std::ostream& out);
+
+// report_sections_sigmas.cpp
+void write_a_priori_sigmas(const models::AdjustmentResult& r, std::ostream& out);
+
+// report_sections_precision.cpp
+void write_precision_summary(const models::AdjustmentResult& r, std::ostream& out);
+
+// report_sections_points.cpp
+void write_point_residuals(const models::AdjustmentResult& r, std::ostream& out);
+
+// report_sections_sensors.cpp
+void write_photo_residuals(const models::AdjustmentResult& r, std::ostream& out);
+
 }  // namespace alidade::io::report

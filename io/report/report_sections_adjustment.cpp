@@ -75,6 +75,7 @@ void write_summary(const models::AdjustmentResult& r, std::ostream& out) {
   row("control points", r.control_points);
   row("check points", r.check_points);
   row("image observations", r.image_observations);
+  row("check-point rays (not adj.)", r.check_point_rays);
   row("GPS observations", r.gps_observations);
   row("IMU observations", r.imu_observations);
   row("observation components", r.summary.observations);
@@ -86,14 +87,21 @@ void write_iterations(const models::AdjustmentResult& r, std::ostream& out) {
   heading(out, "Iterations");
   out << fmt::format("{:>4} {:>16} {:>10} {:>14} {:>10} {:>9}  {}\n", "it", "v^T P v", "sigma0",
                      "corr./sigma", "lambda", "seconds", "step");
-  for (const auto& it : r.summary.log)
+  std::size_t round = 0;
+  for (std::size_t i = 0; i < r.summary.log.size(); ++i) {
+    for (; round < r.rounds.size() && r.rounds[round].first_log_entry == static_cast<int>(i);
+         ++round)
+      out << "-- " << r.rounds[round].label << '\n';
+    const auto& it = r.summary.log[i];
     out << fmt::format("{:>4} {:>16.6g} {:>10.4f} {:>14.3e} {:>10.2e} {:>9.3f}  {}\n", it.iteration,
                        it.vtpv, it.sigma0, it.max_correction_ratio, it.lambda, it.seconds,
                        std::string(it.accepted ? "accepted" : "rejected") +
                            (it.reused_factorization ? ", factor reused" : ""));
-  out << fmt::format("initial v^T P v {:.6g}, final {:.6g}, {} iterations, {:.3f} s\n",
-                     r.summary.initial_vtpv, r.summary.final_vtpv, r.summary.iterations,
-                     r.summary.seconds);
+  }
+  out << fmt::format(
+      "initial v^T P v {:.6g}, final {:.6g}, {} iterations in {} solve{}, {:.3f} s\n",
+      r.summary.initial_vtpv, r.summary.final_vtpv, r.summary.iterations, r.rounds.size(),
+      r.rounds.size() == 1 ? "" : "s", r.summary.seconds);
   double assembly = 0, factorization = 0, step = 0, evaluation = 0;
   for (const auto& it : r.summary.log) {
     assembly += it.assembly_seconds;
@@ -184,8 +192,9 @@ void write_residual_rms(const models::AdjustmentResult& r, std::ostream& out) {
 
 void write_convergence(const models::AdjustmentResult& r, std::ostream& out) {
   heading(out, "Convergence");
-  out << fmt::format("{}: {}\n", termination_words(r.summary.termination),
-                     r.summary.message.empty() ? "-" : r.summary.message);
+  const std::string words = termination_words(r.summary.termination);
+  const std::string& message = r.summary.message;
+  out << (message.empty() || message == words ? words : words + ": " + message) << '\n';
 }
 
 }  // namespace alidade::io::report

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <map>
 #include <string_view>
+#include <vector>
 
 namespace alidade::io::report {
 
@@ -119,6 +120,60 @@ Formatted format_calibration(const models::ParameterResult& p) {
   return both(1e6, "{:.2f}", " um");  // Ebner b1..b12
 }
 
+// Fixed auxiliary parameters folded per family (the name's first part:
+// imu_drift, gps_drift, mount, datum) and given value when there are at
+// least kFoldAtLeast of them: "48 imu_drift parameters fixed at 0.00"".
+constexpr std::size_t kFoldAtLeast = 3;
+
+struct FixedFamily {
+  std::string family, value;
+  std::vector<std::string> patterns;  // names with the scope (second part) as '*'
+  std::size_t count = 0;
+};
+
+std::string pattern_of(const std::string& name) {
+  const auto first = name.find('.');
+  const auto second = first == std::string::npos ? first : name.find('.', first + 1);
+  if (second == std::string::npos) return name;
+  return name.substr(0, first + 1) + "*" + name.substr(second);
+}
+
+std::vector<FixedFamily> fixed_families(const models::AdjustmentResult& r) {
+  std::vector<FixedFamily> families;
+  for (const auto& p : r.parameters) {
+    if (!p.auxiliary || is_camera(p) || p.state != "fixed") continue;
+    const std::string family = p.name.substr(0, p.name.find('.'));
+    const std::string value = format_auxiliary(p).value;
+    auto it = std::find_if(families.begin(), families.end(),
+                           [&](const auto& f) { return f.family == family && f.value == value; });
+    if (it == families.end())
+      it = families.insert(families.end(), FixedFamily{family, value, {}, 0});
+    const std::string pattern = pattern_of(p.name);
+    if (std::find(it->patterns.begin(), it->patterns.end(), pattern) == it->patterns.end())
+      it->patterns.push_back(pattern);
+    ++it->count;
+  }
+  return families;
+}
+
+bool folded(const std::vector<FixedFamily>& families, const models::ParameterResult& p) {
+  if (p.state != "fixed") return false;
+  const std::string family = p.name.substr(0, p.name.find('.'));
+  const std::string value = format_auxiliary(p).value;
+  return std::any_of(families.begin(), families.end(), [&](const auto& f) {
+    return f.family == family && f.value == value && f.count >= kFoldAtLeast;
+  });
+}
+
+void write_fixed_families(const std::vector<FixedFamily>& families, std::ostream& out) {
+  for (const auto& f : families) {
+    if (f.count < kFoldAtLeast) continue;
+    std::string names;
+    for (const auto& pattern : f.patterns) names += (names.empty() ? "" : ", ") + pattern;
+    out << fmt::format("{} {} parameters fixed at {}: {}\n", f.count, f.family, f.value, names);
+  }
+}
+
 }  // namespace
 
 void write_auxiliary_parameters(const models::AdjustmentResult& r, std::ostream& out) {
@@ -129,12 +184,14 @@ void write_auxiliary_parameters(const models::AdjustmentResult& r, std::ostream&
   constexpr const char* kRow = "{:<40} {:>18} {:>18} {:>16} {:>16} {:>9}  {}\n";
   out << fmt::format(fmt::runtime(kRow), "parameter", "given", "value", "difference", "(sigma)",
                      "t", "state");
+  const std::vector<FixedFamily> families = fixed_families(r);
   for (const auto& p : r.parameters) {
-    if (!p.auxiliary || is_camera(p)) continue;
+    if (!p.auxiliary || is_camera(p) || folded(families, p)) continue;
     const auto f = format_auxiliary(p);
     out << fmt::format(fmt::runtime(kRow), p.name, f.given, f.value, f.difference, f.sigma,
                        t_text(p), p.state);
   }
+  write_fixed_families(families, out);
   out << "Angles in D M S with differences and sigmas in arc-seconds, drift rates per second;\n"
          "difference = value - given; t = difference / sigma (H0: the given value holds).\n";
   write_boresight_table(r, out);

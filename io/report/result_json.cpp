@@ -1,5 +1,6 @@
 // result.json (see result_json.hpp).
 #include "io/report/result_json.hpp"
+#include "io/report/result_json_production.hpp"
 
 #include "models/observations/observation_kind.hpp"
 
@@ -157,7 +158,7 @@ json result_json(const models::AdjustmentResult& result) {
   for (const auto& correlation : result.correlations)
     correlations.push_back({{"a", correlation.a}, {"b", correlation.b}, {"rho", correlation.rho}});
   const auto& test = result.global_test;
-  return {{"format", "alidade-result/1"},
+  json document = {{"format", "alidade-result/1"},
           {"project", result.project},
           {"title", result.title},
           {"converged", result.summary.converged()},
@@ -181,6 +182,8 @@ json result_json(const models::AdjustmentResult& result) {
           {"variance_components", variance_components_json(result)},
           {"tests", tests_json(result)},
           {"auxiliary_cofactors", cofactors_json(result)}};
+  add_production_keys(result, document);
+  return document;
 }
 
 void write_result_json(const models::AdjustmentResult& result, std::ostream& out) {

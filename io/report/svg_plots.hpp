@@ -2,14 +2,16 @@
 // (plain SVG 1.1 text, no library), in the style of the ICC paper's figures:
 //   attitude_residuals.svg      IMU residuals per photo along each strip, in
 //                               arc-seconds: roll, pitch and heading panels
-//                               (Figures 5, 6, 8, 9); one polyline per strip
-//                               and panel, photos in time order.
-//   block_layout.svg            plan view: projection centres (crosses), tie
-//                               rays from each photo centre to its points
-//                               (lines; at most 20000, evenly subsampled
-//                               beyond), control points (filled red circles)
-//                               and check points (open green circles)
-//                               (Figures 1-4, 7).
+//                               (Figures 5, 6, 8, 9), a polyline and a +/- a
+//                               priori sigma band per strip and panel in the
+//                               strip's colour (io/report/svg_plots_sensors.hpp);
+//   gps_residuals.svg           the same for the GPS residuals, X Y Z in m;
+//   block_layout.svg            plan view: strips as lines with the IDs of
+//                               their first and last photos, footprints,
+//                               projection centres, control and check points
+//                               labelled, flying heights by dash pattern, the
+//                               ray fan when PlotOptions::ray_fan
+//                               (io/report/svg_plots_layout.hpp; Figures 1-4, 7);
 //   checkpoint_differences.svg  given - intersected at the check points:
 //                               planimetric vectors, scaled, and height bars
 //                               (Figure 10).
@@ -29,6 +31,11 @@ namespace alidade::io {
 
 inline constexpr std::size_t kMaxLayoutRays = 20000;
 
-void write_plots(const models::AdjustmentResult& result, const std::filesystem::path& dir);
+struct PlotOptions {
+  bool ray_fan = false;  // block_layout.svg: a line from each photo centre to each of its points
+};
+
+void write_plots(const models::AdjustmentResult& result, const std::filesystem::path& dir,
+                 const PlotOptions& options = {});
 
 }  // namespace alidade::io

@@ -11,6 +11,10 @@
 // returns then has termination invalid_state and the message "cofactors not
 // available: " followed by the reason. In both cases assessed() is false
 // until a later solve is assessed. Every other failure propagates.
+//
+// An observer (observe()) is told when each step of a solve starts and ends,
+// with the step's wall-clock seconds at its end: the solve, the cofactors,
+// the reliability (with the group statistics).
 #pragma once
 
 #include "lsq/adjustment.hpp"
@@ -19,6 +23,7 @@
 #include "lsq/solver.hpp"
 #include "lsq/statistics.hpp"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -31,6 +36,14 @@ struct Quality {
   std::vector<GroupStatistics> groups;  // by GroupId
 };
 
+enum class AssessmentStep { solve, cofactors, reliability };
+
+// "solve", "cofactors", "reliability".
+const char* assessment_step_name(AssessmentStep step);
+
+// step, finished (false: it starts), seconds (when finished).
+using AssessmentObserver = std::function<void(AssessmentStep, bool, double)>;
+
 class AssessedAdjustment {
  public:
   // `settings` are the tests' (alpha0 and beta of the reliability, w_critical of data snooping).
@@ -38,6 +51,9 @@ class AssessedAdjustment {
 
   // Solves from the problem's current values and assesses the estimates (see above).
   SolverSummary solve();
+
+  // Replaces the observer of the steps of every later solve (empty: none).
+  void observe(AssessmentObserver observer) { observer_ = std::move(observer); }
 
   bool assessed() const { return quality_.has_value(); }
   // The quality of the latest solve; throws std::logic_error unless assessed().
@@ -52,6 +68,11 @@ class AssessedAdjustment {
   Adjustment adjustment_;
   TestSettings settings_;
   std::optional<Quality> quality_;
+  AssessmentObserver observer_;
+
+  // Runs `work` as `step`, telling the observer.
+  template <class Work>
+  auto timed(AssessmentStep step, Work&& work);
 };
 
 }  // namespace alidade::lsq

@@ -3,6 +3,8 @@
 // photogrammetric rule on rejections (RayCount) and the records of the result.
 #include "models/pipeline/adjust_block.hpp"
 #include "models/pipeline/map_frame_result.hpp"
+#include "models/pipeline/production_summaries.hpp"
+#include "models/pipeline/progress.hpp"
 #include "models/pipeline/result_assembly.hpp"
 
 #include "lsq/procedures/assessed_adjustment.hpp"
@@ -16,6 +18,8 @@
 #include "models/photogrammetry/approximations.hpp"
 #include "models/photogrammetry/direct_georeferencing.hpp"
 
+#include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -29,6 +33,59 @@ lsq::SolverOptions solver_options(const models::Block& block, const AdjustOption
   solver.threads = options.threads;
   solver.factorization = options.factorization;
   solver.on_iteration = options.on_iteration;
+  return solver;
+}
+
+// The label of the solve under way (SolveRound) and its progress: each solve
+// of a stage of the pipeline a round of that stage, its log entries counted,
+// its steps timed (lsq::AssessmentStep).
+class RoundLabels {
+ public:
+  RoundLabels(AdjustmentResult& result, Progress& progress)
+      : result_(result), progress_(progress) {}
+
+  // The solves from now on belong to `stage`, numbered from 1 when `numbered`.
+  void begin_stage(std::string stage, bool numbered) {
+    stage_ = std::move(stage);
+    numbered_ = numbered;
+    solves_ = 0;
+  }
+  void on_step(lsq::AssessmentStep step, bool finished, double /*seconds*/) {
+    if (finished) {
+      progress_.finish();
+      return;
+    }
+    if (step == lsq::AssessmentStep::solve) begin_solve();
+    progress_.start(lsq::assessment_step_name(step), result_.rounds.back().label);
+  }
+  void on_log_entry() {
+    if (!result_.rounds.empty()) ++result_.rounds.back().log_entries;
+  }
+
+ private:
+  void begin_solve() {
+    ++solves_;
+    const int first = result_.rounds.empty() ? 0
+                                             : result_.rounds.back().first_log_entry +
+                                                   result_.rounds.back().log_entries;
+    result_.rounds.push_back(
+        {numbered_ ? stage_ + " round " + std::to_string(solves_) : stage_, first, 0});
+  }
+  AdjustmentResult& result_;
+  Progress& progress_;
+  std::string stage_ = "initial adjustment";
+  bool numbered_ = false;
+  int solves_ = 0;
+};
+
+// The solver options with every log entry counted in `labels`.
+lsq::SolverOptions counted_solver_options(const models::Block& block, const AdjustOptions& options,
+                                          RoundLabels& labels) {
+  lsq::SolverOptions solver = solver_options(block, options);
+  solver.on_iteration = [&labels, forward = options.on_iteration](const lsq::IterationInfo& info) {
+    labels.on_log_entry();
+    if (forward) forward(info);
+  };
   return solver;
 }
 
@@ -85,17 +142,27 @@ lsq::RobustReweightingOptions robust_options(const models::AdjustSettings& adjus
 
 // One block's adjustment between the steps of adjust_block.hpp.
 struct BlockRun {
-  BlockRun(models::BlockProblem& built, AdjustmentResult& result, const AdjustOptions& options)
+  BlockRun(models::BlockProblem& built, AdjustmentResult& result, const AdjustOptions& options,
+           Progress& progress)
       : built(built),
         given(result.block),
         result(result),
-        adjustment(built.problem, solver_options(result.block, options), result.settings),
+        labels(result, progress),
+        adjustment(built.problem, counted_solver_options(result.block, options, labels),
+                   result.settings),
         rays(built, result.block),
-        weight(built.problem.observation_count(), 1.0) {}
+        weight(built.problem.observation_count(), 1.0) {
+    adjustment.observe([this](lsq::AssessmentStep step, bool finished, double seconds) {
+      labels.on_step(step, finished, seconds);
+    });
+  }
+  BlockRun(const BlockRun&) = delete;
+  BlockRun& operator=(const BlockRun&) = delete;
 
   const models::BlockProblem& built;
   const models::Block& given;
   AdjustmentResult& result;
+  RoundLabels labels;
   lsq::AssessedAdjustment adjustment;
   RayCount rays;
   lsq::SolveHistory solves;
@@ -137,6 +204,7 @@ RobustObservation robust_record(const BlockRun& run, const lsq::RobustReweightin
 bool reweight(BlockRun& run) {
   const models::AdjustSettings& adjust = run.given.adjust;
   const lsq::RobustReweightingOptions options = robust_options(adjust);
+  run.labels.begin_stage("robust reweighting", true);
   lsq::RobustReweighting reweighting = lsq::reweight_robustly(run.adjustment, options);
   run.solves.append(reweighting.solves);
   RobustResult& robust = run.result.robust;
@@ -152,6 +220,7 @@ bool reweight(BlockRun& run) {
     robust.downweighted.push_back(robust_record(run, reweighting, i));
   if (adjust.snooping) {
     robust.weights_in_final = false;
+    run.labels.begin_stage("robust: a priori weights restored", false);
     run.solves.append(lsq::restore_a_priori_weights(run.adjustment, reweighting));
   }
   run.weight = reweighting.weight;
@@ -161,6 +230,7 @@ bool reweight(BlockRun& run) {
 // Step 4, vce=on; false when a solve was not assessed.
 bool estimate_variance_factors(BlockRun& run) {
   const lsq::VarianceComponentOptions options;
+  run.labels.begin_stage("variance components", true);
   const lsq::VarianceComponents vce = lsq::estimate_variance_components(run.adjustment, options);
   run.solves.append(vce.solves);
   VarianceComponentResult& out = run.result.variance_components;
@@ -175,6 +245,7 @@ bool estimate_variance_factors(BlockRun& run) {
 
 // Step 5, snooping=on; false when a solve was not assessed.
 bool snoop(BlockRun& run) {
+  run.labels.begin_stage("data snooping", true);
   const lsq::DataSnooping snooping = lsq::snoop_data(run.adjustment, {}, run.rays.rules());
   run.solves.append(snooping.solves);
   record_rejections(run, snooping.rejections);
@@ -194,6 +265,7 @@ void fill_result(BlockRun& run, const Eigen::VectorXd& given_values) {
   fill_observations(run.built, run.given, quality.reliability, run.weight, result);
   fill_groups(run.built.problem, quality.groups, result, result.groups);
   fill_checkpoints(run.built, result);
+  fill_production_summaries(run.built, result);
 }
 
 }  // namespace
@@ -204,25 +276,28 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
     const MapFrame map = block_map_frame(block);
     AdjustmentResult result = adjust_block(cartesian_block(block, map), options);
     utm_result_from_cartesian(map, block, result);
+    express_production_summaries_in_utm(result);
     return result;
   }
   AdjustmentResult result;
   result.project = options.project;
-  compute_approximations(block);
-  models::BlockProblem built = models::build_problem(block);
+  Progress progress(options.on_progress, result.phases);
+  progress.phase("approximations", [&] { compute_approximations(block); });
+  models::BlockProblem built =
+      progress.phase("problem set-up", [&] { return models::build_problem(block); });
   fill_counts(block, result);
   result.settings = test_settings(block);
   result.block = std::move(block);
   const models::AdjustSettings& adjust = result.block.adjust;
 
   const Eigen::VectorXd given_values = built.problem.all_values();
-  BlockRun run(built, result, options);
+  BlockRun run(built, result, options, progress);
   run.solves.append(run.adjustment.solve());
   const bool assessed =
       run.adjustment.assessed() && (adjust.robust == models::Robust::off || reweight(run)) &&
       (!adjust.vce || estimate_variance_factors(run)) && (!adjust.snooping || snoop(run));
   result.summary = run.solves.summary;
-  if (assessed) fill_result(run, given_values);
+  if (assessed) progress.phase("result assembly", [&] { fill_result(run, given_values); });
   return result;
 }
 

@@ -58,6 +58,7 @@
 #include "lsq/solver.hpp"
 #include "models/block.hpp"
 #include "models/pipeline/adjustment_result.hpp"
+#include "models/pipeline/progress.hpp"
 
 #include <functional>
 #include <string>
@@ -69,6 +70,10 @@ struct AdjustOptions {
   int threads = 0;      // assembly threads (0: all hardware threads)
   lsq::Factorization factorization = lsq::Factorization::tree;  // of the sparse solves
   std::function<void(const lsq::IterationInfo&)> on_iteration;  // progress of every solve
+  // Start and end of every phase (approximations, problem set-up, each solve's
+  // solve, cofactors and reliability, result assembly), also kept in
+  // AdjustmentResult::phases; each solve labelled in AdjustmentResult::rounds.
+  ProgressCallback on_progress;
 };
 
 AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options);

@@ -8,6 +8,10 @@
 #include "lsq/solver.hpp"
 #include "lsq/statistics.hpp"
 #include "models/block.hpp"
+#include "models/pipeline/a_priori_sigmas.hpp"
+#include "models/pipeline/point_residuals.hpp"
+#include "models/pipeline/precision_summary.hpp"
+#include "models/pipeline/run_record.hpp"
 #include "models/problem_builder.hpp"
 
 #include <Eigen/Core>
@@ -137,6 +141,9 @@ struct AdjustmentResult {
   // Counts for the summary.
   std::int64_t photos = 0, points = 0, image_observations = 0, gps_observations = 0,
                imu_observations = 0, control_points = 0, check_points = 0;
+  // Image observations of check points: not observations of the adjustment
+  // (not in image_observations), compared after it.
+  std::int64_t check_point_rays = 0;
   lsq::SolverSummary summary;  // convergence, iterations, log, sigma0, redundancy
   lsq::TestSettings settings;
   lsq::GlobalTest global_test;
@@ -154,6 +161,14 @@ struct AdjustmentResult {
   std::vector<std::string> auxiliary_names;
   Eigen::MatrixXd auxiliary_cofactors;
   models::Block block;  // the block with the adjusted values
+  // The production summaries (models/pipeline/production_summaries.hpp).
+  std::vector<GroupSigmas> a_priori_sigmas;
+  PrecisionSummary precision;
+  std::vector<PointResiduals> point_residuals;  // control and check points
+  // The run (models/pipeline/run_record.hpp).
+  RunInformation run;
+  std::vector<SolveRound> rounds;  // the solves of summary.log, labelled
+  std::vector<PhaseTime> phases;   // every timed phase, in order
 };
 
 }  // namespace alidade::models

@@ -233,7 +233,12 @@ void fill_counts(const models::Block& block, AdjustmentResult& result) {
     if (point.kind == models::PointKind::control) ++result.control_points;
     if (point.kind == models::PointKind::check) ++result.check_points;
   }
-  result.image_observations = static_cast<std::int64_t>(block.images.size());
+  for (const auto& image : block.images) {
+    const bool check =
+        image.point >= 0 &&
+        block.points[static_cast<std::size_t>(image.point)].kind == models::PointKind::check;
+    ++(check ? result.check_point_rays : result.image_observations);
+  }
   result.gps_observations = static_cast<std::int64_t>(block.gps.size());
   result.imu_observations = static_cast<std::int64_t>(block.imu.size());
 }

@@ -157,3 +157,12 @@ add_test(NAME "cli: test all strips' heading drifts jointly"
 set_tests_properties("cli: test all strips' heading drifts jointly" PROPERTIES
   FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "T = [0-9.]+, F\\(1 - 0\\.001; 8, 2933\\).*decision: ")
+
+# adjust: every phase of the run on stderr with its time, the cofactors, the
+# reliability and the writing after the last iteration included (docs/command-line.md).
+add_test(NAME "cli: adjust reports every phase with its time"
+         COMMAND $<TARGET_FILE:alidade> adjust "${calibration_example}"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/calibration-progress.out" --threads 2)
+set_tests_properties("cli: adjust reports every phase with its time" PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "reading the project \\.\\.\\. [0-9]+\\.[0-9]+ s\napproximations \\.\\.\\. [0-9]+\\.[0-9]+ s\nproblem set-up \\.\\.\\. [0-9]+\\.[0-9]+ s\ninitial adjustment: solve \\.\\.\\.\n.*initial adjustment: solve: [0-9]+\\.[0-9]+ s\ninitial adjustment: cofactors \\.\\.\\. [0-9]+\\.[0-9]+ s\ninitial adjustment: reliability \\.\\.\\. [0-9]+\\.[0-9]+ s\nresult assembly \\.\\.\\. [0-9]+\\.[0-9]+ s\nwriting the outputs \\.\\.\\. [0-9]+\\.[0-9]+ s")

@@ -3,6 +3,7 @@
 
 #include "io/report/hand_built_result.hpp"
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -29,10 +30,11 @@ bool has(const std::string& text, const std::string& part) {
 TEST_CASE("report has every section heading") {
   const auto text = report_of(alidade::test::hand_built_result());
   for (const char* heading :
-       {"Project summary", "Iterations", "Sigma0 and global test", "Variance components",
+       {"Run", "Project summary", "Iterations", "Sigma0 and global test", "Variance components",
         "RMS of residuals", "Auxiliary parameters", "Camera calibration", "Hypothesis tests",
         "Check points: given - intersected", "Correlations |rho| >= 0.9 among auxiliary parameters",
-        "Data snooping", "Largest residuals (top 20 by |w|)", "Convergence"}) {
+        "Data snooping", "Largest residuals (top 20 by |w|)",
+        "GPS and IMU residuals per photo, strip by strip", "Convergence"}) {
     INFO(heading);
     CHECK(has(text, std::string(heading) + "\n"));
   }
@@ -150,4 +152,50 @@ TEST_CASE("report of an empty result still has its frame sections") {
   CHECK(has(text, "Project summary"));
   CHECK(has(text, "Sigma0 and global test"));
   CHECK(has(text, "no observation rejected"));
+}
+
+TEST_CASE("report folds fixed auxiliary parameters of one family and value into one line") {
+  auto result = alidade::test::hand_built_result();
+  for (const char* strip : {"s1", "s2"})
+    for (const char* angle : {"roll", "pitch"})
+      result.parameters.push_back(
+          {fmt::format("imu_drift.{}.rate.{}", strip, angle), 0, 0, "fixed", true, 0});
+  const auto text = report_of(result);
+  CHECK(has(text,
+            "4 imu_drift parameters fixed at 0.0000\"/s: imu_drift.*.rate.roll, "
+            "imu_drift.*.rate.pitch\n"));
+  CHECK_FALSE(has(text, "imu_drift.s1.rate.roll"));
+  result.parameters.resize(result.parameters.size() - 2);  // two: listed one by one
+  CHECK(has(report_of(result), "imu_drift.s1.rate.roll"));
+}
+
+TEST_CASE("report labels each solve of the iteration log and says converged once") {
+  auto result = alidade::test::hand_built_result();
+  result.rounds = {{"initial adjustment", 0, 1}, {"data snooping round 1", 1, 1}};
+  const auto text = report_of(result);
+  CHECK(has(text, "-- initial adjustment\n"));
+  CHECK(has(text, "-- data snooping round 1\n"));
+  CHECK(text.find("-- initial adjustment") < text.find("-- data snooping round 1"));
+  CHECK(has(text, "in 2 solves"));
+  CHECK(has(text, "Convergence\n===========\nconverged\n"));
+}
+
+TEST_CASE("report gives the IMU residuals per photo strip by strip in time order") {
+  const auto text = report_of(alidade::test::hand_built_result());
+  // Strip s1 is stored against time order (p1 at t = 100 s, p3 at 98 s).
+  const auto s1 = text.find("\nstrip s1\n"), s2 = text.find("\nstrip s2\n");
+  REQUIRE(s1 != std::string::npos);
+  REQUIRE(s2 != std::string::npos);
+  CHECK(text.find("\np3 ", s1) < text.find("\np1 ", s1));
+  CHECK(text.find("\np1 ", s1) < s2);
+  CHECK(text.find("\np4 ", s2) != std::string::npos);
+  // p1: roll 3 (0 - 2) = -6", pitch -2 (0 - 3) = 6", heading 20 (0 - 2.5) = -50"
+  // (hand_built_result).
+  const auto row = text.find("\np1 ", s1) + 1;
+  std::istringstream fields(text.substr(row, text.find('\n', row) - row));
+  std::string id, roll, pitch, heading;
+  fields >> id >> roll >> pitch >> heading;
+  CHECK(roll == "-6.00");
+  CHECK(pitch == "6.00");
+  CHECK(heading == "-50.00");
 }

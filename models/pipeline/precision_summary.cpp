@@ -1,0 +1,110 @@
+// The precision summary; see precision_summary.hpp.
+#include "models/pipeline/precision_summary.hpp"
+
+#include "models/observations/observation_kind.hpp"
+#include "models/pipeline/adjustment_result.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string_view>
+#include <unordered_map>
+
+namespace alidade::models {
+namespace {
+
+struct Quantity {
+  const char* name;
+  const char* prefix;  // of the parameter names: photo.ID.C, point.ID.C
+  std::array<const char*, 3> components;
+};
+
+constexpr std::array<Quantity, 3> kQuantities{{
+    {"photo position", "photo.", {"X", "Y", "Z"}},
+    {"photo attitude", "photo.", {"omega", "phi", "kappa"}},
+    {"tie point", "point.", {"X", "Y", "Z"}},
+}};
+
+struct Accumulator {
+  SigmaSummary summary;
+  double sum = 0;
+};
+
+// The ID of parameter `name` = PREFIX + ID + "." + component, or empty.
+std::string_view id_of(std::string_view name, std::string_view prefix, std::string_view component) {
+  if (!name.starts_with(prefix) || name.size() <= prefix.size() + component.size() + 1) return {};
+  if (!name.ends_with(component) || name[name.size() - component.size() - 1] != '.') return {};
+  return name.substr(prefix.size(), name.size() - prefix.size() - component.size() - 1);
+}
+
+void add(Accumulator& a, double sigma, std::string_view id) {
+  ++a.summary.count;
+  a.sum += sigma;
+  if (sigma > a.summary.largest) a.summary.largest = sigma, a.summary.worst = std::string(id);
+}
+
+std::vector<SigmaSummary> sigma_summaries(const AdjustmentResult& result) {
+  std::unordered_map<std::string_view, PointKind> kind_of;
+  for (const Point& point : result.block.points) kind_of.emplace(point.id, point.kind);
+  std::vector<Accumulator> accumulators;
+  for (const Quantity& quantity : kQuantities)
+    for (const char* component : quantity.components)
+      accumulators.push_back({{quantity.name, component, 0, 0, 0, {}}, 0});
+  for (const ParameterResult& p : result.parameters) {
+    if (p.state == "fixed" || p.auxiliary || !(p.sigma > 0)) continue;
+    for (std::size_t q = 0; q < kQuantities.size(); ++q)
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::string_view id =
+            id_of(p.name, kQuantities[q].prefix, kQuantities[q].components[c]);
+        if (id.empty()) continue;
+        const auto kind = kind_of.find(id);
+        const bool tie = kind != kind_of.end() && kind->second == PointKind::tie;
+        if (std::string_view(kQuantities[q].prefix) == "point." && !tie) continue;
+        add(accumulators[q * 3 + c], p.sigma, id);
+      }
+  }
+  std::vector<SigmaSummary> out;
+  for (Accumulator& a : accumulators) {
+    if (a.summary.count == 0) continue;
+    a.summary.mean = a.sum / a.summary.count;
+    out.push_back(std::move(a.summary));
+  }
+  return out;
+}
+
+// Per group (the kind's report group) the active observation of the largest bar-delta0.
+std::vector<GroupExternalReliability> external_reliability(const AdjustmentResult& result) {
+  std::vector<GroupExternalReliability> groups;
+  for (const ObservationResult& o : result.observations) {
+    if (o.rejected) continue;
+    const ObservationKindInfo& kind = describe(o.kind);
+    auto group = std::find_if(groups.begin(), groups.end(),
+                              [&](const auto& g) { return g.group == kind.group; });
+    if (group == groups.end())
+      group = groups.insert(groups.end(), GroupExternalReliability{kind.group, 0, {}, {}, {}});
+    for (std::size_t c = 0; c < o.external.size(); ++c)
+      if (std::isfinite(o.external[c]) && o.external[c] > group->largest)
+        *group = {kind.group, o.external[c], o.photo, o.point,
+                  kind.component_name(o.components[c])};
+  }
+  return groups;
+}
+
+}  // namespace
+
+PrecisionSummary summarise_precision(const AdjustmentResult& result) {
+  PrecisionSummary out;
+  out.sigmas = sigma_summaries(result);
+  out.external = external_reliability(result);
+  for (const auto& group : out.external)
+    out.largest_external = std::max(out.largest_external, group.largest);
+  for (const SigmaSummary& s : out.sigmas)
+    if (s.quantity == std::string_view("tie point"))
+      out.tie_points.push_back({"tie point " + s.component, out.largest_external * s.largest});
+  for (const ParameterResult& p : result.parameters)
+    if (p.auxiliary && p.state != "fixed" && p.sigma > 0)
+      out.auxiliary.push_back({p.name, out.largest_external * p.sigma});
+  return out;
+}
+
+}  // namespace alidade::models
