@@ -37,12 +37,16 @@ void write_sigmas(const models::PrecisionSummary& p, std::ostream& out) {
 
 void write_external(const models::PrecisionSummary& p, std::ostream& out) {
   out << "\nExternal reliability: largest bar-delta0 per group (active observations)\n";
-  out << fmt::format("{:<10} {:>10}  {:<16} {:<16} {}\n", "group", "bar-delta0", "photo", "point",
-                     "comp");
+  out << fmt::format("{:<10} {:>10}  {:<16} {:<16} {:<8} {}\n", "group", "bar-delta0", "photo",
+                     "point", "comp", "uncontrolled");
   for (const auto& g : p.external)
-    out << fmt::format("{:<10} {:>10.2f}  {:<16} {:<16} {}\n", g.group, g.largest,
+    out << fmt::format("{:<10} {:>10.2f}  {:<16} {:<16} {:<8} {}\n", g.group, g.largest,
                        g.photo.empty() ? "-" : g.photo, g.point.empty() ? "-" : g.point,
-                       g.component.empty() ? "-" : g.component);
+                       g.component.empty() ? "-" : g.component, g.uncontrolled);
+  out << fmt::format(
+      "uncontrolled: components with a redundancy number below {} (their blunders barely show\n"
+      "in any residual), not in the largest bar-delta0.\n",
+      models::kMinControlledRedundancy);
   out << fmt::format(
       "An undetected blunder of the size of an observation's MDB shifts an estimate by at most\n"
       "bar-delta0 of its sigmas: at most {:.2f} sigmas here. Bounds on the effect:\n",

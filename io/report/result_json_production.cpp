@@ -75,7 +75,8 @@ json precision_json(const models::AdjustmentResult& result) {
                         {"largest", g.largest},
                         {"photo", g.photo},
                         {"point", g.point},
-                        {"component", g.component}});
+                        {"component", g.component},
+                        {"uncontrolled", g.uncontrolled}});
   return {{"sigmas", std::move(sigmas)},
           {"external", std::move(external)},
           {"largest_external", p.largest_external},

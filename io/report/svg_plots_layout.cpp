@@ -4,6 +4,8 @@
 #include "io/report/svg_plots.hpp"
 #include "io/report/svg_plots_plan.hpp"
 
+#include <Eigen/Geometry>
+
 #include <fmt/format.h>
 
 #include <algorithm>

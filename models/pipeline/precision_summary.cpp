@@ -72,7 +72,8 @@ std::vector<SigmaSummary> sigma_summaries(const AdjustmentResult& result) {
   return out;
 }
 
-// Per group (the kind's report group) the active observation of the largest bar-delta0.
+// Per group (the kind's report group) the active observation of the largest
+// bar-delta0 among the controlled components, and the uncontrolled ones counted.
 std::vector<GroupExternalReliability> external_reliability(const AdjustmentResult& result) {
   std::vector<GroupExternalReliability> groups;
   for (const ObservationResult& o : result.observations) {
@@ -81,11 +82,17 @@ std::vector<GroupExternalReliability> external_reliability(const AdjustmentResul
     auto group = std::find_if(groups.begin(), groups.end(),
                               [&](const auto& g) { return g.group == kind.group; });
     if (group == groups.end())
-      group = groups.insert(groups.end(), GroupExternalReliability{kind.group, 0, {}, {}, {}});
-    for (std::size_t c = 0; c < o.external.size(); ++c)
-      if (std::isfinite(o.external[c]) && o.external[c] > group->largest)
-        *group = {kind.group, o.external[c], o.photo, o.point,
-                  kind.component_name(o.components[c])};
+      group = groups.insert(groups.end(), GroupExternalReliability{kind.group, 0, {}, {}, {}, 0});
+    for (std::size_t c = 0; c < o.external.size(); ++c) {
+      if (!(o.redundancy[c] >= kMinControlledRedundancy)) {
+        ++group->uncontrolled;
+      } else if (std::isfinite(o.external[c]) && o.external[c] > group->largest) {
+        group->largest = o.external[c];
+        group->photo = o.photo;
+        group->point = o.point;
+        group->component = kind.component_name(o.components[c]);
+      }
+    }
   }
   return groups;
 }

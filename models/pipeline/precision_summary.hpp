@@ -6,13 +6,16 @@
 //    components, their mean and largest sigma, and the photo or point of the
 //    largest; SI (m, rad);
 //  - external reliability: per observation group the largest bar-delta0 =
-//    delta0 sqrt(1/r_i - 1) (lsq/statistics.hpp) of its active observations,
-//    with the observation named. An undetected blunder of the size of an
-//    observation's MDB shifts any estimated quantity by at most bar-delta0 of
-//    its sigmas, so the largest bar-delta0 of all groups, times a quantity's
-//    sigma, bounds the effect of any undetected blunder on it: the bounds on
-//    the tie points (per axis, with their largest sigma) and on each estimated
-//    auxiliary parameter (with its sigma), SI.
+//    delta0 sqrt(1/r_i - 1) (lsq/statistics.hpp) of the components of its
+//    active observations with a redundancy number r_i of at least
+//    kMinControlledRedundancy, with the observation named, and the number of
+//    components below it: those are uncontrolled (a blunder in them barely
+//    shows in any residual, e.g. the y-parallax of a point in two photos),
+//    bar-delta0 grows without bound as r_i -> 0 and says no more than that. An undetected blunder
+//    of the size of an observation's MDB shifts any estimated quantity by at most bar-delta0 of its
+//    sigmas, so the largest bar-delta0 of all groups, times a quantity's sigma, bounds the effect
+//    of any undetected blunder on it: the bounds on the tie points (per axis, with their largest
+//    sigma) and on each estimated auxiliary parameter (with its sigma), SI.
 #pragma once
 
 #include <Eigen/Core>
@@ -32,10 +35,13 @@ struct SigmaSummary {
   std::string worst;             // the photo or point ID of the largest
 };
 
+inline constexpr double kMinControlledRedundancy = 0.01;
+
 struct GroupExternalReliability {
   std::string group;
-  double largest = 0;  // bar-delta0, unitless
+  double largest = 0;  // bar-delta0 of the controlled components, unitless
   std::string photo, point, component;
+  int uncontrolled = 0;  // components with r_i < kMinControlledRedundancy
 };
 
 struct BlunderEffect {

@@ -243,9 +243,16 @@ TEST_CASE("production report: fixed drift parameters folded into one line", "[sy
   for (const auto& p : result["parameters"])
     fixed_drifts += p["name"].get<std::string>().starts_with("imu_drift.") && p["state"] == "fixed";
   REQUIRE(fixed_drifts >= 3);
-  CHECK(auxiliary.find(fmt::format("{} imu_drift parameters fixed at", fixed_drifts)) !=
-        std::string::npos);
+  // Folded per value: the offsets (an angle) and the rates of roll and pitch
+  // (an angular rate) are two lines whose counts add up to the fixed drifts.
+  int folded = 0;
+  std::istringstream lines(auxiliary);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find(" imu_drift parameters fixed at ") != std::string::npos)
+      folded += std::stoi(line.substr(0, line.find(' ')));
+  CHECK(folded == fixed_drifts);
   CHECK(auxiliary.find("imu_drift.f1s1.rate.roll") == std::string::npos);
+  CHECK(auxiliary.find("imu_drift.*.rate.roll") != std::string::npos);
 }
 
 TEST_CASE("production report: timing covers the phases and convergence says it once",

@@ -177,7 +177,9 @@ TEST_CASE("report labels each solve of the iteration log and says converged once
   CHECK(has(text, "-- data snooping round 1\n"));
   CHECK(text.find("-- initial adjustment") < text.find("-- data snooping round 1"));
   CHECK(has(text, "in 2 solves"));
-  CHECK(has(text, "Convergence\n===========\nconverged\n"));
+  CHECK(has(text, "Convergence\n===========\nconverged: corrections below 1e-4 sigma\n"));
+  result.summary.message = "converged";  // lsq's message when it adds nothing
+  CHECK(has(report_of(result), "Convergence\n===========\nconverged\n"));
 }
 
 TEST_CASE("report gives the IMU residuals per photo strip by strip in time order") {
