@@ -151,14 +151,13 @@ json cofactors_json(const models::AdjustmentResult& result) {
   return {{"names", result.auxiliary_names}, {"matrix", std::move(matrix)}};
 }
 
-}  // namespace
-
-json result_json(const models::AdjustmentResult& result) {
+// The keys of the adjustment itself; result_json adds the production keys.
+json adjustment_json(const models::AdjustmentResult& result) {
   json correlations = json::array();
   for (const auto& correlation : result.correlations)
     correlations.push_back({{"a", correlation.a}, {"b", correlation.b}, {"rho", correlation.rho}});
   const auto& test = result.global_test;
-  json document = {{"format", "alidade-result/1"},
+  return {{"format", "alidade-result/1"},
           {"project", result.project},
           {"title", result.title},
           {"converged", result.summary.converged()},
@@ -182,6 +181,12 @@ json result_json(const models::AdjustmentResult& result) {
           {"variance_components", variance_components_json(result)},
           {"tests", tests_json(result)},
           {"auxiliary_cofactors", cofactors_json(result)}};
+}
+
+}  // namespace
+
+json result_json(const models::AdjustmentResult& result) {
+  json document = adjustment_json(result);
   add_production_keys(result, document);
   return document;
 }

@@ -11,7 +11,9 @@
 // auxiliary blocks: hypothesis, parameters, statistic, critical, p_value,
 // rejected), and
 // auxiliary_cofactors {names, matrix} (null where a cofactor is not
-// available). Non-finite numbers are written as null.
+// available), then the keys of the production sections
+// (io/report/result_json_production.hpp: run, counts, a_priori_sigmas,
+// precision, point_residuals). Non-finite numbers are written as null.
 #pragma once
 
 #include "models/pipeline/adjustment_result.hpp"
