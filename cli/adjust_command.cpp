@@ -1,10 +1,11 @@
 // The `adjust` sub-command (see adjust_command.hpp).
 #include "cli/adjust_command.hpp"
 #include "cli/factorization_option.hpp"
-#include "cli/iteration_remark.hpp"
 #include "cli/output_directory.hpp"
+#include "cli/progress_printer.hpp"
 #include "cli/run_guarded.hpp"
 #include "cli/thread_count.hpp"
+#include "cli/version.hpp"
 
 #include "io/project/project_parser.hpp"
 #include "io/report/estimates_csv.hpp"
@@ -13,12 +14,15 @@
 #include "io/report/result_json.hpp"
 #include "io/report/svg_plots.hpp"
 #include "models/pipeline/adjust_block.hpp"
+#include "models/pipeline/run_record.hpp"
 
 #include <fmt/core.h>
 
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace alidade::cli {
 namespace {
@@ -28,12 +32,21 @@ struct AdjustArguments {
   std::string out;
   int threads = 0;
   lsq::Factorization factorization = lsq::Factorization::tree;
+  bool ray_fan = false;  // block_layout.svg with the ray fan
 };
 
-void print_iteration(const lsq::IterationInfo& info) {
-  fmt::print(stderr, "{:3d}  sigma0 {:.4f}  max |dx|/sigma {:.2e}  lambda {:.1e}  {:6.3f} s{}\n",
-             info.iteration, info.sigma0, info.max_correction_ratio, info.lambda, info.seconds,
-             iteration_remark(info));
+// The command as run: "alidade adjust PROJECT --out DIR --threads N --factorization F".
+models::RunInformation run_information(const AdjustArguments& arguments) {
+  models::RunInformation run;
+  run.version = kVersion;
+  run.started_utc = models::utc_now_iso8601();
+  run.command_line = "alidade adjust " + arguments.project;
+  if (!arguments.out.empty()) run.command_line += " --out " + arguments.out;
+  const bool cholmod = arguments.factorization == lsq::Factorization::cholmod;
+  run.command_line += fmt::format(" --threads {} --factorization {}", arguments.threads,
+                                  cholmod ? "cholmod" : "tree");
+  if (arguments.ray_fan) run.command_line += " --ray-fan";
+  return run;
 }
 
 // Every warning of the run (models/checks/warning.hpp), one line each.
@@ -52,40 +65,44 @@ void warn_about_variance_components(const models::VarianceComponentResult& vce) 
 }
 
 // The output set of an adjustment (docs/command-line.md, "Output files").
-void write_outputs(const models::AdjustmentResult& result, io::OutputSet& set) {
+void write_outputs(const models::AdjustmentResult& result, io::OutputSet& set,
+                   const io::PlotOptions& plots) {
   set.write("result.json", [&](std::ostream& out) { io::write_result_json(result, out); });
   set.write("residuals.csv", [&](std::ostream& out) { io::write_residuals_csv(result, out); });
   set.write("eo.csv", [&](std::ostream& out) { io::write_eo_csv(result, out); });
   set.write("points.csv", [&](std::ostream& out) { io::write_points_csv(result, out); });
   set.write("report.txt", [&](std::ostream& out) { io::write_report(result, out); });
-  set.write_into([&](const std::filesystem::path& into) { io::write_plots(result, into); });
+  set.write_into([&](const std::filesystem::path& into) { io::write_plots(result, into, plots); });
 }
 
-int run_adjust(const AdjustArguments& arguments) {
-  const int threads = thread_count("adjust", arguments.threads);
-  const std::filesystem::path directory =
-      arguments.out.empty() ? std::filesystem::path(arguments.project).replace_extension(".out")
-                            : std::filesystem::path(arguments.out);
-  models::AdjustmentResult result;
-  OutputDirectory outputs("adjust", directory);
-  const auto adjust = [&] {
-    models::AdjustOptions options;
-    options.project = arguments.project;
-    options.threads = threads;
-    options.factorization = arguments.factorization;
-    options.on_iteration = print_iteration;
-    models::Block block = io::parse_project(arguments.project);
-    outputs.prepare();  // an unwritable directory is found before the adjustment runs
-    result = models::adjust_block(std::move(block), options);
-    return kSuccess;
-  };
-  const auto write = [&] {
-    write_outputs(result, outputs.set());
-    outputs.commit();
-    return kSuccess;
-  };
-  if (const int status = run_guarded("adjust", adjust); status != kSuccess) return status;
-  if (const int status = run_guarded("adjust", write); status != kSuccess) return status;
+models::ProgressCallback progress_of(ProgressPrinter& printer) {
+  return [&printer](const models::ProgressEvent& event) { printer.phase(event); };
+}
+
+// Reads the project, prepares the output directory (an unwritable one is
+// found before the adjustment runs) and adjusts, every phase timed in the
+// result and on stderr.
+models::AdjustmentResult read_and_adjust(const AdjustArguments& arguments, int threads,
+                                         ProgressPrinter& printer, OutputDirectory& outputs) {
+  models::AdjustOptions options;
+  options.project = arguments.project;
+  options.threads = threads;
+  options.factorization = arguments.factorization;
+  options.on_iteration = [&printer](const lsq::IterationInfo& info) { printer.iteration(info); };
+  options.on_progress = progress_of(printer);
+  std::vector<models::PhaseTime> reading;
+  models::Block block =
+      models::Progress(options.on_progress, reading).phase("reading the project", [&] {
+        return io::parse_project(arguments.project);
+      });
+  outputs.prepare();
+  models::AdjustmentResult result = models::adjust_block(std::move(block), options);
+  result.phases.insert(result.phases.begin(), reading.begin(), reading.end());
+  return result;
+}
+
+// The closing line on stdout, and the exit status.
+int report_end(const models::AdjustmentResult& result, const std::filesystem::path& directory) {
   warn_about_variance_components(result.variance_components);
   print_warnings(result.warnings);
   if (!result.summary.converged()) {
@@ -106,12 +123,41 @@ int run_adjust(const AdjustArguments& arguments) {
   return kSuccess;
 }
 
+int run_adjust(const AdjustArguments& arguments) {
+  const int threads = thread_count("adjust", arguments.threads);
+  const std::filesystem::path directory =
+      arguments.out.empty() ? std::filesystem::path(arguments.project).replace_extension(".out")
+                            : std::filesystem::path(arguments.out);
+  models::AdjustmentResult result;
+  ProgressPrinter printer;
+  OutputDirectory outputs("adjust", directory);
+  const models::RunInformation run = run_information(arguments);
+  const auto adjust = [&] {
+    result = read_and_adjust(arguments, threads, printer, outputs);
+    result.run = run;
+    return kSuccess;
+  };
+  const auto write = [&] {
+    std::vector<models::PhaseTime> writing;  // after the outputs: on stderr only
+    models::Progress(progress_of(printer), writing).phase("writing the outputs", [&] {
+      write_outputs(result, outputs.set(), {arguments.ray_fan});
+      outputs.commit();
+    });
+    return kSuccess;
+  };
+  if (const int status = run_guarded("adjust", adjust); status != kSuccess) return status;
+  if (const int status = run_guarded("adjust", write); status != kSuccess) return status;
+  return report_end(result, directory);
+}
+
 }  // namespace
 
 void add_adjust_command(CLI::App& app, Action& action) {
   auto arguments = std::make_shared<AdjustArguments>();
   CLI::App* command = app.add_subcommand(
-      "adjust", "adjust a project; writes result.json, residuals.csv, report.txt and SVG plots");
+      "adjust",
+      "adjust a project; writes result.json, residuals.csv, eo.csv, points.csv, report.txt and "
+      "SVG plots");
   command->add_option("project", arguments->project, "PROJECT.adj")->required();
   command->add_option("--out", arguments->out, "output directory (default: PROJECT.out)");
   command
@@ -119,6 +165,8 @@ void add_adjust_command(CLI::App& app, Action& action) {
                    "threads of the adjustment (0: all processors; at most the processors)")
       ->check(CLI::NonNegativeNumber);
   add_factorization_option(*command, arguments->factorization);
+  command->add_flag("--ray-fan", arguments->ray_fan,
+                    "draw the ray fan (photo centre to point) in block_layout.svg");
   command->callback(
       [&action, arguments] { action = [arguments] { return run_adjust(*arguments); }; });
 }

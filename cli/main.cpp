@@ -5,16 +5,18 @@
 #include "cli/commands.hpp"
 #include "cli/interrupts.hpp"
 #include "cli/usage_error.hpp"
+#include "cli/version.hpp"
 #include "lsq/memory_policy.hpp"
 
 #include <iostream>
+#include <string>
 
 int main(int argc, char** argv) {
   alidade::cli::handle_interrupts();
   alidade::lsq::keep_freed_memory();
   CLI::App app{"alidade: sparse least-squares adjustment for photogrammetry and geodesy",
                "alidade"};
-  app.set_version_flag("--version", "alidade 0.1.0");
+  app.set_version_flag("--version", std::string("alidade ") + alidade::cli::kVersion);
   app.require_subcommand(1);
   app.footer(
       "Exit status: 0 success; 1 bad input or a malformed command line; 2 not solved (not\n"

@@ -1,5 +1,6 @@
 // result.json (see result_json.hpp).
 #include "io/report/result_json.hpp"
+#include "io/report/result_json_production.hpp"
 #include "io/report/result_json_warnings.hpp"
 
 #include "models/observations/observation_kind.hpp"
@@ -162,9 +163,8 @@ json calibration_json(const models::Block& block) {
           {"weighted", block.calibration->weighted}};
 }
 
-}  // namespace
-
-json result_json(const models::AdjustmentResult& result) {
+// The keys of the adjustment itself; result_json adds the production keys.
+json adjustment_json(const models::AdjustmentResult& result) {
   json correlations = json::array();
   for (const auto& correlation : result.correlations)
     correlations.push_back({{"a", correlation.a}, {"b", correlation.b}, {"rho", correlation.rho}});
@@ -198,6 +198,14 @@ json result_json(const models::AdjustmentResult& result) {
           {"variance_components", variance_components_json(result)},
           {"tests", tests_json(result)},
           {"auxiliary_cofactors", cofactors_json(result)}};
+}
+
+}  // namespace
+
+json result_json(const models::AdjustmentResult& result) {
+  json document = adjustment_json(result);
+  add_production_keys(result, document);
+  return document;
 }
 
 void write_result_json(const models::AdjustmentResult& result, std::ostream& out) {
