@@ -3,10 +3,13 @@
 // blocks" and "Reliability cost").
 //
 // Usage: aerial_block SPEC [--threads N] [--reliability] [--factorization tree|cholmod]
+//                     [--start-lambda L]
 //   SPEC: a spec file of `alidade simulate` (e.g. bench/aerial_2000.spec),
 //   simulated in memory (bench/aerial_problem.hpp);
 //   --factorization: lsq::SolverOptions::factorization (lsq/solver.hpp),
 //   the tree-parallel factorisation (the default) or CHOLMOD's;
+//   --start-lambda: lsq::SolverOptions::start_lambda, the damping of the
+//   first step (0, `adjust`'s undamped start, by default);
 //   --reliability: after the adjustment, the quality assessment of
 //   models/pipeline/adjust_block.cpp: cofactors (lsq::Adjustment::covariance, Takahashi
 //   selected inverse plus the point blocks), reliability of every
@@ -31,8 +34,9 @@ int main(int argc, char** argv) {
   using namespace alidade;
   lsq::keep_freed_memory();  // as the alidade command does
   const auto command_line =
-      bench::parse_aerial_command_line(argc, argv, {"--reliability"}, {"--factorization"},
-                                       "[--reliability] [--factorization tree|cholmod]");
+      bench::parse_aerial_command_line(argc, argv, {"--reliability"}, {"--factorization", "--start-lambda"},
+                                       "[--reliability] [--factorization tree|cholmod] "
+                                       "[--start-lambda L]");
   if (!command_line) return 1;
   const std::string factorization_name = command_line->value("--factorization", "tree");
   if (factorization_name != "tree" && factorization_name != "cholmod") {
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
   lsq::SolverOptions options = bench::adjust_solver_options(aerial->adjust, threads);
   options.factorization =
       factorization_name == "cholmod" ? lsq::Factorization::cholmod : lsq::Factorization::tree;
+  options.start_lambda = std::stod(command_line->value("--start-lambda", "0"));
   options.on_iteration = [](const lsq::IterationInfo& info) {
     fmt::print(stderr,
                "iteration {:3d}  v^T P v {:.10e}  lambda {:.1e}  {}  {:.3f} s  (assembly {:.3f}, "

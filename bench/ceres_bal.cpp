@@ -6,11 +6,13 @@
 // minimise identical functions. Points form the first (eliminated) group of
 // the Schur ordering; components the datum holds are constant (SubsetManifold).
 //
-// Stopping rule comparable to alidade's (lsq/solver.hpp): relative change of
-// the cost below 1e-8 (function_tolerance = cost_tolerance), at most
-// --iterations steps; the gradient and parameter tolerances keep Ceres' defaults.
+// Stopping rule, the one `alidade bal` applies (docs/command-line.md):
+// relative change of the cost below --function-tolerance (Ceres' default
+// 1e-6), at most --iterations steps; the gradient and parameter tolerances
+// and the initial trust region keep Ceres' defaults.
 //
-// Usage: ceres_bal PROBLEM.txt[.bz2] [--threads N] [--iterations N] [--free]
+// Usage: ceres_bal PROBLEM.txt[.bz2] [--threads N] [--iterations N]
+//                  [--function-tolerance T] [--free]
 //   --free: no datum (every parameter free), the setting of Ceres' own bundle_adjuster.
 // Prints, like `alidade bal`: initial cost, final cost, iterations, time (of Solve).
 #include "bench/ceres_observation_cost.hpp"
@@ -40,12 +42,15 @@ int main(int argc, char** argv) {
   alidade::lsq::keep_freed_memory();  // the allocation policy of `alidade bal`, for both solvers
   std::string file;
   int threads = 1, iterations = 50;
+  double function_tolerance = 1e-6;
   bool free_network = false;
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--threads") && a + 1 < argc) {
       threads = std::stoi(argv[++a]);
     } else if (!std::strcmp(argv[a], "--iterations") && a + 1 < argc) {
       iterations = std::stoi(argv[++a]);
+    } else if (!std::strcmp(argv[a], "--function-tolerance") && a + 1 < argc) {
+      function_tolerance = std::stod(argv[++a]);
     } else if (!std::strcmp(argv[a], "--free")) {
       free_network = true;
     } else if (file.empty() && argv[a][0] != '-') {
@@ -56,7 +61,8 @@ int main(int argc, char** argv) {
     }
   }
   if (file.empty()) {
-    fmt::print(stderr, "usage: {} PROBLEM.txt[.bz2] [--threads N] [--iterations N] [--free]\n",
+    fmt::print(stderr, "usage: {} PROBLEM.txt[.bz2] [--threads N] [--iterations N] "
+               "[--function-tolerance T] [--free]\n",
                argv[0]);
     return 2;
   }
@@ -102,7 +108,7 @@ int main(int argc, char** argv) {
   options.linear_solver_ordering.reset(ordering);
   options.num_threads = threads;
   options.max_num_iterations = iterations;
-  options.function_tolerance = 1e-8;
+  options.function_tolerance = function_tolerance;
   options.logging_type = ceres::PER_MINIMIZER_ITERATION;
   options.minimizer_progress_to_stdout = false;
   ceres::Solver::Summary summary;

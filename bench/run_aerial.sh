@@ -40,6 +40,7 @@ flight_of() {
     500) echo "765, 18, 25, 2" ;;
     2000) echo "765, 36, 52, 2" ;;
     8000) echo "765, 72, 108, 2" ;;
+    30000) echo "765, 140, 210, 2" ;;
     *) echo "run_aerial.sh: unknown size $1" >&2; exit 1 ;;
   esac
 }

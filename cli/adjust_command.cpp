@@ -16,6 +16,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <string>
 
@@ -49,15 +50,21 @@ void warn_about_variance_components(const models::VarianceComponentResult& vce) 
                vce.rounds, 100 * vce.largest_change);
 }
 
+// result.json on a second thread while residuals.csv, report.txt and the
+// plots are written (the two largest files at once); its error, if any, is
+// rethrown here.
 void write_outputs(const models::AdjustmentResult& result, const std::filesystem::path& directory) {
   std::filesystem::create_directories(directory);
-  io::write_file_atomically(directory / "result.json",
-                            [&](std::ostream& out) { io::write_result_json(result, out); });
+  auto json = std::async(std::launch::async, [&] {
+    io::write_file_atomically(directory / "result.json",
+                              [&](std::ostream& out) { io::write_result_json(result, out); });
+  });
   io::write_file_atomically(directory / "residuals.csv",
                             [&](std::ostream& out) { io::write_residuals_csv(result, out); });
   io::write_file_atomically(directory / "report.txt",
                             [&](std::ostream& out) { io::write_report(result, out); });
   io::write_plots(result, directory);
+  json.get();
 }
 
 int run_adjust(const AdjustArguments& arguments) {

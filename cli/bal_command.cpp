@@ -6,6 +6,7 @@
 #include "cli/thread_count.hpp"
 
 #include "io/formats/bal_file.hpp"
+#include "io/formats/bal_solver_options.hpp"
 #include "lsq/adjustment.hpp"
 
 #include <fmt/core.h>
@@ -20,8 +21,10 @@ namespace {
 struct BalArguments {
   std::string file;
   int threads = 0;
-  int iterations = 50;
-  double correction_tolerance = lsq::SolverOptions{}.correction_tolerance;
+  int iterations = io::bal_solver_options().max_iterations;
+  double correction_tolerance = io::bal_solver_options().correction_tolerance;
+  double function_tolerance = io::bal_solver_options().function_tolerance;
+  double start_lambda = io::bal_solver_options().start_lambda;
   lsq::Factorization factorization = lsq::Factorization::tree;
   bool covariance = false;
 };
@@ -35,11 +38,13 @@ int run_bal(const BalArguments& arguments) {
   };
   if (const int status = run_guarded("bal", read); status != kSuccess) return status;
   lsq::Problem problem = io::make_bal_problem(bal);
-  lsq::SolverOptions options;
+  lsq::SolverOptions options = io::bal_solver_options();
   options.threads = threads;
   options.factorization = arguments.factorization;
   options.max_iterations = arguments.iterations;
   options.correction_tolerance = arguments.correction_tolerance;
+  options.function_tolerance = arguments.function_tolerance;
+  options.start_lambda = arguments.start_lambda;
   const auto start = std::chrono::steady_clock::now();
   options.on_iteration = [start](const lsq::IterationInfo& info) {
     const double elapsed =
@@ -82,11 +87,23 @@ void add_bal_command(CLI::App& app, Action& action) {
                    "threads of the adjustment (0: all processors; at most the processors)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--iterations", arguments->iterations, "maximum number of iterations")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command
       ->add_option("--correction-tolerance", arguments->correction_tolerance,
                    "convergence: every |correction| below this times its sigma")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--function-tolerance", arguments->function_tolerance,
+                   "convergence: an accepted step lowers the cost by less than this share "
+                   "(0: only the correction rule)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--start-lambda", arguments->start_lambda,
+                   "damping of the first step, times diag(N) (0: undamped Gauss-Newton start)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   add_factorization_option(*command, arguments->factorization);
   command->add_flag("--covariance", arguments->covariance,

@@ -151,6 +151,8 @@ std::string SolverOptions::validate() const {
   if (!(cost_tolerance > 0)) return "cost_tolerance must be positive";
   if (!(rank_tolerance > 0 && rank_tolerance < 1)) return "rank_tolerance must lie in (0, 1)";
   if (!(initial_lambda > 0)) return "initial_lambda must be positive";
+  if (!(start_lambda >= 0)) return "start_lambda must not be negative";
+  if (!(function_tolerance >= 0)) return "function_tolerance must not be negative";
   if (threads < 0) return "threads must be 0 (all) or positive";
   if (dense_unknown_limit < 0) return "dense_unknown_limit must not be negative";
   return {};
@@ -250,6 +252,8 @@ struct Trial {
   bool at_rounding = false;     // every correction at the rounding level of its parameter
   bool below_rounding = false;  // predicted decrease below the rounding of v^T P v
   bool settled = false;         // |change| within cost_tolerance of v^T P v
+  // An accepted step that lowered v^T P v by less than function_tolerance of its value.
+  bool function_settled = false;
 };
 
 // A step whose predicted decrease is below the rounding of v^T P v
@@ -273,7 +277,8 @@ class Iterations {
         system_(system),
         summary_(summary),
         x_(problem.all_values()),
-        trial_(x_.size()) {}
+        trial_(x_.size()),
+        lambda_(options.start_lambda) {}
 
   Stop run() {
     cost_ = weighted_square_sum(problem_);
@@ -421,6 +426,8 @@ class Iterations {
     info.accepted =
         std::isfinite(info.vtpv) &&
         (t.change > 0 || ((t.small_step || t.below_rounding) && t.change >= -1e-12 * cost_));
+    t.function_settled = info.accepted && options_.function_tolerance > 0 &&
+                         t.change <= options_.function_tolerance * cost_;
     if (info.accepted) {
       x_ = trial_;
       cost_ = info.vtpv;
@@ -469,9 +476,15 @@ class Iterations {
     // can change anything: the correction is at its rounding floor (the
     // dense path of an ill-conditioned problem stops there at ~1e-6 sigma).
     const bool at_cost_rounding = t.below_rounding && info.accepted;
+    if (t.function_settled) return converged();
     if (!c.usable || lambda_ != 0 ||
         !(t.at_rounding || at_floor || at_cost_rounding || (t.small_step && t.settled)))
       return std::nullopt;
+    return converged();
+  }
+
+  // Converged, unless the last undamped check found a deficiency.
+  Outcome converged() {
     if (consecutive_deficient_ > 0) {
       summary_.undetermined_parameters = last_deficiency_.names;
       return Stop{Termination::rank_deficient, last_deficiency_.message};

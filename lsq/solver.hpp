@@ -13,6 +13,10 @@
 // below `cost_tolerance`; or every correction is at the rounding level of
 // its parameter; or the decrease the undamped step predicts is below the
 // rounding of v^T P v itself (1e-14 relative), the floor of the correction.
+// With a positive `function_tolerance`, an accepted step (damped or not)
+// that lowers v^T P v by less than that share also ends the iteration; the
+// rank check of undamped steps then may not have run (a start damped by
+// `start_lambda` checks the rank once the damping is dropped).
 // Non-convergence is reported, never hidden.
 // A rank-deficient system stops with the names of the undetermined parameters.
 #pragma once
@@ -70,6 +74,15 @@ struct SolverOptions {
   double rank_tolerance = 1e-13;    // equilibrated eigenvalue below this: undetermined
   bool levenberg_marquardt = true;  // fallback when a Gauss-Newton step increases v^T P v
   double initial_lambda = 1e-4;     // first damping factor of the fallback
+  // Damping of the first step: 0 starts with an undamped Gauss-Newton step
+  // (a photogrammetric start from approximations is usually close); a
+  // positive value starts as a trust region would, with N + start_lambda
+  // diag(N) (1e-4 is Ceres' initial_trust_region_radius 1e4).
+  double start_lambda = 0;
+  // 0: the sigma rule above. Positive: the relative-cost rule instead, as
+  // Ceres' function_tolerance: converged when an accepted step, damped or
+  // not, lowers v^T P v by less than this share of its value before the step.
+  double function_tolerance = 0;
   std::function<void(const IterationInfo&)> on_iteration;  // progress, e.g. a line on stderr
 
   // Empty when valid, otherwise what is wrong.

@@ -1,190 +1,241 @@
-// result.json (see result_json.hpp).
+// result.json (see result_json.hpp), written as a stream of sections: one
+// function per top-level key, in the document's order, each writing its
+// value through the JsonWriter. No document tree is built; the entries of
+// the long lists (parameters, observations, down-weighted observations)
+// are one line each.
 #include "io/report/result_json.hpp"
 
+#include "io/report/json_writer.hpp"
 #include "models/observations/observation_kind.hpp"
+
+#include <sstream>
 
 namespace alidade::io {
 namespace {
 
 using json = nlohmann::ordered_json;
+using Layout = JsonWriter::Layout;
 
-json groups_json(const models::AdjustmentResult& result) {
-  json groups = json::array();
-  for (const auto& group : result.groups)
-    groups.push_back({{"name", group.name},
-                      {"count", group.count},
-                      {"redundancy", group.redundancy},
-                      {"variance_factor", group.variance_factor},
-                      {"estimated_factor", group.estimated_factor},
-                      {"factor_kept", group.factor_kept},
-                      {"rms", group.rms}});
-  return groups;
+void write_global_test(JsonWriter& w, const models::AdjustmentResult& result) {
+  const auto& test = result.global_test;
+  w.begin_object();
+  w.member("statistic", test.statistic);
+  w.member("lower", test.lower);
+  w.member("upper", test.upper);
+  w.member("passed", test.passed);
+  w.end_object();
 }
 
-json parameters_json(const models::AdjustmentResult& result) {
-  json parameters = json::array();
-  for (const auto& parameter : result.parameters)
-    parameters.push_back({{"name", parameter.name},
-                          {"given", parameter.given},
-                          {"value", parameter.value},
-                          {"difference", parameter.difference},
-                          {"sigma", parameter.sigma},
-                          {"state", parameter.state},
-                          {"auxiliary", parameter.auxiliary},
-                          {"t_value", parameter.t_value}});
-  return parameters;
+void write_groups(JsonWriter& w, const models::AdjustmentResult& result) {
+  w.begin_array();
+  for (const auto& group : result.groups) {
+    w.begin_object();
+    w.member("name", group.name);
+    w.member("count", group.count);
+    w.member("redundancy", group.redundancy);
+    w.member("variance_factor", group.variance_factor);
+    w.member("estimated_factor", group.estimated_factor);
+    w.member("factor_kept", group.factor_kept);
+    w.member("rms", group.rms);
+    w.end_object();
+  }
+  w.end_array();
 }
 
-// Names of the residual rows: "x", "y"; "X", "Y", "Z"; "roll", ... (observed only).
-json component_names(models::ObservationKind kind, const std::vector<int>& components) {
-  const models::ObservationKindInfo& info = models::describe(kind);
-  json names = json::array();
-  for (const int c : components) names.push_back(info.component_name(c));
-  return names;
+void write_parameters(JsonWriter& w, const models::AdjustmentResult& result) {
+  w.begin_array();
+  for (const auto& parameter : result.parameters) {
+    w.begin_object(Layout::one_line);
+    w.member("name", parameter.name);
+    w.member("given", parameter.given);
+    w.member("value", parameter.value);
+    w.member("difference", parameter.difference);
+    w.member("sigma", parameter.sigma);
+    w.member("state", parameter.state);
+    w.member("auxiliary", parameter.auxiliary);
+    w.member("t_value", parameter.t_value);
+    w.end_object();
+  }
+  w.end_array();
 }
 
-// What an observation entry names: its kind, photo, point and residual rows.
+void write_correlations(JsonWriter& w, const models::AdjustmentResult& result) {
+  w.begin_array();
+  for (const auto& correlation : result.correlations) {
+    w.begin_object();
+    w.member("a", correlation.a);
+    w.member("b", correlation.b);
+    w.member("rho", correlation.rho);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+// What an observation entry names: its kind, photo, point and the names of
+// its residual rows ("x", "y"; "X", "Y", "Z"; "roll", ...: observed only).
 template <class Observation>
-json observation_identity(const Observation& observation) {
-  return {{"kind", models::observation_kind_name(observation.kind)},
-          {"photo", observation.photo},
-          {"point", observation.point},
-          {"components", component_names(observation.kind, observation.components)}};
+void write_observation_identity(JsonWriter& w, const Observation& observation) {
+  const models::ObservationKindInfo& info = models::describe(observation.kind);
+  w.member("kind", models::observation_kind_name(observation.kind));
+  w.member("photo", observation.photo);
+  w.member("point", observation.point);
+  w.key("components");
+  w.begin_array(Layout::one_line);
+  for (const int c : observation.components) w.value(info.component_name(c));
+  w.end_array();
 }
 
-json observations_json(const models::AdjustmentResult& result) {
-  json observations = json::array();
+void write_observations(JsonWriter& w, const models::AdjustmentResult& result) {
+  w.begin_array();
   for (const auto& observation : result.observations) {
-    json entry = observation_identity(observation);
-    entry.update({{"residual", observation.residual},
-                  {"sigma", observation.sigma},
-                  {"redundancy", observation.redundancy},
-                  {"w", observation.w},
-                  {"tau", observation.tau},
-                  {"mdb", observation.mdb},
-                  {"block_test", observation.block_test},
-                  {"rejected", observation.rejected},
-                  {"weight", observation.weight}});
-    observations.push_back(std::move(entry));
+    w.begin_object(Layout::one_line);
+    write_observation_identity(w, observation);
+    w.member("residual", observation.residual);
+    w.member("sigma", observation.sigma);
+    w.member("redundancy", observation.redundancy);
+    w.member("w", observation.w);
+    w.member("tau", observation.tau);
+    w.member("mdb", observation.mdb);
+    w.member("block_test", observation.block_test);
+    w.member("rejected", observation.rejected);
+    w.member("weight", observation.weight);
+    w.end_object();
   }
-  return observations;
+  w.end_array();
 }
 
-json robust_json(const models::AdjustmentResult& result) {
-  const models::RobustResult& robust = result.robust;
-  json downweighted = json::array();
-  for (const auto& observation : robust.downweighted) {
-    json entry = observation_identity(observation);
-    entry.update({{"residual", observation.residual},
-                  {"test", observation.test},
-                  {"weight", observation.weight},
-                  {"rejected", observation.rejected}});
-    downweighted.push_back(std::move(entry));
+void write_checkpoints(JsonWriter& w, const models::AdjustmentResult& result) {
+  w.begin_array();
+  for (const auto& checkpoint : result.checkpoints) {
+    w.begin_object();
+    w.member("point", checkpoint.point);
+    const auto& d = checkpoint.difference;
+    w.member("difference", std::vector<double>{d.x(), d.y(), d.z()});
+    w.member("rays", checkpoint.rays);
+    if (!checkpoint.failure.empty()) w.member("failure", checkpoint.failure);
+    w.end_object();
   }
-  return {{"function", models::robust_name(robust.function)},
-          {"constant", robust.constant},
-          {"rounds", robust.rounds},
-          {"settled", robust.settled},
-          {"largest_change", robust.largest_change},
-          {"weights_in_final", robust.weights_in_final},
-          {"downweighted", std::move(downweighted)}};
+  w.end_array();
+}
+
+void write_rejections(JsonWriter& w, const models::AdjustmentResult& result) {
+  w.begin_array();
+  for (const auto& rejection : result.rejections) {
+    w.begin_object();
+    w.member("round", rejection.round);
+    w.member("kind", models::observation_kind_name(rejection.kind));
+    w.member("photo", rejection.photo);
+    w.member("point", rejection.point);
+    w.member("w", rejection.w);
+    w.member("critical", rejection.critical);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+void write_robust(JsonWriter& w, const models::AdjustmentResult& result) {
+  const models::RobustResult& robust = result.robust;
+  w.begin_object();
+  w.member("function", models::robust_name(robust.function));
+  w.member("constant", robust.constant);
+  w.member("rounds", robust.rounds);
+  w.member("settled", robust.settled);
+  w.member("largest_change", robust.largest_change);
+  w.member("weights_in_final", robust.weights_in_final);
+  w.key("downweighted");
+  w.begin_array();
+  for (const auto& observation : robust.downweighted) {
+    w.begin_object(Layout::one_line);
+    write_observation_identity(w, observation);
+    w.member("residual", observation.residual);
+    w.member("test", observation.test);
+    w.member("weight", observation.weight);
+    w.member("rejected", observation.rejected);
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
 }
 
 // vce=on only; null otherwise.
-json variance_components_json(const models::AdjustmentResult& result) {
+void write_variance_components(JsonWriter& w, const models::AdjustmentResult& result) {
   const models::VarianceComponentResult& vce = result.variance_components;
-  if (!vce.estimated) return nullptr;
-  return {{"rounds", vce.rounds},
-          {"settled", vce.settled},
-          {"largest_change", vce.largest_change},
-          {"minimum_redundancy", vce.minimum_redundancy},
-          {"kept", vce.kept}};
+  if (!vce.estimated) return w.null();
+  w.begin_object();
+  w.member("rounds", vce.rounds);
+  w.member("settled", vce.settled);
+  w.member("largest_change", vce.largest_change);
+  w.member("minimum_redundancy", vce.minimum_redundancy);
+  w.member("kept", vce.kept);
+  w.end_object();
 }
 
-json checkpoints_json(const models::AdjustmentResult& result) {
-  json checkpoints = json::array();
-  for (const auto& checkpoint : result.checkpoints) {
-    json entry = {
-        {"point", checkpoint.point},
-        {"difference",
-         {checkpoint.difference.x(), checkpoint.difference.y(), checkpoint.difference.z()}},
-        {"rays", checkpoint.rays}};
-    if (!checkpoint.failure.empty()) entry["failure"] = checkpoint.failure;
-    checkpoints.push_back(std::move(entry));
+void write_tests(JsonWriter& w, const models::AdjustmentResult& result) {
+  w.begin_array();
+  for (const auto& test : result.tests) {
+    w.begin_object();
+    w.member("hypothesis", test.hypothesis);
+    w.member("parameters", test.parameters);
+    w.member("statistic", test.test.statistic);
+    w.member("critical", test.test.critical);
+    w.member("p_value", test.test.p_value);
+    w.member("rejected", test.test.rejected);
+    w.end_object();
   }
-  return checkpoints;
+  w.end_array();
 }
 
-json rejections_json(const models::AdjustmentResult& result) {
-  json rejections = json::array();
-  for (const auto& rejection : result.rejections)
-    rejections.push_back({{"round", rejection.round},
-                          {"kind", models::observation_kind_name(rejection.kind)},
-                          {"photo", rejection.photo},
-                          {"point", rejection.point},
-                          {"w", rejection.w},
-                          {"critical", rejection.critical}});
-  return rejections;
-}
-
-json tests_json(const models::AdjustmentResult& result) {
-  json tests = json::array();
-  for (const auto& test : result.tests)
-    tests.push_back({{"hypothesis", test.hypothesis},
-                     {"parameters", test.parameters},
-                     {"statistic", test.test.statistic},
-                     {"critical", test.test.critical},
-                     {"p_value", test.test.p_value},
-                     {"rejected", test.test.rejected}});
-  return tests;
-}
-
-json cofactors_json(const models::AdjustmentResult& result) {
-  json matrix = json::array();
-  for (Eigen::Index i = 0; i < result.auxiliary_cofactors.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < result.auxiliary_cofactors.cols(); ++j)
-      row.push_back(result.auxiliary_cofactors(i, j));
-    matrix.push_back(std::move(row));
+void write_cofactors(JsonWriter& w, const models::AdjustmentResult& result) {
+  const Eigen::MatrixXd& q = result.auxiliary_cofactors;
+  w.begin_object();
+  w.member("names", result.auxiliary_names);
+  w.key("matrix");
+  w.begin_array();
+  std::vector<double> row(q.cols());
+  for (Eigen::Index i = 0; i < q.rows(); ++i) {
+    for (Eigen::Index j = 0; j < q.cols(); ++j) row[j] = q(i, j);
+    w.value(row);
   }
-  return {{"names", result.auxiliary_names}, {"matrix", std::move(matrix)}};
+  w.end_array();
+  w.end_object();
+}
+
+void write_adjustment(JsonWriter& w, const models::AdjustmentResult& result) {
+  w.member("format", "alidade-result/1");
+  w.member("project", result.project);
+  w.member("title", result.title);
+  w.member("converged", result.summary.converged());
+  w.member("termination", lsq::termination_name(result.summary.termination));
+  w.member("message", result.summary.message);
+  w.member("iterations", result.summary.iterations);
+  w.member("sigma0", result.summary.sigma0);
+  w.member("redundancy", result.summary.redundancy);
 }
 
 }  // namespace
 
-json result_json(const models::AdjustmentResult& result) {
-  json correlations = json::array();
-  for (const auto& correlation : result.correlations)
-    correlations.push_back({{"a", correlation.a}, {"b", correlation.b}, {"rho", correlation.rho}});
-  const auto& test = result.global_test;
-  return {{"format", "alidade-result/1"},
-          {"project", result.project},
-          {"title", result.title},
-          {"converged", result.summary.converged()},
-          {"termination", lsq::termination_name(result.summary.termination)},
-          {"message", result.summary.message},
-          {"iterations", result.summary.iterations},
-          {"sigma0", result.summary.sigma0},
-          {"redundancy", result.summary.redundancy},
-          {"global_test",
-           {{"statistic", test.statistic},
-            {"lower", test.lower},
-            {"upper", test.upper},
-            {"passed", test.passed}}},
-          {"groups", groups_json(result)},
-          {"parameters", parameters_json(result)},
-          {"correlations", std::move(correlations)},
-          {"observations", observations_json(result)},
-          {"checkpoints", checkpoints_json(result)},
-          {"rejections", rejections_json(result)},
-          {"robust", robust_json(result)},
-          {"variance_components", variance_components_json(result)},
-          {"tests", tests_json(result)},
-          {"auxiliary_cofactors", cofactors_json(result)}};
+void write_result_json(const models::AdjustmentResult& result, std::ostream& out) {
+  JsonWriter w(out);
+  w.begin_object();
+  write_adjustment(w, result);
+  w.key("global_test"), write_global_test(w, result);
+  w.key("groups"), write_groups(w, result);
+  w.key("parameters"), write_parameters(w, result);
+  w.key("correlations"), write_correlations(w, result);
+  w.key("observations"), write_observations(w, result);
+  w.key("checkpoints"), write_checkpoints(w, result);
+  w.key("rejections"), write_rejections(w, result);
+  w.key("robust"), write_robust(w, result);
+  w.key("variance_components"), write_variance_components(w, result);
+  w.key("tests"), write_tests(w, result);
+  w.key("auxiliary_cofactors"), write_cofactors(w, result);
+  w.end_object();
 }
 
-void write_result_json(const models::AdjustmentResult& result, std::ostream& out) {
-  out << result_json(result).dump(2) << '\n';
+json result_json(const models::AdjustmentResult& result) {
+  std::stringstream text;
+  write_result_json(result, text);
+  return json::parse(text);
 }
 
 }  // namespace alidade::io

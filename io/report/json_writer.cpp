@@ -1,0 +1,152 @@
+// The streaming JSON writer (see json_writer.hpp).
+#include "io/report/json_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace alidade::io {
+
+void JsonWriter::new_line(size_t depth) {
+  out_.put('\n');
+  for (size_t i = 0; i < depth; ++i) out_.write("  ", 2);
+}
+
+// The separator and line break before a value or key at the current level.
+void JsonWriter::before_value() {
+  if (key_written_) {
+    key_written_ = false;
+    return;
+  }
+  if (levels_.empty()) return;
+  Level& level = levels_.back();
+  if (level.object) throw std::logic_error("JSON writer: a value inside an object needs a key");
+  if (!level.empty) out_.put(',');
+  level.empty = false;
+  if (!level.one_line) new_line(levels_.size());
+}
+
+void JsonWriter::key(std::string_view name) {
+  if (levels_.empty() || !levels_.back().object || key_written_)
+    throw std::logic_error("JSON writer: key \"" + std::string(name) + "\" outside an object");
+  Level& level = levels_.back();
+  if (!level.empty) out_.put(',');
+  level.empty = false;
+  if (!level.one_line) new_line(levels_.size());
+  write_string(name);
+  out_ << (level.one_line ? ":" : ": ");
+  key_written_ = true;
+}
+
+void JsonWriter::open(bool object, Layout layout) {
+  before_value();
+  out_.put(object ? '{' : '[');
+  levels_.push_back({object, one_line() || layout == Layout::one_line, true});
+}
+
+void JsonWriter::close(bool object) {
+  if (levels_.empty() || levels_.back().object != object || key_written_)
+    throw std::logic_error("JSON writer: unbalanced end of an object or array");
+  const Level level = levels_.back();
+  levels_.pop_back();
+  if (!level.empty && !level.one_line) new_line(levels_.size());
+  out_.put(object ? '}' : ']');
+  if (levels_.empty()) out_.put('\n');
+}
+
+void JsonWriter::begin_object(Layout layout) { open(true, layout); }
+void JsonWriter::end_object() { close(true); }
+void JsonWriter::begin_array(Layout layout) { open(false, layout); }
+void JsonWriter::end_array() { close(false); }
+
+void JsonWriter::value(std::string_view text) {
+  before_value();
+  write_string(text);
+}
+
+void JsonWriter::write_string(std::string_view text) {
+  out_.put('"');
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out_.put('\\');
+      out_.put(c);
+    } else if (u < 0x20) {
+      out_ << fmt::format("\\u{:04x}", u);
+    } else {
+      out_.put(c);
+    }
+  }
+  out_.put('"');
+}
+
+void JsonWriter::value(double number) {
+  before_value();
+  if (!std::isfinite(number)) {
+    out_ << "null";
+    return;
+  }
+  char text[40];
+  char* end = fmt::format_to(text, "{}", number);
+  out_.write(text, end - text);
+  // An integral double keeps a decimal point, so that it reads back as a double.
+  if (std::string_view(text, end - text).find_first_of(".e") == std::string_view::npos)
+    out_ << ".0";
+}
+
+void JsonWriter::integer(std::int64_t number) {
+  before_value();
+  char text[24];
+  char* end = fmt::format_to(text, "{}", number);
+  out_.write(text, end - text);
+}
+
+void JsonWriter::value(bool flag) {
+  before_value();
+  out_ << (flag ? "true" : "false");
+}
+
+void JsonWriter::null() {
+  before_value();
+  out_ << "null";
+}
+
+void JsonWriter::value(const std::vector<double>& numbers) {
+  begin_array(Layout::one_line);
+  for (const double number : numbers) value(number);
+  end_array();
+}
+
+void JsonWriter::value(const std::vector<std::string>& texts) {
+  begin_array();
+  for (const auto& text : texts) value(text);
+  end_array();
+}
+
+void JsonWriter::value(const nlohmann::ordered_json& tree) {
+  if (tree.is_object()) {
+    begin_object();
+    for (const auto& [name, member] : tree.items()) {
+      key(name);
+      value(member);
+    }
+    end_object();
+  } else if (tree.is_array()) {
+    begin_array();
+    for (const auto& element : tree) value(element);
+    end_array();
+  } else if (tree.is_string()) {
+    value(tree.get_ref<const std::string&>());
+  } else if (tree.is_boolean()) {
+    value(tree.get<bool>());
+  } else if (tree.is_number_float()) {
+    value(tree.get<double>());
+  } else if (tree.is_number()) {
+    value(tree.get<std::int64_t>());
+  } else {
+    null();
+  }
+}
+
+}  // namespace alidade::io

@@ -1,0 +1,272 @@
+// The streaming result.json writer (io/report/result_json.cpp) against a
+// reference: the same document built as an nlohmann tree, member by member
+// from the AdjustmentResult, as docs/results.md lays it out. The streamed
+// text, parsed by nlohmann, must equal the tree exactly (same keys in the
+// same order, the same doubles bit for bit: both write the shortest text
+// that reads back to the double), on a hand-built result with non-finite
+// values, a robust and variance-component section and strings that need
+// escaping, on a non-converged one, and on an adjusted simulated block.
+#include "io/report/result_json.hpp"
+#include "models/observations/observation_kind.hpp"
+#include "models/pipeline/adjust_block.hpp"
+#include "models/simulation/simulator.hpp"
+#include "io/report/hand_built_result.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <sstream>
+#include <string>
+
+using namespace alidade;
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json groups_json(const models::AdjustmentResult& result) {
+  json groups = json::array();
+  for (const auto& group : result.groups)
+    groups.push_back({{"name", group.name},
+                      {"count", group.count},
+                      {"redundancy", group.redundancy},
+                      {"variance_factor", group.variance_factor},
+                      {"estimated_factor", group.estimated_factor},
+                      {"factor_kept", group.factor_kept},
+                      {"rms", group.rms}});
+  return groups;
+}
+
+json parameters_json(const models::AdjustmentResult& result) {
+  json parameters = json::array();
+  for (const auto& parameter : result.parameters)
+    parameters.push_back({{"name", parameter.name},
+                          {"given", parameter.given},
+                          {"value", parameter.value},
+                          {"difference", parameter.difference},
+                          {"sigma", parameter.sigma},
+                          {"state", parameter.state},
+                          {"auxiliary", parameter.auxiliary},
+                          {"t_value", parameter.t_value}});
+  return parameters;
+}
+
+// Names of the residual rows: "x", "y"; "X", "Y", "Z"; "roll", ... (observed only).
+json component_names(models::ObservationKind kind, const std::vector<int>& components) {
+  const models::ObservationKindInfo& info = models::describe(kind);
+  json names = json::array();
+  for (const int c : components) names.push_back(info.component_name(c));
+  return names;
+}
+
+// What an observation entry names: its kind, photo, point and residual rows.
+template <class Observation>
+json observation_identity(const Observation& observation) {
+  return {{"kind", models::observation_kind_name(observation.kind)},
+          {"photo", observation.photo},
+          {"point", observation.point},
+          {"components", component_names(observation.kind, observation.components)}};
+}
+
+json observations_json(const models::AdjustmentResult& result) {
+  json observations = json::array();
+  for (const auto& observation : result.observations) {
+    json entry = observation_identity(observation);
+    entry.update({{"residual", observation.residual},
+                  {"sigma", observation.sigma},
+                  {"redundancy", observation.redundancy},
+                  {"w", observation.w},
+                  {"tau", observation.tau},
+                  {"mdb", observation.mdb},
+                  {"block_test", observation.block_test},
+                  {"rejected", observation.rejected},
+                  {"weight", observation.weight}});
+    observations.push_back(std::move(entry));
+  }
+  return observations;
+}
+
+json robust_json(const models::AdjustmentResult& result) {
+  const models::RobustResult& robust = result.robust;
+  json downweighted = json::array();
+  for (const auto& observation : robust.downweighted) {
+    json entry = observation_identity(observation);
+    entry.update({{"residual", observation.residual},
+                  {"test", observation.test},
+                  {"weight", observation.weight},
+                  {"rejected", observation.rejected}});
+    downweighted.push_back(std::move(entry));
+  }
+  return {{"function", models::robust_name(robust.function)},
+          {"constant", robust.constant},
+          {"rounds", robust.rounds},
+          {"settled", robust.settled},
+          {"largest_change", robust.largest_change},
+          {"weights_in_final", robust.weights_in_final},
+          {"downweighted", std::move(downweighted)}};
+}
+
+// vce=on only; null otherwise.
+json variance_components_json(const models::AdjustmentResult& result) {
+  const models::VarianceComponentResult& vce = result.variance_components;
+  if (!vce.estimated) return nullptr;
+  return {{"rounds", vce.rounds},
+          {"settled", vce.settled},
+          {"largest_change", vce.largest_change},
+          {"minimum_redundancy", vce.minimum_redundancy},
+          {"kept", vce.kept}};
+}
+
+json checkpoints_json(const models::AdjustmentResult& result) {
+  json checkpoints = json::array();
+  for (const auto& checkpoint : result.checkpoints) {
+    json entry = {
+        {"point", checkpoint.point},
+        {"difference",
+         {checkpoint.difference.x(), checkpoint.difference.y(), checkpoint.difference.z()}},
+        {"rays", checkpoint.rays}};
+    if (!checkpoint.failure.empty()) entry["failure"] = checkpoint.failure;
+    checkpoints.push_back(std::move(entry));
+  }
+  return checkpoints;
+}
+
+json rejections_json(const models::AdjustmentResult& result) {
+  json rejections = json::array();
+  for (const auto& rejection : result.rejections)
+    rejections.push_back({{"round", rejection.round},
+                          {"kind", models::observation_kind_name(rejection.kind)},
+                          {"photo", rejection.photo},
+                          {"point", rejection.point},
+                          {"w", rejection.w},
+                          {"critical", rejection.critical}});
+  return rejections;
+}
+
+json tests_json(const models::AdjustmentResult& result) {
+  json tests = json::array();
+  for (const auto& test : result.tests)
+    tests.push_back({{"hypothesis", test.hypothesis},
+                     {"parameters", test.parameters},
+                     {"statistic", test.test.statistic},
+                     {"critical", test.test.critical},
+                     {"p_value", test.test.p_value},
+                     {"rejected", test.test.rejected}});
+  return tests;
+}
+
+json cofactors_json(const models::AdjustmentResult& result) {
+  json matrix = json::array();
+  for (Eigen::Index i = 0; i < result.auxiliary_cofactors.rows(); ++i) {
+    json row = json::array();
+    for (Eigen::Index j = 0; j < result.auxiliary_cofactors.cols(); ++j)
+      row.push_back(result.auxiliary_cofactors(i, j));
+    matrix.push_back(std::move(row));
+  }
+  return {{"names", result.auxiliary_names}, {"matrix", std::move(matrix)}};
+}
+
+json reference_result_json(const models::AdjustmentResult& result) {
+  json correlations = json::array();
+  for (const auto& correlation : result.correlations)
+    correlations.push_back({{"a", correlation.a}, {"b", correlation.b}, {"rho", correlation.rho}});
+  const auto& test = result.global_test;
+  return {{"format", "alidade-result/1"},
+          {"project", result.project},
+          {"title", result.title},
+          {"converged", result.summary.converged()},
+          {"termination", lsq::termination_name(result.summary.termination)},
+          {"message", result.summary.message},
+          {"iterations", result.summary.iterations},
+          {"sigma0", result.summary.sigma0},
+          {"redundancy", result.summary.redundancy},
+          {"global_test",
+           {{"statistic", test.statistic},
+            {"lower", test.lower},
+            {"upper", test.upper},
+            {"passed", test.passed}}},
+          {"groups", groups_json(result)},
+          {"parameters", parameters_json(result)},
+          {"correlations", std::move(correlations)},
+          {"observations", observations_json(result)},
+          {"checkpoints", checkpoints_json(result)},
+          {"rejections", rejections_json(result)},
+          {"robust", robust_json(result)},
+          {"variance_components", variance_components_json(result)},
+          {"tests", tests_json(result)},
+          {"auxiliary_cofactors", cofactors_json(result)}};
+}
+
+
+json streamed(const models::AdjustmentResult& result) {
+  std::stringstream text;
+  io::write_result_json(result, text);
+  return json::parse(text);
+}
+
+// The hand-built result with what the plain one lacks: a non-finite
+// number, a string with a quote, a backslash and control characters, a
+// robust section with a down-weighted observation, variance components.
+models::AdjustmentResult result_with_every_section() {
+  models::AdjustmentResult result = test::hand_built_result();
+  result.title = "block \"A\" \\ tab\tnewline\n\x01";
+  if (!result.observations.empty()) {
+    result.observations.front().mdb.front() = std::numeric_limits<double>::quiet_NaN();
+    result.observations.front().w.back() = std::numeric_limits<double>::infinity();
+  }
+  result.robust.function = models::Robust::danish;
+  result.robust.constant = 2.5;
+  result.robust.rounds = 3;
+  models::RobustObservation down;
+  down.kind = models::ObservationKind::image;
+  down.photo = "p1";
+  down.point = "t7";
+  down.components = {0, 1};
+  down.residual = {1.5e-5, -2.25e-6};
+  down.test = 4.75;
+  down.weight = 0.125;
+  result.robust.downweighted.push_back(down);
+  result.variance_components.estimated = true;
+  result.variance_components.rounds = 2;
+  result.variance_components.kept = {"imu"};
+  result.auxiliary_names = {"a", "b"};
+  result.auxiliary_cofactors = Eigen::Matrix2d{{1.0 / 3.0, 0.1}, {0.1, 2.0}};
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("the streamed result.json equals the document tree of every section",
+          "[io][result_json]") {
+  const models::AdjustmentResult result = result_with_every_section();
+  REQUIRE(!result.observations.empty());
+  const json reference = reference_result_json(result);
+  const json written = streamed(result);
+  // Compared as text: the reference holds NaN (unequal to itself) where the
+  // streamed document holds null, and dump() writes both as null.
+  CHECK(written.dump() == reference.dump());
+  CHECK(written["title"].get<std::string>() == result.title);
+  CHECK(written["observations"][0]["mdb"][0].is_null());
+}
+
+TEST_CASE("the streamed result.json of a non-converged result equals its document tree",
+          "[io][result_json]") {
+  const models::AdjustmentResult result = test::non_converged();
+  CHECK(streamed(result).dump() == reference_result_json(result).dump());
+}
+
+TEST_CASE("the streamed result.json of an adjusted block equals its document tree",
+          "[io][result_json]") {
+  models::SimulationSpec spec;
+  spec.flights.front().strips = 2;
+  spec.flights.front().photos_per_strip = 5;
+  spec.check_points = 3;
+  models::AdjustOptions options;
+  options.project = "small.adj";
+  options.threads = 1;
+  const models::AdjustmentResult result =
+      models::adjust_block(models::simulate(spec).block, options);
+  REQUIRE(result.summary.converged());
+  REQUIRE(result.observations.size() > 100);
+  CHECK(streamed(result).dump() == reference_result_json(result).dump());
+}
