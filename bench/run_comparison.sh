@@ -3,7 +3,8 @@
 # same problem, residual function and datum; see ceres_bal.cpp) on the BAL
 # files, each run RUNS times with the same invocation (--threads THREADS),
 # the solvers taking turns. Per run it records the solve time, final cost,
-# iterations and peak resident memory (/usr/bin/time -f %M), and for alidade
+# iterations, peak resident memory and the whole process's wall time
+# (/usr/bin/time -f '%M %e': reading the file, solving, writing), and for alidade
 # also the time to reach: the elapsed time (since the adjustment started) of
 # the first accepted iteration whose cost is at most Ceres' final cost times
 # (1 + 1e-6), read from alidade's per-iteration log (cli/bal_command.hpp).
@@ -32,7 +33,7 @@ trap 'rm -rf "$work"' EXIT
 median() { sort -g | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'; }
 field() { sed -n "s/^$1: \([^ ]*\).*/\1/p" "$2"; }
 
-# once NAME COMMAND...: one run, appends "time cost iterations memory_kB status" to NAME.runs
+# once NAME COMMAND...: one run, appends "time cost iterations memory_kB status whole_s" to NAME.runs
 # and keeps its per-iteration log (stderr) as NAME.K.err.
 once() {
   local name=$1 out=$work/$1
@@ -40,9 +41,10 @@ once() {
   local status=0 k
   k=1
   [ -f "$out.runs" ] && k=$(($(wc -l < "$out.runs") + 1))
-  /usr/bin/time -f %M -o "$out.mem" "$@" > "$out.out" 2> "$out.$k.err" || status=$?
+  /usr/bin/time -f '%M %e' -o "$out.mem" "$@" > "$out.out" 2> "$out.$k.err" || status=$?
   echo "$(field time "$out.out") $(field 'final cost' "$out.out") \
-$(field iterations "$out.out") $(tail -1 "$out.mem") $status" >> "$out.runs"
+$(field iterations "$out.out") $(tail -1 "$out.mem" | awk '{print $1}') $status \
+$(tail -1 "$out.mem" | awk '{print $2}')" >> "$out.runs"
 }
 
 # reach K TARGET: "elapsed iteration" of the first accepted iteration of alidade run K
@@ -56,14 +58,15 @@ reach() {
     END { if (!found) print "-", "-" }' "$work/alidade.$1.err"
 }
 
-# summary NAME: "time cost iterations memory_MB status": median time and memory; cost,
-# iterations and status of the median-time run.
+# summary NAME: "time cost iterations memory_MB status whole_s": median time, memory and
+# whole-process time; cost, iterations and status of the median-time run.
 summary() {
-  local runs_file=$work/$1.runs t memory
+  local runs_file=$work/$1.runs t memory whole
   t=$(awk '{print $1}' "$runs_file" | median)
   memory=$(awk '{print $4}' "$runs_file" | median)
-  awk -v t="$t" -v m="$memory" '$1 == t {printf "%s %s %s %.0f %s\n", $1, $2, $3, m / 1024, $5; exit}' \
-    "$runs_file"
+  whole=$(awk '{print $6}' "$runs_file" | median)
+  awk -v t="$t" -v m="$memory" -v w="$whole" \
+    '$1 == t {printf "%s %s %s %.0f %s %s\n", $1, $2, $3, m / 1024, $5, w; exit}' "$runs_file"
 }
 
 rows=()
@@ -79,11 +82,11 @@ for file in "$data"/problem-*.txt.bz2; do
     if [ "$free" = 1 ]; then once free "$ceres" "$file" --threads "$threads" --free; fi
   done
   load_after=$(cut -d' ' -f1 /proc/loadavg)
-  read -r a_time a_cost a_iter a_mem a_status < <(summary alidade)
-  read -r c_time c_cost c_iter c_mem c_status < <(summary ceres)
+  read -r a_time a_cost a_iter a_mem a_status a_whole < <(summary alidade)
+  read -r c_time c_cost c_iter c_mem c_status c_whole < <(summary ceres)
   free_cell="-"
   if [ "$free" = 1 ]; then
-    read -r f_time f_cost f_iter f_mem f_status < <(summary free)
+    read -r f_time f_cost f_iter f_mem f_status f_whole < <(summary free)
     free_cell="$f_time, $f_cost, $f_iter"
   fi
   target=$(awk -v c="$c_cost" 'BEGIN {printf "%.12e", c * (1 + 1e-6)}')
@@ -99,11 +102,14 @@ for file in "$data"/problem-*.txt.bz2; do
   sizes=$({ bzcat "$file" 2> /dev/null || true; } | head -1 | awk '{print $1 " / " $2 " / " $3}')
   ratio() { awk -v a="$1" -v c="$2" 'BEGIN {if (a == "-") print "-"; else printf "%.2f", a / c}'; }
   excess=$(awk -v a="$a_cost" -v c="$c_cost" 'BEGIN {printf "%+.1e", (a - c) / c}')
-  verdict=$(awk -v r="$r_time" -v ct="$c_time" \
-    'BEGIN {print (r != "-" && r <= ct / 2) ? "yes" : "no"}')
+  # Met: alidade converged (exit 0), reached Ceres' final cost in no more iterations than
+  # Ceres took, and its whole process took at most 0.3 of Ceres' whole process.
+  verdict=$(awk -v ri="$r_iter" -v ci="$c_iter" -v aw="$a_whole" -v cw="$c_whole" -v st="$a_status" \
+    'BEGIN {print (st == 0 && ri != "-" && ri + 0 <= ci + 0 && aw <= 0.3 * cw) ? "yes" : "no"}')
   conv() { [ "$1" = 0 ] && echo "" || echo " (not converged)"; }
   rows+=("| $problem | $sizes | $r_time | $a_time | $c_time | $(ratio "$r_time" "$c_time") \
-| $(ratio "$a_time" "$c_time") | $a_cost$(conv "$a_status") | $c_cost$(conv "$c_status") | $excess \
+| $(ratio "$a_time" "$c_time") | $a_whole | $c_whole | $(ratio "$a_whole" "$c_whole") \
+| $a_cost$(conv "$a_status") | $c_cost$(conv "$c_status") | $excess \
 | $r_iter / $a_iter / $c_iter | $a_mem / $c_mem | $load_before, $load_after | $free_cell | $verdict |")
 done
 
@@ -115,26 +121,28 @@ section=$work/section.md
   echo "\`ceres_bal FILE --threads $threads\` (Ceres $(dpkg-query -W -f='${Version}' libceres-dev 2>/dev/null || echo '?'),"
   echo "SPARSE_SCHUR with SuiteSparse, Levenberg-Marquardt, at most 50 iterations), both on the same"
   echo "problem: alidade's BAL residual function, sigma 1 pixel, the same minimal-constraint datum"
-  echo "(io/formats/bal_file.hpp). Stopping rules: Ceres stops when the cost changes by less than"
-  echo "1e-8 relative (function tolerance; gradient and parameter tolerances at Ceres'"
-  echo "defaults); alidade stops on an undamped step whose correction is below 1e-4 of its sigma"
-  echo "(correction tolerance, \`--correction-tolerance\`) while v^T P v changes by less than 1e-8"
-  echo "relative (lsq/solver.hpp), also at most 50 iterations."
+  echo "(io/formats/bal_file.hpp). Stopping rules, the same for both: an accepted step that lowers"
+  echo "the cost by less than 1e-6 of it (function tolerance, Ceres' default; \`alidade bal\`'s"
+  echo "\`--function-tolerance\`), gradient and parameter tolerances at Ceres' defaults; alidade"
+  echo "also stops on its correction rule (docs/command-line.md). Both start damped: Ceres with its"
+  echo "initial trust region radius 1e4, alidade with lambda 1e-4 (\`--start-lambda\`)."
   echo
   echo "Times are wall times of the solve alone (reading excluded), medians of $runs runs with the"
-  echo "solvers taking turns; cost (half the sum of squared residuals) and iterations are those of"
-  echo "the median-time run, peak resident memory (reading included) the median. *Reach* is the"
+  echo "solvers taking turns (A B A B ...), and of the whole process (*whole*: reading the file,"
+  echo "solving, writing; /usr/bin/time); cost (half the sum of squared residuals) and iterations are"
+  echo "those of the median-time run, peak resident memory (reading included) the median. *Reach* is the"
   echo "time from the start of alidade's adjustment to its first accepted iteration with cost <="
   echo "Ceres' final cost (1 + 1e-6), from its per-iteration log; *full* is its whole solve up to"
-  echo "its own stopping rule. Target (issue #5): reach <= half of Ceres' time. Iterations:"
+  echo "its own stopping rule. Target: \`alidade bal\` exits 0, reaches Ceres' final cost in no more"
+  echo "iterations than Ceres takes, and its whole process takes at most 0.3 of Ceres'. Iterations:"
   echo "alidade's at reach / alidade's total / Ceres' (successful plus unsuccessful steps)."
   echo
   echo "Machine: $(nproc) cores shared with other work, $(. /etc/os-release && echo "$PRETTY_NAME"); $(date -u '+%Y-%m-%d %H:%M UTC')."
   echo
   echo "| problem | cameras / points / observations | alidade reach s | alidade full s | Ceres s \
-| reach / Ceres | full / Ceres | alidade cost | Ceres cost | (a - c) / c | iterations reach / a / c \
+| reach / Ceres | full / Ceres | whole s a | whole s c | whole a / c | alidade cost | Ceres cost | (a - c) / c | iterations reach / a / c \
 | peak MB a / c | load before, after | Ceres free network: s, cost, iterations | target met |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   printf '%s\n' "${rows[@]}"
 } > "$section"
 

@@ -517,7 +517,10 @@ class Iterations {
       // Damping is dropped once it no longer shapes the step; along a
       // curved, ill-conditioned valley (Bennett5) that takes a lambda far
       // below any fixed threshold.
-      if (c.damping_share < kNegligibleDampingShare) {
+      // A damped start (start_lambda > 0) keeps its damping, as a trust
+      // region does: where the start is far, an undamped step may be far
+      // worse than a slightly damped one (BAL problem-21).
+      if (options_.start_lambda == 0 && c.damping_share < kNegligibleDampingShare) {
         last_lambda_ = lambda_;
         lambda_ = 0.0;
       } else {
