@@ -8,9 +8,21 @@
 
 namespace alidade::io {
 
+JsonWriter::~JsonWriter() { flush(); }
+
+void JsonWriter::flush() {
+  out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  buffer_.clear();
+}
+
+void JsonWriter::emit(std::string_view text) {
+  buffer_.append(text);
+  if (buffer_.size() >= kFlushBytes) flush();
+}
+
 void JsonWriter::new_line(size_t depth) {
-  out_.put('\n');
-  for (size_t i = 0; i < depth; ++i) out_.write("  ", 2);
+  emit('\n');
+  for (size_t i = 0; i < depth; ++i) emit("  ");
 }
 
 // The separator and line break before a value or key at the current level.
@@ -22,7 +34,7 @@ void JsonWriter::before_value() {
   if (levels_.empty()) return;
   Level& level = levels_.back();
   if (level.object) throw std::logic_error("JSON writer: a value inside an object needs a key");
-  if (!level.empty) out_.put(',');
+  if (!level.empty) emit(',');
   level.empty = false;
   if (!level.one_line) new_line(levels_.size());
 }
@@ -31,17 +43,17 @@ void JsonWriter::key(std::string_view name) {
   if (levels_.empty() || !levels_.back().object || key_written_)
     throw std::logic_error("JSON writer: key \"" + std::string(name) + "\" outside an object");
   Level& level = levels_.back();
-  if (!level.empty) out_.put(',');
+  if (!level.empty) emit(',');
   level.empty = false;
   if (!level.one_line) new_line(levels_.size());
   write_string(name);
-  out_ << (level.one_line ? ":" : ": ");
+  emit(level.one_line ? ":" : ": ");
   key_written_ = true;
 }
 
 void JsonWriter::open(bool object, Layout layout) {
   before_value();
-  out_.put(object ? '{' : '[');
+  emit(object ? '{' : '[');
   levels_.push_back({object, one_line() || layout == Layout::one_line, true});
 }
 
@@ -51,8 +63,11 @@ void JsonWriter::close(bool object) {
   const Level level = levels_.back();
   levels_.pop_back();
   if (!level.empty && !level.one_line) new_line(levels_.size());
-  out_.put(object ? '}' : ']');
-  if (levels_.empty()) out_.put('\n');
+  emit(object ? '}' : ']');
+  if (levels_.empty()) {
+    emit('\n');
+    flush();
+  }
 }
 
 void JsonWriter::begin_object(Layout layout) { open(true, layout); }
@@ -66,50 +81,52 @@ void JsonWriter::value(std::string_view text) {
 }
 
 void JsonWriter::write_string(std::string_view text) {
-  out_.put('"');
-  for (const char c : text) {
+  emit('"');
+  size_t plain = 0;  // start of the run of characters that need no escape
+  for (size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
     const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out_.put('\\');
-      out_.put(c);
-    } else if (u < 0x20) {
-      out_ << fmt::format("\\u{:04x}", u);
-    } else {
-      out_.put(c);
-    }
+    if (c != '"' && c != '\\' && u >= 0x20) continue;
+    emit(text.substr(plain, k - plain));
+    plain = k + 1;
+    if (u < 0x20)
+      emit(fmt::format("\\u{:04x}", u));
+    else
+      emit('\\'), emit(c);
   }
-  out_.put('"');
+  emit(text.substr(plain));
+  emit('"');
 }
 
 void JsonWriter::value(double number) {
   before_value();
   if (!std::isfinite(number)) {
-    out_ << "null";
+    emit("null");
     return;
   }
   char text[40];
   char* end = fmt::format_to(text, "{}", number);
-  out_.write(text, end - text);
+  emit(std::string_view(text, end - text));
   // An integral double keeps a decimal point, so that it reads back as a double.
   if (std::string_view(text, end - text).find_first_of(".e") == std::string_view::npos)
-    out_ << ".0";
+    emit(".0");
 }
 
 void JsonWriter::integer(std::int64_t number) {
   before_value();
   char text[24];
   char* end = fmt::format_to(text, "{}", number);
-  out_.write(text, end - text);
+  emit(std::string_view(text, end - text));
 }
 
 void JsonWriter::value(bool flag) {
   before_value();
-  out_ << (flag ? "true" : "false");
+  emit(flag ? "true" : "false");
 }
 
 void JsonWriter::null() {
   before_value();
-  out_ << "null";
+  emit("null");
 }
 
 void JsonWriter::value(const std::vector<double>& numbers) {

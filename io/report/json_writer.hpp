@@ -26,6 +26,10 @@ class JsonWriter {
   enum class Layout { indented, one_line };
 
   explicit JsonWriter(std::ostream& out) : out_(out) {}
+  // Writes what is still buffered.
+  ~JsonWriter();
+  JsonWriter(const JsonWriter&) = delete;
+  JsonWriter& operator=(const JsonWriter&) = delete;
 
   void begin_object(Layout layout = Layout::indented);
   void end_object();
@@ -60,6 +64,15 @@ class JsonWriter {
     bool one_line = false;
     bool empty = true;
   };
+  // The text goes through a buffer of about kFlushBytes, written to the
+  // stream when full and when the document is complete.
+  static constexpr size_t kFlushBytes = 1 << 16;
+  void emit(std::string_view text);
+  void emit(char c) {
+    buffer_.push_back(c);
+    if (buffer_.size() >= kFlushBytes) flush();
+  }
+  void flush();
   void integer(std::int64_t number);
   void write_string(std::string_view text);
   void before_value();
@@ -69,6 +82,7 @@ class JsonWriter {
   bool one_line() const { return !levels_.empty() && levels_.back().one_line; }
 
   std::ostream& out_;
+  std::string buffer_;
   std::vector<Level> levels_;
   bool key_written_ = false;  // a key waits for its value
 };

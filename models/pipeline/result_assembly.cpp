@@ -148,6 +148,7 @@ void fill_observations(const models::BlockProblem& built, const models::Block& b
                        const lsq::Reliability& r, const std::vector<double>& weight,
                        AdjustmentResult& result) {
   const lsq::Problem& problem = built.problem;
+  result.observations.reserve(result.observations.size() + problem.observation_count());
   for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
     const auto& record = problem.observation(i);
     ObservationResult observation;
@@ -157,7 +158,12 @@ void fill_observations(const models::BlockProblem& built, const models::Block& b
     observation.components = describe(observation.kind).observed(block, observation.index);
     const auto covariance = problem.covariance(i);
     const double factor = problem.variance_factor(record.group);
-    for (int c = 0; c < problem.residual_size(i); ++c) {
+    const int m = problem.residual_size(i);
+    for (auto* v : {&observation.residual, &observation.sigma, &observation.redundancy,
+                    &observation.w, &observation.tau, &observation.gross_error, &observation.mdb,
+                    &observation.external})
+      v->reserve(m);  // one allocation each
+    for (int c = 0; c < m; ++c) {
       const auto k = r.first[i] + c;
       observation.residual.push_back(r.residual[k]);
       observation.sigma.push_back(std::sqrt(covariance(c, c) * factor));
