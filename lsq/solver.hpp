@@ -77,10 +77,7 @@ struct SolverOptions {
   // Damping of the first step: 0 starts with an undamped Gauss-Newton step
   // (a photogrammetric start from approximations is usually close); a
   // positive value starts as a trust region would, with N + start_lambda
-  // diag(N) (1e-4 is Ceres' initial_trust_region_radius 1e4), and keeps
-  // damping as a trust region does: it follows the gain ratio and is never
-  // switched off by its share, so such an iteration ends by the
-  // function_tolerance rule (or the iteration limit).
+  // diag(N) (1e-4 is Ceres' initial_trust_region_radius 1e4).
   double start_lambda = 0;
   // 0: the sigma rule above. Positive: the relative-cost rule instead, as
   // Ceres' function_tolerance: converged when an accepted step, damped or
