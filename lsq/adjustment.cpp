@@ -517,10 +517,12 @@ class Iterations {
       // Damping is dropped once it no longer shapes the step; along a
       // curved, ill-conditioned valley (Bennett5) that takes a lambda far
       // below any fixed threshold.
-      // A damped start (start_lambda > 0) keeps its damping, as a trust
-      // region does: where the start is far, an undamped step may be far
-      // worse than a slightly damped one (BAL problem-21).
-      if (options_.start_lambda == 0 && c.damping_share < kNegligibleDampingShare) {
+      // A damped start under the relative-cost rule keeps its damping, as a
+      // trust region does: where the start is far, an undamped step may be
+      // far worse than a slightly damped one (BAL problem-21). Under the
+      // sigma rule alone, which needs an undamped step, damping is dropped.
+      const bool trust_region = options_.start_lambda > 0 && options_.function_tolerance > 0;
+      if (!trust_region && c.damping_share < kNegligibleDampingShare) {
         last_lambda_ = lambda_;
         lambda_ = 0.0;
       } else {
