@@ -11,7 +11,9 @@
 # "Aerial blocks" and "Reliability cost" sections of bench/README.md
 # (bench/aerial_tables.py).
 #
-# Usage: bench/run_aerial.sh [SIZE...]      SIZE: 500, 2000, 8000 (default: all)
+# Usage: bench/run_aerial.sh [SIZE...]      SIZE: 500, 2000, 8000, 30000
+#   (default: 500 2000 8000; 30000 photos, about 3.5 million tie points and
+#   24 million observation components, only when named, RUNS_LARGE runs)
 # Environment: BUILD (build directory, default build), RUNS (runs of the
 # 500- and 2000-photo blocks, default 3), RUNS_LARGE (8000, default 1),
 # RELIABILITY_RUNS (default 3), ITERATIVE_RUNS (Ceres' iterative solver,
@@ -72,7 +74,7 @@ k=1
 while [ "$k" -le "$rounds" ]; do
   for size in $SIZES; do
     runs=$RUNS
-    [ "$size" = 8000 ] && runs=$RUNS_LARGE
+    [ "$size" = 8000 ] || [ "$size" = 30000 ] && runs=$RUNS_LARGE
     [ "$k" -le "$runs" ] || continue
     spec=$(spec_of "$size")
     run "alidade $size #$k" "$OUT/alidade_${size}_$k.txt" "$ALIDADE" "$spec" --threads 2
