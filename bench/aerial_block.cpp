@@ -33,10 +33,10 @@
 int main(int argc, char** argv) {
   using namespace alidade;
   lsq::keep_freed_memory();  // as the alidade command does
-  const auto command_line =
-      bench::parse_aerial_command_line(argc, argv, {"--reliability"}, {"--factorization", "--start-lambda"},
-                                       "[--reliability] [--factorization tree|cholmod] "
-                                       "[--start-lambda L]");
+  const auto command_line = bench::parse_aerial_command_line(
+      argc, argv, {"--reliability"}, {"--factorization", "--start-lambda"},
+      "[--reliability] [--factorization tree|cholmod] "
+      "[--start-lambda L]");
   if (!command_line) return 1;
   const std::string factorization_name = command_line->value("--factorization", "tree");
   if (factorization_name != "tree" && factorization_name != "cholmod") {

@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
     }
   }
   if (file.empty()) {
-    fmt::print(stderr, "usage: {} PROBLEM.txt[.bz2] [--threads N] [--iterations N] "
+    fmt::print(stderr,
+               "usage: {} PROBLEM.txt[.bz2] [--threads N] [--iterations N] "
                "[--function-tolerance T] [--free]\n",
                argv[0]);
     return 2;

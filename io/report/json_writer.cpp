@@ -8,7 +8,9 @@
 
 namespace alidade::io {
 
-JsonWriter::~JsonWriter() { flush(); }
+JsonWriter::~JsonWriter() {
+  flush();
+}
 
 void JsonWriter::flush() {
   out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
@@ -70,10 +72,18 @@ void JsonWriter::close(bool object) {
   }
 }
 
-void JsonWriter::begin_object(Layout layout) { open(true, layout); }
-void JsonWriter::end_object() { close(true); }
-void JsonWriter::begin_array(Layout layout) { open(false, layout); }
-void JsonWriter::end_array() { close(false); }
+void JsonWriter::begin_object(Layout layout) {
+  open(true, layout);
+}
+void JsonWriter::end_object() {
+  close(true);
+}
+void JsonWriter::begin_array(Layout layout) {
+  open(false, layout);
+}
+void JsonWriter::end_array() {
+  close(false);
+}
 
 void JsonWriter::value(std::string_view text) {
   before_value();
@@ -108,8 +118,7 @@ void JsonWriter::value(double number) {
   char* end = fmt::format_to(text, "{}", number);
   emit(std::string_view(text, end - text));
   // An integral double keeps a decimal point, so that it reads back as a double.
-  if (std::string_view(text, end - text).find_first_of(".e") == std::string_view::npos)
-    emit(".0");
+  if (std::string_view(text, end - text).find_first_of(".e") == std::string_view::npos) emit(".0");
 }
 
 void JsonWriter::integer(std::int64_t number) {

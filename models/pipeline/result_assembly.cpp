@@ -159,9 +159,9 @@ void fill_observations(const models::BlockProblem& built, const models::Block& b
     const auto covariance = problem.covariance(i);
     const double factor = problem.variance_factor(record.group);
     const int m = problem.residual_size(i);
-    for (auto* v : {&observation.residual, &observation.sigma, &observation.redundancy,
-                    &observation.w, &observation.tau, &observation.gross_error, &observation.mdb,
-                    &observation.external})
+    for (auto* v :
+         {&observation.residual, &observation.sigma, &observation.redundancy, &observation.w,
+          &observation.tau, &observation.gross_error, &observation.mdb, &observation.external})
       v->reserve(m);  // one allocation each
     for (int c = 0; c < m; ++c) {
       const auto k = r.first[i] + c;

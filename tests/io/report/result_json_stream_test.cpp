@@ -6,11 +6,11 @@
 // that reads back to the double), on a hand-built result with non-finite
 // values, a robust and variance-component section and strings that need
 // escaping, on a non-converged one, and on an adjusted simulated block.
+#include "io/report/hand_built_result.hpp"
 #include "io/report/result_json.hpp"
 #include "models/observations/observation_kind.hpp"
 #include "models/pipeline/adjust_block.hpp"
 #include "models/simulation/simulator.hpp"
-#include "io/report/hand_built_result.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -196,7 +196,6 @@ json reference_result_json(const models::AdjustmentResult& result) {
           {"tests", tests_json(result)},
           {"auxiliary_cofactors", cofactors_json(result)}};
 }
-
 
 json streamed(const models::AdjustmentResult& result) {
   std::stringstream text;
