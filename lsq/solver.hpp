@@ -77,7 +77,10 @@ struct SolverOptions {
   // Damping of the first step: 0 starts with an undamped Gauss-Newton step
   // (a photogrammetric start from approximations is usually close); a
   // positive value starts as a trust region would, with N + start_lambda
-  // diag(N) (1e-4 is Ceres' initial_trust_region_radius 1e4).
+  // diag(N) (1e-4 is Ceres' initial_trust_region_radius 1e4). With a
+  // positive function_tolerance as well, damping is kept as a trust region
+  // keeps it: it follows the gain ratio and is never switched off by its
+  // share, so the iteration ends by the function_tolerance rule.
   double start_lambda = 0;
   // 0: the sigma rule above. Positive: the relative-cost rule instead, as
   // Ceres' function_tolerance: converged when an accepted step, damped or
