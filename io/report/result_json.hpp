@@ -23,9 +23,14 @@
 
 namespace alidade::io {
 
+// The document as a tree: write_result_json's text parsed back (for
+// callers that read it, such as tests; its size is the document's).
 nlohmann::ordered_json result_json(const models::AdjustmentResult& result);
 
-// Writes result_json(result), indented.
+// Writes the document as a stream, section by section, without building
+// it in memory (io/report/json_writer.hpp: indented by two spaces, the
+// entries of parameters, observations and robust.downweighted and every
+// array of numbers on one line).
 void write_result_json(const models::AdjustmentResult& result, std::ostream& out);
 
 }  // namespace alidade::io
