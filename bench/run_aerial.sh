@@ -11,7 +11,9 @@
 # "Aerial blocks" and "Reliability cost" sections of bench/README.md
 # (bench/aerial_tables.py).
 #
-# Usage: bench/run_aerial.sh [SIZE...]      SIZE: 500, 2000, 8000 (default: all)
+# Usage: bench/run_aerial.sh [SIZE...]      SIZE: 500, 2000, 8000, 30000
+#   (default: 500 2000 8000; 30000 photos, about 3.5 million tie points and
+#   24 million observation components, only when named, RUNS_LARGE runs)
 # Environment: BUILD (build directory, default build), RUNS (runs of the
 # 500- and 2000-photo blocks, default 3), RUNS_LARGE (8000, default 1),
 # RELIABILITY_RUNS (default 3), ITERATIVE_RUNS (Ceres' iterative solver,
@@ -40,6 +42,7 @@ flight_of() {
     500) echo "765, 18, 25, 2" ;;
     2000) echo "765, 36, 52, 2" ;;
     8000) echo "765, 72, 108, 2" ;;
+    30000) echo "765, 140, 210, 2" ;;
     *) echo "run_aerial.sh: unknown size $1" >&2; exit 1 ;;
   esac
 }
@@ -71,7 +74,7 @@ k=1
 while [ "$k" -le "$rounds" ]; do
   for size in $SIZES; do
     runs=$RUNS
-    [ "$size" = 8000 ] && runs=$RUNS_LARGE
+    [ "$size" = 8000 ] || [ "$size" = 30000 ] && runs=$RUNS_LARGE
     [ "$k" -le "$runs" ] || continue
     spec=$(spec_of "$size")
     run "alidade $size #$k" "$OUT/alidade_${size}_$k.txt" "$ALIDADE" "$spec" --threads 2

@@ -19,6 +19,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <string>
 #include <utility>
@@ -64,15 +65,20 @@ void warn_about_variance_components(const models::VarianceComponentResult& vce) 
                vce.rounds, 100 * vce.largest_change);
 }
 
-// The output set of an adjustment (docs/command-line.md, "Output files").
+// The output set of an adjustment (docs/command-line.md, "Output files"):
+// result.json on a second thread while the other files are written (the two
+// largest files at once); its error, if any, is rethrown here.
 void write_outputs(const models::AdjustmentResult& result, io::OutputSet& set,
                    const io::PlotOptions& plots) {
-  set.write("result.json", [&](std::ostream& out) { io::write_result_json(result, out); });
+  auto json = std::async(std::launch::async, [&] {
+    set.write("result.json", [&](std::ostream& out) { io::write_result_json(result, out); });
+  });
   set.write("residuals.csv", [&](std::ostream& out) { io::write_residuals_csv(result, out); });
   set.write("eo.csv", [&](std::ostream& out) { io::write_eo_csv(result, out); });
   set.write("points.csv", [&](std::ostream& out) { io::write_points_csv(result, out); });
   set.write("report.txt", [&](std::ostream& out) { io::write_report(result, out); });
   set.write_into([&](const std::filesystem::path& into) { io::write_plots(result, into, plots); });
+  json.get();
 }
 
 models::ProgressCallback progress_of(ProgressPrinter& printer) {
