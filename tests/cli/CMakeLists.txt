@@ -65,11 +65,13 @@ set_tests_properties("cli: check the calibration example" PROPERTIES
 
 # georeference: every photo of the example is oriented from GPS/IMU alone and
 # its six check points are compared (the given lever arm and boresight are
-# the nominal, wrong ones, so the differences are decimetres to metres).
+# the nominal, wrong ones, so the heights are metres off where the GPS and
+# IMU sigmas predict centimetres).
 add_test(NAME "cli: georeference the calibration example"
-         COMMAND $<TARGET_FILE:alidade> georeference "${calibration_example}")
+         COMMAND $<TARGET_FILE:alidade> georeference "${calibration_example}"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/calibration.georeference")
 set_tests_properties("cli: georeference the calibration example" PROPERTIES
-  PASS_REGULAR_EXPRESSION "53 of 53 photos oriented.*Check points.*k6 +1[0-9].*RMS +[0-9.]+ +[0-9.]+ +[0-9.]+")
+  PASS_REGULAR_EXPRESSION "check-point RMS X Y H [0-9.]+ [0-9.]+ 1\\.[0-9]+ m, predicted 0\\.0[0-9]+ 0\\.0[0-9]+ 0\\.0[0-9]+ m; written to")
 
 # simulate: the calibration spec gives the example's block.
 add_test(NAME "cli: simulate the calibration spec"
@@ -323,7 +325,9 @@ set_tests_properties("cli: flight data files adjust, malformed ones are rejected
 # triangulation recovers the simulated heading drifts and the camera of the
 # full triangulation (tests/cli/minimal_at_test.py).
 if(Python3_Interpreter_FOUND)
+  # examples/course holds the blocks of docs/course, whose chapters quote them.
   file(GLOB example_readmes CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/*/README.md")
+  list(FILTER example_readmes EXCLUDE REGEX "/examples/course/")
   foreach(readme ${example_readmes})
     get_filename_component(example_dir "${readme}" DIRECTORY)
     get_filename_component(example_name "${example_dir}" NAME)

@@ -8,6 +8,8 @@
 // escaping, on a non-converged one, and on an adjusted simulated block.
 #include "io/report/hand_built_result.hpp"
 #include "io/report/result_json.hpp"
+#include "io/report/result_json_production.hpp"
+#include "io/report/result_json_warnings.hpp"
 #include "models/observations/observation_kind.hpp"
 #include "models/pipeline/adjust_block.hpp"
 #include "models/simulation/simulator.hpp"
@@ -126,6 +128,9 @@ json checkpoints_json(const models::AdjustmentResult& result) {
          {checkpoint.difference.x(), checkpoint.difference.y(), checkpoint.difference.z()}},
         {"rays", checkpoint.rays}};
     if (!checkpoint.failure.empty()) entry["failure"] = checkpoint.failure;
+    if (checkpoint.predicted_sigma.allFinite())
+      entry["predicted_sigma"] = {checkpoint.predicted_sigma.x(), checkpoint.predicted_sigma.y(),
+                                  checkpoint.predicted_sigma.z()};
     checkpoints.push_back(std::move(entry));
   }
   return checkpoints;
@@ -166,20 +171,34 @@ json cofactors_json(const models::AdjustmentResult& result) {
   return {{"names", result.auxiliary_names}, {"matrix", std::move(matrix)}};
 }
 
+json calibration_json(const models::Block& block) {
+  if (!block.calibration) return nullptr;
+  return {{"file", block.calibration->file},
+          {"parameters", block.calibration->names},
+          {"weighted", block.calibration->weighted}};
+}
+
+// The keys of the other sections come from their own tree functions
+// (result_json_warnings.hpp, result_json_production.hpp), which the stream
+// embeds as they are.
 json reference_result_json(const models::AdjustmentResult& result) {
   json correlations = json::array();
   for (const auto& correlation : result.correlations)
     correlations.push_back({{"a", correlation.a}, {"b", correlation.b}, {"rho", correlation.rho}});
   const auto& test = result.global_test;
-  return {{"format", "alidade-result/1"},
+  json document = {{"format", "alidade-result/1"},
+          {"method", result.method},
           {"project", result.project},
+          {"calibration", calibration_json(result.block)},
           {"title", result.title},
           {"converged", result.summary.converged()},
           {"termination", lsq::termination_name(result.summary.termination)},
           {"message", result.summary.message},
+          {"warnings", io::warnings_json(result)},
           {"iterations", result.summary.iterations},
           {"sigma0", result.summary.sigma0},
           {"redundancy", result.summary.redundancy},
+          {"datum", {{"kind", result.datum}, {"detail", result.datum_detail}}},
           {"global_test",
            {{"statistic", test.statistic},
             {"lower", test.lower},
@@ -191,10 +210,13 @@ json reference_result_json(const models::AdjustmentResult& result) {
           {"observations", observations_json(result)},
           {"checkpoints", checkpoints_json(result)},
           {"rejections", rejections_json(result)},
+          {"rejection_check", io::rejection_check_json(result)},
           {"robust", robust_json(result)},
           {"variance_components", variance_components_json(result)},
           {"tests", tests_json(result)},
           {"auxiliary_cofactors", cofactors_json(result)}};
+  io::add_production_keys(result, document);
+  return document;
 }
 
 json streamed(const models::AdjustmentResult& result) {
@@ -230,6 +252,10 @@ models::AdjustmentResult result_with_every_section() {
   result.variance_components.kept = {"imu"};
   result.auxiliary_names = {"a", "b"};
   result.auxiliary_cofactors = Eigen::Matrix2d{{1.0 / 3.0, 0.1}, {0.1, 2.0}};
+  result.block.calibration =
+      models::CalibrationCarryOver{"cal/result.json", {"camera.cam.c"}, true, {}, {}};
+  if (!result.checkpoints.empty())
+    result.checkpoints.front().predicted_sigma = Eigen::Vector3d(0.1, 0.2, 0.3);
   return result;
 }
 
