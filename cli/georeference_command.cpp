@@ -51,10 +51,11 @@ models::Block read_block(const GeoreferenceArguments& arguments) {
 
 void print_summary(const models::AdjustmentResult& result, const std::filesystem::path& directory) {
   const io::CheckpointRms rms = io::checkpoint_rms(result);
-  fmt::print("check-point RMS X Y H {:.3f} {:.3f} {:.3f} m, predicted {:.3f} {:.3f} {:.3f} m; "
-             "written to {}\n",
-             rms.observed.x(), rms.observed.y(), rms.observed.z(), rms.predicted.x(),
-             rms.predicted.y(), rms.predicted.z(), directory.string());
+  fmt::print(
+      "check-point RMS X Y H {:.3f} {:.3f} {:.3f} m, predicted {:.3f} {:.3f} {:.3f} m; "
+      "written to {}\n",
+      rms.observed.x(), rms.observed.y(), rms.observed.z(), rms.predicted.x(), rms.predicted.y(),
+      rms.predicted.z(), directory.string());
 }
 
 int run_georeference(const GeoreferenceArguments& arguments) {
@@ -81,8 +82,7 @@ void add_georeference_command(CLI::App& app, Action& action) {
       "direct georeferencing: orient photos from GPS/IMU only, intersect, compare with check "
       "points; writes result.json, eo.csv, points.csv, report.txt and SVG plots");
   command->add_option("project", arguments->project, "PROJECT.adj")->required();
-  command->add_option("--out", arguments->out,
-                      "output directory (default: PROJECT.georeference)");
+  command->add_option("--out", arguments->out, "output directory (default: PROJECT.georeference)");
   command->add_option("--calibration", arguments->calibration,
                       "result.json of a calibration whose auxiliary parameters are used");
   command->add_option("--use", arguments->use,

@@ -40,7 +40,7 @@ int run_simulate(const SimulateArguments& arguments) {
     if (request.trajectory_rate_hz)
       set.write_into([&](const std::filesystem::path& into) {
         flight_records = io::write_flight_files(simulated.block, into, *request.trajectory_rate_hz,
-                                                 request.trajectory_wander_rad);
+                                                request.trajectory_wander_rad);
       });
     set.write("project.adj", [&](std::ostream& out) {
       out << "# simulated by `alidade simulate " << arguments.spec << "`\n";

@@ -97,8 +97,8 @@ Eigen::MatrixXd stored_covariance(const CalibrationRequest& request, const Store
       if (!at[i] || !at[j]) continue;
       const double q = stored.auxiliary_cofactors(*at[i], *at[j]);
       if (!std::isfinite(q))
-        mismatch(request, "calibration: " + request.file + " has no cofactor of " +
-                              slots[i].name + " and " + slots[j].name);
+        mismatch(request, "calibration: " + request.file + " has no cofactor of " + slots[i].name +
+                              " and " + slots[j].name);
       covariance(i, j) = stored.sigma0 * stored.sigma0 * q;
     }
   return covariance;
@@ -111,13 +111,15 @@ void set_calibration_groups(const std::string& use, CalibrationRequest& request)
   std::stringstream list(use);
   std::string group;
   while (std::getline(list, group, ',')) {
-    if (group == "camera") request.camera = true;
-    else if (group == "mount") request.mount = true;
-    else if (group == "sync") request.sync = true;
+    if (group == "camera")
+      request.camera = true;
+    else if (group == "mount")
+      request.mount = true;
+    else if (group == "sync")
+      request.sync = true;
     else
-      throw models::InputError(request.where,
-                               "calibration: use= takes camera, mount and sync, not '" + group +
-                                   "'");
+      throw models::InputError(
+          request.where, "calibration: use= takes camera, mount and sync, not '" + group + "'");
   }
   if (!request.camera && !request.mount && !request.sync)
     throw models::InputError(request.where, "calibration: use= names no group");

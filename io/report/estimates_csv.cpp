@@ -55,12 +55,14 @@ void write_eo_csv(const models::AdjustmentResult& result, std::ostream& out) {
              "sigma_kappa\n");
   const auto index = by_name(result);
   for (const auto& photo : result.block.photos) {
-    const auto p = components(index, "photo." + photo.id + ".",
-                              {"X", "Y", "Z", "omega", "phi", "kappa"});
+    const auto p =
+        components(index, "photo." + photo.id + ".", {"X", "Y", "Z", "omega", "phi", "kappa"});
     if (p.empty()) continue;
     std::string line = photo.id;
-    for (int c = 0; c < 6; ++c) line += fmt::format(",{:.17g}", p[c]->value * (c < 3 ? 1 : kDegPerRad));
-    for (int c = 0; c < 6; ++c) line += fmt::format(",{:.17g}", p[c]->sigma * (c < 3 ? 1 : kDegPerRad));
+    for (int c = 0; c < 6; ++c)
+      line += fmt::format(",{:.17g}", p[c]->value * (c < 3 ? 1 : kDegPerRad));
+    for (int c = 0; c < 6; ++c)
+      line += fmt::format(",{:.17g}", p[c]->sigma * (c < 3 ? 1 : kDegPerRad));
     fmt::print(out, "{}\n", line);
   }
 }

@@ -30,7 +30,8 @@ void write_overview(const models::AdjustmentResult& r, std::ostream& out) {
                        calibration->names.size(), calibration->file,
                        calibration->weighted ? ", weighted with its covariance" : "");
   out << "sigmas             a priori (sigma0 = 1), propagated from the GPS, IMU and image\n"
-         "                   sigmas" << (calibration && calibration->weighted ? " and the calibration's covariance\n" : "\n");
+         "                   sigmas"
+      << (calibration && calibration->weighted ? " and the calibration's covariance\n" : "\n");
 }
 
 std::string metres(double value) {

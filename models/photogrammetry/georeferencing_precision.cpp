@@ -33,8 +33,7 @@ class CalibrationColumns {
   void scatter(lsq::BlockId b, const RowMajor& jacobian, Eigen::MatrixXd& out) const {
     const auto it = columns_.find(b);
     if (it == columns_.end()) return;
-    for (const auto& [component, column] : it->second)
-      out.col(column) += jacobian.col(component);
+    for (const auto& [component, column] : it->second) out.col(column) += jacobian.col(component);
   }
 
  private:
@@ -82,8 +81,7 @@ struct PhotoSensitivity {
 // The GPS and IMU observation of each photo: the last of each that observes all components.
 std::vector<std::pair<lsq::ObservationId, lsq::ObservationId>> sensor_observations(
     const Block& block, const BlockProblem& built) {
-  std::vector<std::pair<lsq::ObservationId, lsq::ObservationId>> out(block.photos.size(),
-                                                                      {-1, -1});
+  std::vector<std::pair<lsq::ObservationId, lsq::ObservationId>> out(block.photos.size(), {-1, -1});
   const auto full = [](const std::array<bool, 3>& observed) {
     return observed[0] && observed[1] && observed[2];
   };
@@ -116,12 +114,14 @@ std::optional<PhotoSensitivity> photo_sensitivity(const BlockProblem& built, int
 }
 
 Matrix6d photo_covariance(const PhotoSensitivity& s, const CalibrationColumns& calibration) {
-  const Eigen::MatrixXd h_part = s.g_inverse_h * calibration.covariance() * s.g_inverse_h.transpose();
+  const Eigen::MatrixXd h_part =
+      s.g_inverse_h * calibration.covariance() * s.g_inverse_h.transpose();
   return s.g_inverse * s.sigma_l * s.g_inverse.transpose() + h_part;
 }
 
 std::optional<Eigen::Matrix3d> point_covariance(
-    const BlockProblem& built, int point, const std::vector<std::pair<int, lsq::ObservationId>>& rays,
+    const BlockProblem& built, int point,
+    const std::vector<std::pair<int, lsq::ObservationId>>& rays,
     const std::vector<std::optional<PhotoSensitivity>>& photos,
     const CalibrationColumns& calibration) {
   Eigen::Matrix3d n = Eigen::Matrix3d::Zero();

@@ -273,6 +273,28 @@ void fill_result(BlockRun& run, const Eigen::VectorXd& given_values) {
   fill_production_summaries(run.built, result);
 }
 
+// Step 6 (or the last state of a failed run) and the checks of the finished
+// adjustment (models/checks/).
+void finish_result(BlockRun& run, models::BlockProblem& built, const Eigen::VectorXd& given_values,
+                   bool assessed, const AdjustOptions& options, Progress& progress) {
+  AdjustmentResult& result = run.result;
+  result.summary = run.solves.summary;
+  explain_missing_datum(result.block, result.summary);
+  if (assessed) {
+    progress.phase("result assembly", [&] {
+      express_in_free_network_datum(built, given_values);
+      fill_result(run, given_values);
+      fill_free_network_parameters(built, solver_options(result.block, options), result);
+    });
+  } else {
+    fill_last_state(built, given_values, result);
+  }
+  guard_rejections(built, result);
+  hint_at_sigma0(result);
+  warn_about_groups_without_redundancy(result);
+  warn_about_kept_variance_factors(result);
+}
+
 // Steps 1 to 6 in the block's own frame.
 AdjustmentResult adjust_in_frame(models::Block block, const AdjustOptions& options) {
   if (block.frame.kind == FrameKind::utm && block.frame.utm_model == UtmModel::rigorous) {
@@ -301,21 +323,7 @@ AdjustmentResult adjust_in_frame(models::Block block, const AdjustOptions& optio
   const bool assessed =
       run.adjustment.assessed() && (adjust.robust == models::Robust::off || reweight(run)) &&
       (!adjust.vce || estimate_variance_factors(run)) && (!adjust.snooping || snoop(run));
-  result.summary = run.solves.summary;
-  explain_missing_datum(result.block, result.summary);
-  if (assessed) {
-    progress.phase("result assembly", [&] {
-      express_in_free_network_datum(built, given_values);
-      fill_result(run, given_values);
-      fill_free_network_parameters(built, solver_options(result.block, options), result);
-    });
-  } else {
-    fill_last_state(built, given_values, result);
-  }
-  guard_rejections(built, result);
-  hint_at_sigma0(result);
-  warn_about_groups_without_redundancy(result);
-  warn_about_kept_variance_factors(result);
+  finish_result(run, built, given_values, assessed, options, progress);
   return result;
 }
 

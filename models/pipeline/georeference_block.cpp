@@ -60,8 +60,8 @@ void fill_photos_and_points(const Block& project, const Block& state,
   for (size_t q = 0; q < state.points.size(); ++q) {
     if (!precision.point[q]) continue;
     for (int c = 0; c < 3; ++c) {
-      ParameterResult p{"point." + state.points[q].id + "." + "XYZ"[c], (*state.points[q].approx)(c),
-                        sigma_of(precision.point[q], c), "free"};
+      ParameterResult p{"point." + state.points[q].id + "." + "XYZ"[c],
+                        (*state.points[q].approx)(c), sigma_of(precision.point[q], c), "free"};
       const auto& given = project.points[q];
       p.given = given.kind == PointKind::tie ? (given.approx ? (*given.approx)(c) : p.value)
                                              : given.given(c);
@@ -99,7 +99,7 @@ void fill_auxiliary(const BlockProblem& built, const Block& block, AdjustmentRes
 // Given - intersected at the check points, with the predicted sigma in the
 // same axes (R: frame axes -> the difference's axes at the point).
 void compare_check_points(const Block& state, const DirectGeoreferencing& dg,
-                      const GeoreferencingPrecision& precision, AdjustmentResult& result) {
+                          const GeoreferencingPrecision& precision, AdjustmentResult& result) {
   for (const PointDifference& d : dg.check) {
     CheckpointResult checkpoint{state.points[d.point].id, Eigen::Vector3d::Zero(), d.rays,
                                 d.failure};

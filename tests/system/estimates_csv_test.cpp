@@ -45,8 +45,7 @@ std::map<std::string, std::pair<double, double>> json_parameters(
   io::write_result_json(result, out);
   std::map<std::string, std::pair<double, double>> parameters;
   const nlohmann::json document = nlohmann::json::parse(out.str());
-  for (const auto& p : document["parameters"])
-    parameters[p["name"]] = {p["value"], p["sigma"]};
+  for (const auto& p : document["parameters"]) parameters[p["name"]] = {p["value"], p["sigma"]};
   return parameters;
 }
 
@@ -76,7 +75,8 @@ void check_csv_against_json(const models::AdjustmentResult& result) {
       CHECK(std::stod(row.at(std::string("sigma_") + c)) == sigma);
     }
   std::size_t photos = 0;
-  for (const auto& [name, _] : parameters) photos += name.starts_with("photo.") && name.ends_with(".X");
+  for (const auto& [name, _] : parameters)
+    photos += name.starts_with("photo.") && name.ends_with(".X");
   CHECK(eo_rows.size() == photos);
 }
 
