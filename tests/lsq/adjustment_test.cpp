@@ -1,6 +1,7 @@
 // lsq::Adjustment: the errors it documents and the Levenberg-Marquardt
 // fallback of its iteration, on problems whose solution is known exactly.
 #include "lsq/adjustment.hpp"
+#include "lsq/cube_model.hpp"
 #include "lsq/pinhole_bundle.hpp"
 
 #include <catch2/catch.hpp>
@@ -15,19 +16,7 @@ using namespace alidade;
 
 namespace {
 
-// One observation l of a^3: residual a^3 - l. Started near a = 0 the
-// Gauss-Newton step -(a^3 - l) / (3 a^2) overshoots by orders of magnitude.
-class CubeModel final : public lsq::SizedObservationModel<1, 1, 1> {
- public:
-  std::string kind() const override { return "cube"; }
-  bool evaluate(const double* data, const double* const* blocks, double* residual,
-                double* const* jacobians) const override {
-    const double a = blocks[0][0];
-    residual[0] = a * a * a - data[0];
-    if (jacobians && jacobians[0]) jacobians[0][0] = 3 * a * a;
-    return true;
-  }
-};
+using alidade::testing::CubeModel;
 
 // Observations of a^3 = 8 with sigma 1: v^T P v is 0 at a = 2 exactly.
 lsq::Problem cube_problem(double start, int observations) {

@@ -4,6 +4,7 @@
 // problem whose minimum is known in closed form: observations a^3 = 8 and
 // a^3 = 9 (sigma 1), minimised at a^3 = 8.5 with v^T P v = 2 * 0.5^2 = 0.5.
 #include "lsq/adjustment.hpp"
+#include "lsq/cube_model.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -16,18 +17,7 @@ using namespace alidade;
 
 namespace {
 
-// One observation l of a^3: residual a^3 - l.
-class CubeModel final : public lsq::SizedObservationModel<1, 1, 1> {
- public:
-  std::string kind() const override { return "cube"; }
-  bool evaluate(const double* data, const double* const* blocks, double* residual,
-                double* const* jacobians) const override {
-    const double a = blocks[0][0];
-    residual[0] = a * a * a - data[0];
-    if (jacobians && jacobians[0]) jacobians[0][0] = 3 * a * a;
-    return true;
-  }
-};
+using alidade::testing::CubeModel;
 
 lsq::Problem inconsistent_cube_problem(double start) {
   lsq::Problem problem;
