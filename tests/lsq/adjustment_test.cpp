@@ -16,24 +16,9 @@ using namespace alidade;
 
 namespace {
 
-using alidade::testing::CubeModel;
-
 // Observations of a^3 = 8 with sigma 1: v^T P v is 0 at a = 2 exactly.
 lsq::Problem cube_problem(double start, int observations) {
-  lsq::Problem problem;
-  const auto names =
-      std::make_shared<const std::vector<std::string>>(std::vector<std::string>{"a"});
-  const double value[1] = {start};
-  const lsq::BlockId a = problem.add_block("cube", names, value);
-  const lsq::ModelId model = problem.add_model(std::make_shared<CubeModel>());
-  const lsq::GroupId group = problem.add_group("cube");
-  for (int i = 0; i < observations; ++i) {
-    const lsq::BlockId blocks[1] = {a};
-    const double data[1] = {8.0};
-    const double sigma[1] = {1.0};
-    problem.add_observation_sigmas(model, blocks, data, sigma, group);
-  }
-  return problem;
+  return testing::cube_problem(start, std::vector<double>(observations, 8.0));
 }
 
 }  // namespace

@@ -17,23 +17,8 @@ using namespace alidade;
 
 namespace {
 
-using alidade::testing::CubeModel;
-
 lsq::Problem inconsistent_cube_problem(double start) {
-  lsq::Problem problem;
-  const auto names =
-      std::make_shared<const std::vector<std::string>>(std::vector<std::string>{"a"});
-  const double value[1] = {start};
-  const lsq::BlockId a = problem.add_block("cube", names, value);
-  const lsq::ModelId model = problem.add_model(std::make_shared<CubeModel>());
-  const lsq::GroupId group = problem.add_group("cube");
-  for (const double observed : {8.0, 9.0}) {
-    const lsq::BlockId blocks[1] = {a};
-    const double data[1] = {observed};
-    const double sigma[1] = {1.0};
-    problem.add_observation_sigmas(model, blocks, data, sigma, group);
-  }
-  return problem;
+  return testing::cube_problem(start, {8.0, 9.0});
 }
 
 }  // namespace

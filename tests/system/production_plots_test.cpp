@@ -8,6 +8,7 @@
 #include "io/project/project_parser.hpp"
 #include "io/report/svg_plots.hpp"
 #include "models/pipeline/adjust_block.hpp"
+#include "text_file_search.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -22,16 +23,11 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return alidade::testing::read_text(file);
 }
 
 int count(const std::string& text, const std::string& part) {
-  int n = 0;
-  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
+  return alidade::testing::count_occurrences(text, part);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Tests of io/report/svg_plots: well-formed SVG, one element per item, titles.
 #include "io/report/svg_plots.hpp"
+#include "text_file_search.hpp"
 
 #include "io/report/hand_built_result.hpp"
 
@@ -29,16 +30,11 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return alidade::testing::read_text(file);
 }
 
 int count(const std::string& text, const std::string& part) {
-  int n = 0;
-  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
+  return alidade::testing::count_occurrences(text, part);
 }
 
 // Every tag is closed in order, and the first element is <svg>. Empty when well-formed.
