@@ -205,12 +205,15 @@ struct AdjustSettings {
 // `calibration FILE [use=camera,mount,sync] [weighted]` (docs/project-format.md):
 // auxiliary parameters carried over from a stored result. Their values are
 // already in the block's cameras and mounts; `weighted` keeps the stored
-// result's covariance of them for the precision of direct georeferencing.
+// result's covariance of them: the prior of the adjustment
+// (models/observations/calibration_prior.hpp) and the precision of direct
+// georeferencing.
 struct CalibrationCarryOver {
   std::string file;                // the stored result.json
   std::vector<std::string> names;  // parameters taken, result.json names
   bool weighted = false;
-  Eigen::MatrixXd covariance;      // weighted: sigma0^2 Q of the stored result, SI^2
+  Eigen::MatrixXd covariance;  // weighted: sigma0^2 Q of the stored result, SI^2
+  Eigen::VectorXd values;      // the stored estimates of `names`, SI
   SourceLocation where;
 };
 

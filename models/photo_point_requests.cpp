@@ -31,7 +31,8 @@ class Requests {
   void apply() {
     for (const EstimateRequest& request : block_.estimates)
       if (names_photo_or_point(request.name)) estimate(request);
-    for (const FixRequest& request : block_.fixes) fix(request);
+    for (const FixRequest& request : block_.fixes)
+      if (names_photo_or_point(request.name)) fix(request);
   }
 
  private:

@@ -2,11 +2,14 @@
 #include "models/problem_builder.hpp"
 
 #include "models/free_network.hpp"
+#include "models/observations/calibration_prior.hpp"
 #include "models/observations/control_observation.hpp"
 #include "models/observations/gps_observation.hpp"
 #include "models/observations/image_observation.hpp"
 #include "models/observations/imu_observation.hpp"
 #include "models/photo_point_requests.hpp"
+
+#include <Eigen/Cholesky>
 
 #include <algorithm>
 #include <map>
@@ -71,6 +74,7 @@ class Builder {
     add_gps_observations();
     add_imu_observations();
     add_control_observations();
+    add_calibration_prior();
     return std::move(out_);
   }
 
@@ -401,6 +405,97 @@ class Builder {
                                   out_.control_group);
       record(ObservationKind::control, static_cast<int>(p));
     }
+  }
+
+  // The carried auxiliary component of each result.json name.
+  std::map<std::string, std::pair<lsq::BlockId, int>> carried_components() const {
+    std::map<std::string, std::pair<lsq::BlockId, int>> by_name;
+    for (const auto* list : {&out_.camera, &out_.lever, &out_.boresight, &out_.sync})
+      for (const lsq::BlockId b : *list)
+        for (int c = 0; c < out_.problem.block_size(b); ++c)
+          by_name[out_.problem.component_name(b, c)] = {b, c};
+    return by_name;
+  }
+
+  // Every `fix` name that is no photo or point must name a parameter the
+  // weighted calibration carries.
+  void check_auxiliary_fixes() const {
+    const CalibrationCarryOver* carried =
+        block_.calibration && block_.calibration->weighted ? &*block_.calibration : nullptr;
+    for (const FixRequest& fix : block_.fixes) {
+      if (names_photo_or_point(fix.name)) continue;
+      const bool found = carried && std::any_of(carried->names.begin(), carried->names.end(),
+                                                [&](const std::string& name) {
+                                                  return fix_names_parameter(fix.name, name);
+                                                });
+      if (!found)
+        throw InputError(fix.where,
+                         "fix takes photos, points and the parameters a `calibration ... "
+                         "weighted` record carries",
+                         fix.name);
+    }
+  }
+
+  // The carried covariance of the kept components; an InputError naming the
+  // file when it is not positive definite (judged on the correlation matrix,
+  // which is free of the parameters' units).
+  Eigen::MatrixXd prior_covariance(const std::vector<int>& kept) const {
+    const CalibrationCarryOver& carried = *block_.calibration;
+    const auto m = static_cast<Eigen::Index>(kept.size());
+    Eigen::MatrixXd covariance(m, m);
+    for (Eigen::Index r = 0; r < m; ++r)
+      for (Eigen::Index s = 0; s < m; ++s) covariance(r, s) = carried.covariance(kept[r], kept[s]);
+    const Eigen::VectorXd scale = covariance.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixXd correlation = scale.asDiagonal() * covariance * scale.asDiagonal();
+    if (!correlation.allFinite() || correlation.llt().info() != Eigen::Success)
+      throw InputError(carried.where,
+                       "calibration ... weighted: the covariance " + carried.file +
+                           " holds of the carried parameters is not positive definite");
+    return covariance;
+  }
+
+  // The calibration prior (calibration_prior.hpp): one observation over the
+  // carried blocks, in its own group.
+  void add_calibration_prior() {
+    check_auxiliary_fixes();
+    const std::vector<int> kept = calibration_prior_components(block_);
+    if (kept.empty()) return;
+    const CalibrationCarryOver& carried = *block_.calibration;
+    const auto by_name = carried_components();
+    auto& problem = out_.problem;
+    std::vector<lsq::BlockId> blocks;
+    std::vector<int> sizes;
+    std::vector<CalibrationPriorRow> rows;
+    std::vector<double> data;
+    for (const int i : kept) {
+      const std::string& name = carried.names[static_cast<std::size_t>(i)];
+      const auto [b, c] = by_name.at(name);
+      if (problem.state(b, c) != lsq::ComponentState::fixed)
+        throw InputError(carried.where,
+                         "calibration ... weighted carries this parameter with its covariance; "
+                         "an `estimate` request names it too (drop one of them)",
+                         name);
+      problem.set_component_state(b, c, lsq::ComponentState::free);
+      auto at = std::find(blocks.begin(), blocks.end(), b);
+      if (at == blocks.end()) {
+        blocks.push_back(b);
+        sizes.push_back(problem.block_size(b));
+        at = blocks.end() - 1;
+      }
+      rows.push_back({static_cast<int>(at - blocks.begin()), c});
+      data.push_back(carried.values(i));
+    }
+    if (blocks.size() > static_cast<std::size_t>(lsq::NormalTermTargets::kMaxBlocks))
+      throw InputError(carried.where, "calibration ... weighted: the prior touches more than " +
+                                          std::to_string(lsq::NormalTermTargets::kMaxBlocks) +
+                                          " parameter blocks (carry fewer cameras or mounts)");
+    const Eigen::MatrixXd covariance = prior_covariance(kept);
+    out_.calibration_group = problem.add_group(describe(ObservationKind::calibration).group);
+    const lsq::ModelId model =
+        problem.add_model(std::make_shared<CalibrationPriorModel>(sizes, std::move(rows)));
+    out_.calibration_observation =
+        problem.add_observation(model, blocks, data, covariance, out_.calibration_group);
+    record(ObservationKind::calibration, 0);
   }
 
   const Block& block_;

@@ -25,8 +25,10 @@
 //
 // Observation groups (variance components), named by the kinds' descriptions
 // (models/observations/observation_kind.hpp): image.CAMERA per camera, gps,
-// imu, control. Check points and their image observations stay out of the
-// adjustment. Photos and points need approximations (Photo::eo,
+// imu, control, and calibration with a `calibration FILE weighted` record:
+// its prior (models/observations/calibration_prior.hpp) frees the carried
+// components it holds and observes them with the stored covariance. Check points and their image
+// observations stay out of the adjustment. Photos and points need approximations (Photo::eo,
 // Point::approx) before building: see models/photogrammetry/approximations.
 #pragma once
 
@@ -58,12 +60,18 @@ struct BlockProblem {
   std::vector<lsq::ObservationId> control_observation;  // per point, -1 when none
   std::vector<lsq::GroupId> image_group;                // per camera
   lsq::GroupId gps_group = -1, imu_group = -1, control_group = -1;
+  // `calibration FILE weighted`: the calibration prior and its group (-1: none)
+  lsq::ObservationId calibration_observation = -1;
+  lsq::GroupId calibration_group = -1;
   FreeNetworkDatum free_network;  // `datum free`: its minimal datum and chosen points
 };
 
 // Throws InputError (with the record's location) for what cannot be
 // adjusted: a missing approximation, an unknown `estimate` name, a photo
-// without a strip where drifts are per strip.
+// without a strip where drifts are per strip, a weighted calibration whose
+// covariance is not positive definite or whose parameter an `estimate`
+// request names too, a `fix` name neither a photo, a point nor a carried
+// parameter.
 BlockProblem build_problem(const Block& block);
 
 // Copies the adjusted values into the block: photo eo, point approximations,

@@ -133,10 +133,12 @@ void carry_calibration(const CalibrationRequest& request, const std::string& pro
   if (request.mount) mount_slots(block, slots);
   if (request.sync) sync_slots(block, slots);
   check_names_match(request, project, stored, slots);
-  models::CalibrationCarryOver carried{request.file, {}, request.weighted, {}, request.where};
-  for (const Slot& slot : slots) {
-    *slot.value = *stored.value(slot.name);
-    carried.names.push_back(slot.name);
+  models::CalibrationCarryOver carried{request.file, {}, request.weighted, {}, {}, request.where};
+  carried.values.resize(static_cast<Eigen::Index>(slots.size()));
+  for (size_t i = 0; i < slots.size(); ++i) {
+    *slots[i].value = *stored.value(slots[i].name);
+    carried.names.push_back(slots[i].name);
+    carried.values(static_cast<Eigen::Index>(i)) = *slots[i].value;
   }
   if (request.weighted) carried.covariance = stored_covariance(request, stored, slots);
   block.calibration = std::move(carried);

@@ -18,6 +18,15 @@ void heading(std::ostream& out, const std::string& title);
 // Writes `text` without trailing blanks, and a newline.
 void write_line(std::ostream& out, const std::string& text);
 
+// A residual-type quantity (SI) in `unit`, without the unit's name: with
+// `decimals` decimals, or 3 significant digits in the units of the Brown
+// coefficients (mm^-n, whose values are far from 1).
+std::string in_unit(const models::NaturalUnit& unit, double si, int decimals);
+
+// The decimals of a residual-type quantity in `unit`: 3 in m, 4 in mm (the
+// camera's c, x0, y0), 2 otherwise.
+int unit_decimals(const models::NaturalUnit& unit);
+
 // report_sections_adjustment.cpp
 void write_failure_banner(const models::AdjustmentResult& r,
                           std::ostream& out);  // only when not converged

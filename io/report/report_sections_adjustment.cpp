@@ -37,6 +37,17 @@ void write_line(std::ostream& out, const std::string& text) {
   out << text.substr(0, text.find_last_not_of(' ') + 1) << '\n';
 }
 
+std::string in_unit(const models::NaturalUnit& unit, double si, int decimals) {
+  if (std::string_view(unit.name).find('^') != std::string_view::npos)
+    return fmt::format("{:.3g}", unit.from_si(si));
+  return fmt::format("{:.{}f}", unit.from_si(si), decimals);
+}
+
+int unit_decimals(const models::NaturalUnit& unit) {
+  if (unit.name == std::string_view("mm")) return 4;
+  return unit.name == std::string_view("m") ? 3 : 2;
+}
+
 // The termination in words: "no convergence", "rank deficient", ...
 std::string termination_words(lsq::Termination termination) {
   std::string words = lsq::termination_name(termination);
@@ -177,15 +188,16 @@ void write_residual_rms(const models::AdjustmentResult& r, std::ostream& out) {
   heading(out, "RMS of residuals");
   for (const auto& g : r.groups) {
     const models::ObservationKindInfo& kind = models::describe_group(g.name);
-    const int decimals = kind.unit.name == std::string_view("m") ? 3 : 2;
     std::string line = fmt::format("{:<20}", g.name);
     for (std::size_t c = 0; c < g.rms.size(); ++c) {
-      const char* name = kind.component_name(static_cast<int>(c));
+      const std::string name = kind.component_name(r.block, static_cast<int>(c));
+      const models::NaturalUnit unit = kind.unit_of(r.block, static_cast<int>(c));
+      if (std::isnan(g.rms[c]) && kind.block_component_name) continue;  // a carried one held fixed
       if (std::isnan(g.rms[c]))  // no observation of the group has this component
         line += fmt::format(" {:>8} {:>9} {:<6}", name, "-", "");
       else
-        line += fmt::format(" {:>8} {:>9.{}f} {:<6}", name, kind.unit.from_si(g.rms[c]), decimals,
-                            kind.unit.name);
+        line += fmt::format(" {:>8} {:>9} {:<6}", name,
+                            in_unit(unit, g.rms[c], unit_decimals(unit)), unit.name);
     }
     write_line(out, line);
   }

@@ -101,7 +101,7 @@ void write_photos(const models::AdjustmentResult& r, std::ostream& out) {
   }
 }
 
-void write_largest(std::vector<Normalised> all, std::ostream& out) {
+void write_largest(const models::Block& block, std::vector<Normalised> all, std::ostream& out) {
   const auto magnitude = [](const Normalised& n) {
     return std::isfinite(n.value) ? std::fabs(n.value) : -1.0;
   };
@@ -115,18 +115,24 @@ void write_largest(std::vector<Normalised> all, std::ostream& out) {
     const auto& o = *all[i].observation;
     const models::ObservationKindInfo& kind = models::describe(o.kind);
     const int c = all[i].component;
+    const int full = o.components[static_cast<std::size_t>(c)];
+    const models::NaturalUnit unit = kind.unit_of(block, full);
     write_line(out, fmt::format("{:<8} {:<12} {:<16} {:<8} {:>14.4g} {:>10.3g} {:<7} {}", kind.name,
                                 o.photo.empty() ? "-" : o.photo, o.point.empty() ? "-" : o.point,
-                                kind.component_name(o.components[static_cast<std::size_t>(c)]),
-                                kind.unit.from_si(o.residual[static_cast<std::size_t>(c)]),
-                                all[i].value, kind.unit.name, o.rejected ? "rejected" : ""));
+                                kind.component_name(block, full),
+                                unit.from_si(o.residual[static_cast<std::size_t>(c)]), all[i].value,
+                                unit.name, o.rejected ? "rejected" : ""));
   }
 }
 
 // The first part of a parameter's name: photo, point, camera, mount, gps_drift, ...
-std::string kind_of(const std::string& name) { return name.substr(0, name.find('.')); }
+std::string kind_of(const std::string& name) {
+  return name.substr(0, name.find('.'));
+}
 
-bool is_photo_or_point(const std::string& kind) { return kind == "photo" || kind == "point"; }
+bool is_photo_or_point(const std::string& kind) {
+  return kind == "photo" || kind == "point";
+}
 
 // The remedy for undetermined parameters of one kind; photos and points that
 // move together with auxiliary parameters follow those.
@@ -201,7 +207,7 @@ void write_last_state(const models::AdjustmentResult& r, std::ostream& out) {
   const std::vector<Normalised> all = normalised_residuals(r);
   write_groups(all, out);
   write_photos(r, out);
-  write_largest(all, out);
+  write_largest(r.block, all, out);
   out << "v = computed - observed at the last values; sigma: a priori. Without a solution there "
          "are no redundancy numbers, w-tests or parameter sigmas.\n";
 }

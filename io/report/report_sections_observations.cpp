@@ -89,12 +89,13 @@ void write_largest_residuals(const models::AdjustmentResult& r, std::ostream& ou
     const auto& o = *all[i].observation;
     const models::ObservationKindInfo& kind = models::describe(o.kind);
     const int c = all[i].component;
+    const models::NaturalUnit unit = kind.unit_of(r.block, o.components[c]);
     write_line(out, fmt::format(
-                        "{:<8} {:<12} {:<16} {:<8} {:>12.3f} {:>8.2f} {:>7.3f} {:>12.3f} {:<7} {}",
+                        "{:<8} {:<12} {:<16} {:<8} {:>12} {:>8.2f} {:>7.3f} {:>12} {:<7} {}",
                         kind.name, o.photo.empty() ? "-" : o.photo, o.point.empty() ? "-" : o.point,
-                        kind.component_name(o.components[c]), kind.unit.from_si(o.residual[c]),
-                        at(o.w, c), at(o.redundancy, c), kind.unit.from_si(at(o.mdb, c)),
-                        kind.unit.name, o.rejected ? "rejected" : ""));
+                        kind.component_name(r.block, o.components[c]),
+                        in_unit(unit, o.residual[c], 3), at(o.w, c), at(o.redundancy, c),
+                        in_unit(unit, at(o.mdb, c), 3), unit.name, o.rejected ? "rejected" : ""));
   }
   out << fmt::format(
       "v = computed - observed; w: Baarda w-test (critical {:.2f} at alpha0 = {}); r: redundancy "

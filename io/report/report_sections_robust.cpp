@@ -20,14 +20,25 @@ std::string weight_function(const models::RobustResult& robust) {
 }
 
 // "X=0.512 Z=-0.031": each residual row by its component's name.
-std::string residuals(const models::RobustObservation& o) {
+std::string residuals(const models::Block& block, const models::RobustObservation& o) {
   const models::ObservationKindInfo& kind = models::describe(o.kind);
   std::string text;
-  for (std::size_t c = 0; c < o.residual.size(); ++c)
-    text += fmt::format("{}{}={:.3f}", text.empty() ? "" : " ",
-                        c < o.components.size() ? kind.component_name(o.components[c]) : "?",
-                        kind.unit.from_si(o.residual[c]));
+  for (std::size_t c = 0; c < o.residual.size(); ++c) {
+    const int full = c < o.components.size() ? o.components[c] : -1;
+    text += fmt::format("{}{}={}", text.empty() ? "" : " ", kind.component_name(block, full),
+                        in_unit(kind.unit_of(block, full), o.residual[c], 3));
+  }
   return text;
+}
+
+// The unit of the residuals: the kind's, or per component where they differ.
+std::string natural_unit_names(const models::Block& block, const models::RobustObservation& o) {
+  const models::ObservationKindInfo& kind = models::describe(o.kind);
+  if (!kind.block_component_unit) return kind.unit.name;
+  std::string names;
+  for (const int c : o.components)
+    names += std::string(names.empty() ? "" : ",") + kind.unit_of(block, c).name;
+  return names;
 }
 
 }  // namespace
@@ -52,8 +63,8 @@ void write_robust(const models::AdjustmentResult& r, std::ostream& out) {
     write_line(out, fmt::format("{:<8} {:>8} {:<12} {:<16} {:>9.2f} {:>10.2e}  {} {} {}",
                                 models::observation_kind_name(o.kind), o.index,
                                 o.photo.empty() ? "-" : o.photo, o.point.empty() ? "-" : o.point,
-                                o.test, o.weight, residuals(o), models::describe(o.kind).unit.name,
-                                o.rejected ? "rejected" : ""));
+                                o.test, o.weight, residuals(r.block, o),
+                                natural_unit_names(r.block, o), o.rejected ? "rejected" : ""));
   out << fmt::format("{} observations down-weighted (w < 1). ", robust.downweighted.size());
   if (robust.weights_in_final)
     out << "The final adjustment and its statistics use these weights.\n";

@@ -15,12 +15,12 @@ namespace alidade::io::report {
 namespace {
 
 // "3.60 um", or "3.00-5.00 um" when the group's observations differ.
-std::string sigma_range(const models::ObservationKindInfo& kind, double smallest, double largest) {
+std::string sigma_range(const models::NaturalUnit& unit, double smallest, double largest) {
   if (std::isnan(smallest)) return "-";
-  const int decimals = kind.unit.name == std::string_view("m") ? 3 : 2;
-  const double lo = kind.unit.from_si(smallest), hi = kind.unit.from_si(largest);
-  if (smallest == largest) return fmt::format("{:.{}f} {}", lo, decimals, kind.unit.name);
-  return fmt::format("{:.{}f}-{:.{}f} {}", lo, decimals, hi, decimals, kind.unit.name);
+  const int decimals = unit_decimals(unit);
+  const std::string lo = in_unit(unit, smallest, decimals);
+  if (smallest == largest) return fmt::format("{} {}", lo, unit.name);
+  return fmt::format("{}-{} {}", lo, in_unit(unit, largest, decimals), unit.name);
 }
 
 }  // namespace
@@ -32,8 +32,10 @@ void write_a_priori_sigmas(const models::AdjustmentResult& r, std::ostream& out)
     const models::ObservationKindInfo& kind = models::describe_group(group.group);
     std::string line = fmt::format("{:<20} {:>8} obs.", group.group, group.observations);
     for (std::size_t c = 0; c < group.smallest.size(); ++c)
-      line += fmt::format("  {} {}", kind.component_name(static_cast<int>(c)),
-                          sigma_range(kind, group.smallest[c], group.largest[c]));
+      if (!std::isnan(group.smallest[c]) || !kind.block_component_name)  // carried, held fixed
+        line += fmt::format("  {} {}", kind.component_name(r.block, static_cast<int>(c)),
+                            sigma_range(kind.unit_of(r.block, static_cast<int>(c)),
+                                        group.smallest[c], group.largest[c]));
     write_line(out, line);
     out << fmt::format("{:<20} variance factor {:.4f}; source: {}\n", "", group.variance_factor,
                        group.source);

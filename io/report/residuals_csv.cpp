@@ -29,12 +29,12 @@ void write_residuals_csv(const models::AdjustmentResult& result, std::ostream& o
     const models::ObservationKindInfo& kind = models::describe(observation.kind);
     for (size_t c = 0; c < observation.residual.size(); ++c) {
       line.clear();
-      fmt::format_to(std::back_inserter(line),
-                     "{},{},{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.9g},{},{:.6g}\n", kind.name,
-                     csv_field(observation.photo), csv_field(observation.point),
-                     kind.component_name(observation.components[c]), observation.residual[c],
-                     observation.sigma[c], observation.redundancy[c], observation.w[c],
-                     observation.mdb[c], observation.rejected ? 1 : 0, observation.weight);
+      fmt::format_to(
+          std::back_inserter(line), "{},{},{},{},{:.9g},{:.9g},{:.6g},{:.6g},{:.9g},{},{:.6g}\n",
+          kind.name, csv_field(observation.photo), csv_field(observation.point),
+          kind.component_name(result.block, observation.components[c]), observation.residual[c],
+          observation.sigma[c], observation.redundancy[c], observation.w[c], observation.mdb[c],
+          observation.rejected ? 1 : 0, observation.weight);
       out.write(line.data(), static_cast<std::streamsize>(line.size()));
     }
   }

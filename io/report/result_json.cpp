@@ -76,14 +76,15 @@ void write_correlations(JsonWriter& w, const models::AdjustmentResult& result) {
 // What an observation entry names: its kind, photo, point and the names of
 // its residual rows ("x", "y"; "X", "Y", "Z"; "roll", ...: observed only).
 template <class Observation>
-void write_observation_identity(JsonWriter& w, const Observation& observation) {
+void write_observation_identity(JsonWriter& w, const models::Block& block,
+                                const Observation& observation) {
   const models::ObservationKindInfo& info = models::describe(observation.kind);
   w.member("kind", models::observation_kind_name(observation.kind));
   w.member("photo", observation.photo);
   w.member("point", observation.point);
   w.key("components");
   w.begin_array(Layout::one_line);
-  for (const int c : observation.components) w.value(info.component_name(c));
+  for (const int c : observation.components) w.value(info.component_name(block, c));
   w.end_array();
 }
 
@@ -91,7 +92,7 @@ void write_observations(JsonWriter& w, const models::AdjustmentResult& result) {
   w.begin_array();
   for (const auto& observation : result.observations) {
     w.begin_object(Layout::one_line);
-    write_observation_identity(w, observation);
+    write_observation_identity(w, result.block, observation);
     w.member("residual", observation.residual);
     w.member("sigma", observation.sigma);
     w.member("redundancy", observation.redundancy);
@@ -152,7 +153,7 @@ void write_robust(JsonWriter& w, const models::AdjustmentResult& result) {
   w.begin_array();
   for (const auto& observation : robust.downweighted) {
     w.begin_object(Layout::one_line);
-    write_observation_identity(w, observation);
+    write_observation_identity(w, result.block, observation);
     w.member("residual", observation.residual);
     w.member("test", observation.test);
     w.member("weight", observation.weight);

@@ -23,6 +23,20 @@ bool names_group(std::string_view group, std::string_view prefix) {
 
 }  // namespace
 
+int ObservationKindInfo::full_size(const Block& block) const {
+  return block_full_size ? block_full_size(block) : full_size();
+}
+
+std::string ObservationKindInfo::component_name(const Block& block, int c) const {
+  if (!block_component_name) return component_name(c);
+  return c >= 0 && c < full_size(block) ? block_component_name(block, c) : "?";
+}
+
+NaturalUnit ObservationKindInfo::unit_of(const Block& block, int c) const {
+  return block_component_unit && c >= 0 && c < full_size(block) ? block_component_unit(block, c)
+                                                                : unit;
+}
+
 const ObservationKindInfo& describe(ObservationKind kind) {
   for (const ObservationKindRegistration& registration : kObservationKindRegistry)
     if (registration.kind == kind) return registration.describe();

@@ -8,9 +8,18 @@
 //   gps      X Y Z                antenna position, frame axes, in m
 //   imu      roll pitch heading   attitude angles, in arcsec
 //   control  X Y Z                ground point coordinates, frame axes, in m
+//   calibration  the parameters carried by `calibration FILE weighted`
+//                (Block::calibration->names, result.json names), each in
+//                its parameter's unit: mm (c, x0, y0), mm^-n (Brown), um
+//                (Ebner), m (lever arm), arcsec (boresight), s (sync)
 // An observation of a kind is identified by an index into the block's
 // vector of that kind: Block::images, ::gps, ::imu, or Block::points for
-// control (one control observation per point).
+// control (one control observation per point); the calibration prior is
+// one observation, index 0.
+//
+// The calibration prior's full set depends on the block: its size, names
+// and units come from the block (full_size(block), component_name(block, c),
+// unit_of(block, c)); the fixed sets of the other kinds need no block.
 //
 // Adding a kind: its enumerator below, its description beside its model (in
 // <name>_observation.cpp, declared at the end of this header), and one line
@@ -22,6 +31,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -29,7 +39,7 @@ namespace alidade::models {
 
 struct Block;
 
-enum class ObservationKind { image, gps, imu, control };
+enum class ObservationKind { image, gps, imu, control, calibration };
 
 // The unit a report shows a kind's residuals, sigmas and MDBs in.
 struct NaturalUnit {
@@ -38,8 +48,9 @@ struct NaturalUnit {
 };
 
 // The quantity a kind's residuals are differences of; attitude is roll,
-// pitch, heading of a photo (the attitude plot, io/report/svg_plots.hpp).
-enum class ObservedQuantity { image_coordinates, position, attitude };
+// pitch, heading of a photo (the attitude plot, io/report/svg_plots.hpp);
+// parameters are auxiliary parameters observed directly (a prior).
+enum class ObservedQuantity { image_coordinates, position, attitude, parameters };
 
 struct ObservationKindInfo {
   const char* name;                         // "kind" in result.json, residuals.csv, report.txt
@@ -67,12 +78,25 @@ struct ObservationKindInfo {
   // observation `index`, where a frame conversion takes its Jacobian; empty
   // for the other quantities or an index out of range.
   std::optional<Eigen::Vector3d> (*frame_position)(const Block& block, int index) = nullptr;
+  // Whether data snooping may reject an observation of the kind (the
+  // calibration prior: no, it is the whole carried calibration).
+  bool rejectable = true;
+  // A full set that depends on the block (the calibration prior): its size,
+  // its component names and their units; null for a fixed set (`components`
+  // and `unit`).
+  int (*block_full_size)(const Block& block) = nullptr;
+  std::string (*block_component_name)(const Block& block, int c) = nullptr;
+  NaturalUnit (*block_component_unit)(const Block& block, int c) = nullptr;
 
   int full_size() const { return static_cast<int>(components.size()); }
   // The name of component `c` of the full set; "?" out of range.
   const char* component_name(int c) const {
     return c >= 0 && c < full_size() ? components[static_cast<std::size_t>(c)] : "?";
   }
+  // The same for the full set of `block`, and the unit of its component `c`.
+  int full_size(const Block& block) const;
+  std::string component_name(const Block& block, int c) const;
+  NaturalUnit unit_of(const Block& block, int c) const;
 };
 
 // The description of `kind`.
@@ -85,7 +109,7 @@ std::span<const ObservationKind> observation_kinds();
 // `group`; throws std::invalid_argument when no kind forms such a group.
 const ObservationKindInfo& describe_group(std::string_view group);
 
-// The kind's name: "image", "gps", "imu" or "control".
+// The kind's name: "image", "gps", "imu", "control" or "calibration".
 inline const char* observation_kind_name(ObservationKind kind) {
   return describe(kind).name;
 }
@@ -95,6 +119,7 @@ const ObservationKindInfo& image_observation_kind();
 const ObservationKindInfo& gps_observation_kind();
 const ObservationKindInfo& imu_observation_kind();
 const ObservationKindInfo& control_observation_kind();
+const ObservationKindInfo& calibration_prior_kind();
 
 struct ObservationKindRegistration {
   ObservationKind kind;
@@ -107,6 +132,7 @@ inline constexpr ObservationKindRegistration kObservationKindRegistry[] = {
     {ObservationKind::gps, gps_observation_kind},
     {ObservationKind::imu, imu_observation_kind},
     {ObservationKind::control, control_observation_kind},
+    {ObservationKind::calibration, calibration_prior_kind},
 };
 
 }  // namespace alidade::models

@@ -41,7 +41,7 @@ std::vector<GroupSigmas> a_priori_sigmas(const BlockProblem& built,
   for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
     const ObservationResult& observation = result.observations[static_cast<std::size_t>(i)];
     GroupSigmas& group = groups[problem.observation(i).group];
-    const auto full = static_cast<std::size_t>(describe(observation.kind).full_size());
+    const auto full = static_cast<std::size_t>(describe(observation.kind).full_size(result.block));
     group.smallest.resize(full, kNaN);
     group.largest.resize(full, kNaN);
     ++group.observations;
@@ -57,6 +57,9 @@ std::vector<GroupSigmas> a_priori_sigmas(const BlockProblem& built,
     group.source = uniform ? uniform_source(result.block)
                            : "per record: sigma= or cov= of the observation records, the "
                              "default for the others";
+    if (group.group == describe(ObservationKind::calibration).group && result.block.calibration)
+      group.source = "the covariance of " + result.block.calibration->file +
+                     " (calibration ... weighted), with its correlations";
   }
   return groups;
 }

@@ -9,7 +9,9 @@
 // default" when every observation of the group has the same sigma per
 // component (the `sigma` record's or the built-in default of the records that
 // give none, docs/project-format.md); otherwise "per record: sigma= or cov= of
-// the observation records, the default for the others".
+// the observation records, the default for the others"; for the calibration
+// prior "the covariance of FILE (calibration ... weighted), with its
+// correlations".
 #pragma once
 
 #include "models/problem_builder.hpp"
@@ -23,7 +25,7 @@ namespace alidade::models {
 struct AdjustmentResult;
 
 struct GroupSigmas {
-  std::string group;  // image.CAMERA, gps, imu, control
+  std::string group;  // image.CAMERA, gps, imu, control, calibration
   std::int64_t observations = 0;
   std::vector<double> smallest, largest;  // per component of the kind's full set, SI
   double variance_factor = 1;             // in use for the final adjustment

@@ -106,6 +106,8 @@ lsq::TestSettings test_settings(const models::Block& block) {
 // ObservationKindInfo::ray). A rejection must leave every point in at
 // least 2 photos: one ray does not determine it, and which ray of a 2-ray
 // point is wrong cannot be told (both have nearly the same test value).
+// Observations of a kind that is not `rejectable` (the calibration prior)
+// are tested but never rejected.
 class RayCount {
  public:
   RayCount(const models::BlockProblem& built, const models::Block& block)
@@ -113,7 +115,10 @@ class RayCount {
     for (lsq::ObservationId i = 0; i < built.problem.observation_count(); ++i)
       if (built.problem.observation(i).active && is_ray(i)) ++rays_[point(i)];
   }
-  bool may_reject(lsq::ObservationId i) const { return !is_ray(i) || rays_[point(i)] > 2; }
+  bool may_reject(lsq::ObservationId i) const {
+    if (!describe(built_.source[i].kind).rejectable) return false;
+    return !is_ray(i) || rays_[point(i)] > 2;
+  }
   void reject(lsq::ObservationId i) {
     if (is_ray(i)) --rays_[point(i)];
   }
@@ -330,11 +335,6 @@ AdjustmentResult adjust_in_frame(models::Block block, const AdjustOptions& optio
 }  // namespace
 
 AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options) {
-  if (block.calibration && block.calibration->weighted)
-    throw InputError(block.calibration->where,
-                     "calibration ... weighted: the carried covariance is propagated by `alidade "
-                     "georeference`; adjust takes the calibration as given values (drop "
-                     "`weighted`, or weight single parameters with sigma.NAME=)");
   Warnings warnings = check_plausibility(block);
   AdjustmentResult result = adjust_in_frame(std::move(block), options);
   warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());

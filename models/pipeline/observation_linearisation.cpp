@@ -25,6 +25,8 @@ auto& observed_value(AnyBlock& block, ObservationKind kind, int index, int full)
       return block.imu[i].rph_rad(full);
     case ObservationKind::control:
       return block.points[i].given(full);
+    case ObservationKind::calibration:
+      return block.calibration->values(full);
   }
   throw std::logic_error("observed_value: unknown observation kind");
 }
@@ -99,7 +101,7 @@ ObservationLinearisation linearise_observation(const RebuiltAdjustment& rebuilt,
   const ObservationSource& source = rebuilt.built.source[id];
   const ObservationKindInfo& kind = describe(source.kind);
   for (const int c : kind.observed(rebuilt.block, source.index))
-    out.components.emplace_back(kind.component_name(c));
+    out.components.emplace_back(kind.component_name(rebuilt.block, c));
   out.observed = observed_values(rebuilt.block, source);
   out.residual = residual;
   out.computed = out.observed + residual;

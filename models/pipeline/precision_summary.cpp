@@ -90,7 +90,7 @@ std::vector<GroupExternalReliability> external_reliability(const AdjustmentResul
         group->largest = o.external[c];
         group->photo = o.photo;
         group->point = o.point;
-        group->component = kind.component_name(o.components[c]);
+        group->component = kind.component_name(result.block, o.components[c]);
       }
     }
   }

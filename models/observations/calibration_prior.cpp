@@ -1,0 +1,162 @@
+// The calibration prior (see calibration_prior.hpp).
+#include "models/observations/calibration_prior.hpp"
+
+#include "models/observations/observation_kind.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cstddef>
+
+namespace alidade::models {
+
+namespace {
+
+std::vector<int> sizes_checked(std::vector<int> block_sizes,
+                               const std::vector<CalibrationPriorRow>& rows) {
+  for ([[maybe_unused]] const CalibrationPriorRow& row : rows)
+    assert(row.block >= 0 && row.block < static_cast<int>(block_sizes.size()) &&
+           row.component >= 0 && row.component < block_sizes[row.block]);
+  return block_sizes;
+}
+
+}  // namespace
+
+CalibrationPriorModel::CalibrationPriorModel(std::vector<int> block_sizes,
+                                             std::vector<CalibrationPriorRow> rows)
+    : lsq::DynamicObservationModel(static_cast<int>(rows.size()),
+                                   sizes_checked(std::move(block_sizes), rows),
+                                   static_cast<int>(rows.size())),
+      rows_(std::move(rows)) {}
+
+bool CalibrationPriorModel::evaluate(const double* data, const double* const* blocks,
+                                     double* residual, double* const* jacobians) const {
+  const std::span<const int> sizes = block_sizes();
+  const int m = residual_size();
+  for (std::size_t k = 0; k < sizes.size(); ++k)
+    if (jacobians && jacobians[k]) std::fill_n(jacobians[k], m * sizes[k], 0.0);
+  for (int r = 0; r < m; ++r) {
+    const CalibrationPriorRow& row = rows_[static_cast<std::size_t>(r)];
+    residual[r] = blocks[row.block][row.component] - data[r];
+    if (jacobians && jacobians[row.block])
+      jacobians[row.block][r * sizes[static_cast<std::size_t>(row.block)] + row.component] = 1.0;
+  }
+  return true;
+}
+
+bool fix_names_parameter(std::string_view request, std::string_view parameter) {
+  return parameter == request ||
+         (parameter.starts_with(request) && parameter.size() > request.size() &&
+          parameter[request.size()] == '.');
+}
+
+std::vector<int> calibration_prior_components(const Block& block) {
+  std::vector<int> kept;
+  if (!block.calibration || !block.calibration->weighted) return kept;
+  const CalibrationCarryOver& carried = *block.calibration;
+  for (std::size_t i = 0; i < carried.names.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    if (!(carried.covariance(k, k) > 0)) continue;
+    const bool fixed = std::any_of(block.fixes.begin(), block.fixes.end(), [&](const auto& fix) {
+      return fix_names_parameter(fix.name, carried.names[i]);
+    });
+    if (!fixed) kept.push_back(static_cast<int>(i));
+  }
+  return kept;
+}
+
+}  // namespace alidade::models
+
+// The description of the calibration prior (observation_kind.hpp): one
+// observation (index 0) whose full set is the carried parameters
+// (Block::calibration->names), of which it holds those
+// calibration_prior_components() keeps; each reported in its parameter's
+// unit; one group, `calibration`; never rejected by data snooping.
+namespace alidade::models {
+namespace {
+
+constexpr const char* kAuxiliary[] = {"camera.ID", "mount.ID.lever", "mount.ID.boresight",
+                                      "mount.ID"};
+
+double as_is(double si) {
+  return si;
+}
+double millimetres(double m) {
+  return m * 1e3;
+}
+double micrometres(double m) {
+  return m * 1e6;
+}
+double per_mm(double per_m) {
+  return per_m * 1e-3;
+}
+double per_mm2(double per_m2) {
+  return per_m2 * 1e-6;
+}
+double per_mm4(double per_m4) {
+  return per_m4 * 1e-12;
+}
+double per_mm6(double per_m6) {
+  return per_m6 * 1e-18;
+}
+double arcsec(double rad) {
+  return rad * 180.0 / 3.14159265358979323846 * 3600.0;
+}
+
+NaturalUnit camera_unit(std::string_view component) {
+  if (component == "c" || component == "x0" || component == "y0") return {"mm", millimetres};
+  if (component == "k1") return {"mm^-2", per_mm2};
+  if (component == "k2") return {"mm^-4", per_mm4};
+  if (component == "k3") return {"mm^-6", per_mm6};
+  if (component == "p1" || component == "p2") return {"mm^-1", per_mm};
+  return {"um", micrometres};  // Ebner b1..b12
+}
+
+NaturalUnit unit_of_parameter(std::string_view name) {
+  if (name.starts_with("camera.")) return camera_unit(name.substr(name.rfind('.') + 1));
+  if (name.ends_with(".sync")) return {"s", as_is};
+  if (name.find(".lever.") != std::string_view::npos) return {"m", as_is};
+  return {"arcsec", arcsec};  // boresight omega, phi, kappa
+}
+
+int carried_count(const Block& block) {
+  return block.calibration ? static_cast<int>(block.calibration->names.size()) : 0;
+}
+
+std::string carried_name(const Block& block, int c) {
+  return block.calibration->names[static_cast<std::size_t>(c)];
+}
+
+NaturalUnit carried_unit(const Block& block, int c) {
+  return unit_of_parameter(block.calibration->names[static_cast<std::size_t>(c)]);
+}
+
+int none(const Block&, int) {
+  return -1;
+}
+
+std::vector<int> observed(const Block& block, int index) {
+  return index == 0 ? calibration_prior_components(block) : std::vector<int>{};
+}
+
+}  // namespace
+
+const ObservationKindInfo& calibration_prior_kind() {
+  static const ObservationKindInfo info{"calibration",
+                                        {},
+                                        {"SI", as_is},
+                                        ObservedQuantity::parameters,
+                                        "calibration",
+                                        kAuxiliary,
+                                        /*ray=*/false,
+                                        none,
+                                        none,
+                                        observed,
+                                        nullptr,
+                                        /*rejectable=*/false,
+                                        carried_count,
+                                        carried_name,
+                                        carried_unit};
+  return info;
+}
+
+}  // namespace alidade::models
