@@ -107,6 +107,19 @@ add_test(NAME "cli: adjust the calibration example for test and compare"
 set_tests_properties("cli: adjust the calibration example for test and compare" PROPERTIES
   FIXTURES_SETUP calibration_result)
 
+# adjust with `calibration FILE weighted`: the Guissona block carries the
+# calibration example's camera and mount as a correlated prior, which the
+# report shows as its own group with the prior's residuals.
+set(weighted_dir "${CMAKE_CURRENT_BINARY_DIR}/guissona-weighted")
+add_test(NAME "cli: adjust a block carrying a weighted calibration"
+         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && cp \"$2\" \"$1/guissona.adj\" && echo \"calibration $3 weighted\" >> \"$1/guissona.adj\" && \"$0\" adjust \"$1/guissona.adj\" --out \"$1/out\" --threads 2 && grep '^calibration ' \"$1/out/report.txt\""
+                 $<TARGET_FILE:alidade> "${weighted_dir}"
+                 "${PROJECT_SOURCE_DIR}/examples/guissona/guissona.adj"
+                 "${tested_result_dir}/result.json")
+set_tests_properties("cli: adjust a block carrying a weighted calibration" PROPERTIES
+  FIXTURES_REQUIRED calibration_result
+  PASS_REGULAR_EXPRESSION "written to .*calibration +1 obs\\.  camera\\.cam\\.c 0\\.[0-9]+ mm.*calibration +9 +[0-9.]+ +[0-9.]+ +1\\.0000")
+
 add_test(NAME "cli: test the boresight of the calibration example"
          COMMAND $<TARGET_FILE:alidade> test "${tested_result_dir}/result.json" mount.m1.boresight)
 set_tests_properties("cli: test the boresight of the calibration example" PROPERTIES
