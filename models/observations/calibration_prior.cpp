@@ -64,6 +64,14 @@ std::vector<int> calibration_prior_components(const Block& block) {
   return kept;
 }
 
+bool calibration_prior_weights(const Block& block, std::string_view name) {
+  if (!block.calibration || !block.calibration->weighted) return false;
+  const std::vector<int> kept = calibration_prior_components(block);
+  return std::any_of(kept.begin(), kept.end(), [&](int i) {
+    return block.calibration->names[static_cast<std::size_t>(i)] == name;
+  });
+}
+
 }  // namespace alidade::models
 
 // The description of the calibration prior (observation_kind.hpp): one

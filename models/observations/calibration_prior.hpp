@@ -50,6 +50,11 @@ class CalibrationPriorModel final : public lsq::DynamicObservationModel {
 // ascending order); empty without a weighted calibration.
 std::vector<int> calibration_prior_components(const Block& block);
 
+// Whether the prior weights the parameter `name` (a result.json name): the
+// reports call it weighted, though it is free in lsq (the prior is an
+// observation).
+bool calibration_prior_weights(const Block& block, std::string_view name);
+
 // Whether a `fix` request's name denotes the carried parameter `parameter`.
 bool fix_names_parameter(std::string_view request, std::string_view parameter);
 

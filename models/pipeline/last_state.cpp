@@ -1,6 +1,7 @@
 // The last state of an adjustment that was not solved (see last_state.hpp).
 #include "models/pipeline/last_state.hpp"
 
+#include "models/observations/calibration_prior.hpp"
 #include "models/observations/observation_kind.hpp"
 #include "models/pipeline/result_assembly.hpp"
 
@@ -77,7 +78,10 @@ void last_parameters(const BlockProblem& built, const Eigen::VectorXd& given,
       parameter.given = given(problem.offset(b) + c);
       parameter.difference = parameter.value - parameter.given;
       parameter.auxiliary = !photo_or_point[static_cast<std::size_t>(b)];
-      parameter.state = state_name(problem.state(b, c));
+      parameter.state =
+          parameter.auxiliary && calibration_prior_weights(result.block, parameter.name)
+              ? "weighted"
+              : state_name(problem.state(b, c));
       parameter.sigma = parameter.state == std::string("fixed") ? 0 : kNaN;
       parameter.t_value = kNaN;
       result.parameters.push_back(std::move(parameter));

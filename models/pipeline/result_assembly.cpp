@@ -9,8 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <string>
-#include <unordered_set>
 
 namespace alidade::models {
 namespace {
@@ -39,19 +37,9 @@ void describe_source(const models::Block& block, const models::ObservationSource
     point = block.points[static_cast<std::size_t>(q)].id;
 }
 
-// The names of the components the calibration prior observes: free in lsq
-// (the prior is an observation), reported as weighted.
-std::unordered_set<std::string> calibration_weighted(const Block& block) {
-  std::unordered_set<std::string> names;
-  for (const int i : calibration_prior_components(block))
-    names.insert(block.calibration->names[static_cast<std::size_t>(i)]);
-  return names;
-}
-
 void fill_parameters(const models::BlockProblem& built, const lsq::Covariance& covariance,
                      const Eigen::VectorXd& given, double sigma0, AdjustmentResult& result) {
   const lsq::Problem& problem = built.problem;
-  const std::unordered_set<std::string> prior = calibration_weighted(result.block);
   std::vector<lsq::BlockId> auxiliary;
   const std::vector<bool> photo_or_point = photo_or_point_blocks(built);
   for (lsq::BlockId b = 0; b < problem.block_count(); ++b) {
@@ -70,7 +58,8 @@ void fill_parameters(const models::BlockProblem& built, const lsq::Covariance& c
       parameter.state = state == lsq::ComponentState::free       ? "free"
                         : state == lsq::ComponentState::weighted ? "weighted"
                                                                  : "fixed";
-      if (prior.count(parameter.name)) parameter.state = "weighted";
+      if (is_auxiliary && calibration_prior_weights(result.block, parameter.name))
+        parameter.state = "weighted";
       if (state != lsq::ComponentState::fixed) {
         parameter.sigma = sigma0 * std::sqrt(std::max(q(c, c), 0.0));
         if (is_auxiliary && parameter.sigma > 0)

@@ -98,9 +98,10 @@ TEST_CASE("observation kinds: distinct names, the documented full sets and units
       {"image", {"x", "y"}},
       {"gps", {"X", "Y", "Z"}},
       {"imu", {"roll", "pitch", "heading"}},
-      {"control", {"X", "Y", "Z"}}};
+      {"control", {"X", "Y", "Z"}},
+      {"calibration", {}}};  // the carried parameters (calibration_prior_test.cpp)
   const std::map<std::string, std::string> units = {
-      {"image", "um"}, {"gps", "m"}, {"imu", "arcsec"}, {"control", "m"}};
+      {"image", "um"}, {"gps", "m"}, {"imu", "arcsec"}, {"control", "m"}, {"calibration", "SI"}};
   std::set<std::string> names, groups;
   for (const ObservationKind kind : observation_kinds()) {
     const ObservationKindInfo& info = describe(kind);
