@@ -33,7 +33,8 @@ struct AdjustArguments {
   std::string out;
   int threads = 0;
   lsq::Factorization factorization = lsq::Factorization::tree;
-  bool ray_fan = false;  // block_layout.svg with the ray fan
+  bool ray_fan = false;                // block_layout.svg with the ray fan
+  std::vector<std::string> no_detail;  // groups whose observations result.json leaves out
 };
 
 // The command as run: "alidade adjust PROJECT --out DIR --threads N --factorization F".
@@ -47,6 +48,7 @@ models::RunInformation run_information(const AdjustArguments& arguments) {
   run.command_line += fmt::format(" --threads {} --factorization {}", arguments.threads,
                                   cholmod ? "cholmod" : "tree");
   if (arguments.ray_fan) run.command_line += " --ray-fan";
+  for (const std::string& group : arguments.no_detail) run.command_line += " --no-detail " + group;
   return run;
 }
 
@@ -69,9 +71,10 @@ void warn_about_variance_components(const models::VarianceComponentResult& vce) 
 // result.json on a second thread while the other files are written (the two
 // largest files at once); its error, if any, is rethrown here.
 void write_outputs(const models::AdjustmentResult& result, io::OutputSet& set,
-                   const io::PlotOptions& plots) {
+                   const io::PlotOptions& plots, const io::ResultJsonOptions& json_options) {
   auto json = std::async(std::launch::async, [&] {
-    set.write("result.json", [&](std::ostream& out) { io::write_result_json(result, out); });
+    set.write("result.json",
+              [&](std::ostream& out) { io::write_result_json(result, out, json_options); });
   });
   set.write("residuals.csv", [&](std::ostream& out) { io::write_residuals_csv(result, out); });
   set.write("eo.csv", [&](std::ostream& out) { io::write_eo_csv(result, out); });
@@ -146,7 +149,7 @@ int run_adjust(const AdjustArguments& arguments) {
   const auto write = [&] {
     std::vector<models::PhaseTime> writing;  // after the outputs: on stderr only
     models::Progress(progress_of(printer), writing).phase("writing the outputs", [&] {
-      write_outputs(result, outputs.set(), {arguments.ray_fan});
+      write_outputs(result, outputs.set(), {arguments.ray_fan}, {arguments.no_detail});
       outputs.commit();
     });
     return kSuccess;
@@ -173,6 +176,10 @@ void add_adjust_command(CLI::App& app, Action& action) {
   add_factorization_option(*command, arguments->factorization);
   command->add_flag("--ray-fan", arguments->ray_fan,
                     "draw the ray fan (photo centre to point) in block_layout.svg");
+  command->add_option("--no-detail", arguments->no_detail,
+                      "leave the observation entries of GROUP (image.CAMERA, gps, imu, control; "
+                      "image: every camera) out of result.json; repeatable (residuals.csv keeps "
+                      "every observation)");
   command->callback(
       [&action, arguments] { action = [arguments] { return run_adjust(*arguments); }; });
 }

@@ -54,6 +54,13 @@ std::string key_text(const models::ObservationKey& key) {
 int explain_observation(const io::StoredExplanationInput& input, const models::Block& block,
                         const models::ObservationKey& key) {
   const auto stored = input.observations.find(key);
+  if (stored == input.observations.end() && !input.groups_left_out.empty())
+    throw models::InputError(
+        {input.file, 0},
+        fmt::format("no such observation in result.json, which leaves out the observations of {} "
+                    "(alidade adjust --no-detail): adjust without it to explain one of them",
+                    fmt::join(input.groups_left_out, ", ")),
+        key_text(key));
   if (stored == input.observations.end())
     throw models::InputError({input.file, 0}, "no such observation in result.json", key_text(key));
   const models::RebuiltAdjustment rebuilt = models::rebuild_adjustment(block, input.state);

@@ -4,4 +4,4 @@ add_library(alidade_models ${models_sources})
 add_library(alidade::models ALIAS alidade_models)
 target_include_directories(alidade_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                           $<INSTALL_INTERFACE:include/alidade>)
-target_link_libraries(alidade_models PUBLIC alidade::lsq PkgConfig::GeographicLib)
+target_link_libraries(alidade_models PUBLIC alidade::lsq PkgConfig::GeographicLib PRIVATE OpenMP::OpenMP_CXX)

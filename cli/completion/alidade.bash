@@ -27,7 +27,7 @@ _alidade() {
   esac
   local options="--help"
   case "${command}" in
-    adjust) options="--out --threads --factorization --help" ;;
+    adjust) options="--out --threads --factorization --ray-fan --no-detail --help" ;;
     simulate) options="--out --help" ;;
     test | compare) options="--alpha --help" ;;
     bal) options="--threads --iterations --correction-tolerance --covariance --factorization --help" ;;

@@ -1,6 +1,7 @@
 // The streaming JSON writer (see json_writer.hpp).
 #include "io/report/json_writer.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -114,8 +115,10 @@ void JsonWriter::value(double number) {
     emit("null");
     return;
   }
+  // The format compiled in (FMT_COMPILE): the same text as the run-time "{}",
+  // without parsing the format string for every number.
   char text[40];
-  char* end = fmt::format_to(text, "{}", number);
+  char* end = fmt::format_to(text, FMT_COMPILE("{}"), number);
   emit(std::string_view(text, end - text));
   // An integral double keeps a decimal point, so that it reads back as a double.
   if (std::string_view(text, end - text).find_first_of(".e") == std::string_view::npos) emit(".0");
@@ -124,7 +127,7 @@ void JsonWriter::value(double number) {
 void JsonWriter::integer(std::int64_t number) {
   before_value();
   char text[24];
-  char* end = fmt::format_to(text, "{}", number);
+  char* end = fmt::format_to(text, FMT_COMPILE("{}"), number);
   emit(std::string_view(text, end - text));
 }
 
@@ -139,8 +142,16 @@ void JsonWriter::null() {
 }
 
 void JsonWriter::value(const std::vector<double>& numbers) {
+  numbers_on_one_line(numbers.data(), numbers.size());
+}
+
+void JsonWriter::value(const models::ObservationRows<double>& numbers) {
+  numbers_on_one_line(numbers.data(), numbers.size());
+}
+
+void JsonWriter::numbers_on_one_line(const double* numbers, size_t count) {
   begin_array(Layout::one_line);
-  for (const double number : numbers) value(number);
+  for (size_t k = 0; k < count; ++k) value(numbers[k]);
   end_array();
 }
 

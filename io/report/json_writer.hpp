@@ -11,6 +11,8 @@
 // Misuse (a value where a key is due, unbalanced ends) throws std::logic_error.
 #pragma once
 
+#include "models/pipeline/observation_rows.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -45,7 +47,9 @@ class JsonWriter {
   void value(bool flag);
   void value(int number) { integer(number); }
   void value(std::int64_t number) { integer(number); }
+  // Arrays of numbers, on one line.
   void value(const std::vector<double>& numbers);
+  void value(const models::ObservationRows<double>& numbers);
   void value(const std::vector<std::string>& texts);
   // A whole subtree, laid out as the writer lays out its own values.
   void value(const nlohmann::ordered_json& tree);
@@ -74,6 +78,7 @@ class JsonWriter {
   }
   void flush();
   void integer(std::int64_t number);
+  void numbers_on_one_line(const double* numbers, size_t count);
   void write_string(std::string_view text);
   void before_value();
   void open(bool object, Layout layout);

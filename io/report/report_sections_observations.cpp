@@ -22,7 +22,7 @@ struct Component {
   double abs_w;
 };
 
-double at(const std::vector<double>& values, int i) {
+double at(const models::ObservationRows<double>& values, int i) {
   return i < static_cast<int>(values.size()) ? values[i] : std::nan("");
 }
 

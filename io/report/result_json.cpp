@@ -28,9 +28,42 @@ void write_global_test(JsonWriter& w, const models::AdjustmentResult& result) {
   w.end_object();
 }
 
-void write_groups(JsonWriter& w, const models::AdjustmentResult& result) {
+// Per group (index into result.groups) whether its detail is left out.
+std::vector<bool> groups_left_out(const models::AdjustmentResult& result,
+                                  const ResultJsonOptions& options) {
+  std::vector<bool> left_out(result.groups.size(), false);
+  for (std::size_t g = 0; g < result.groups.size(); ++g) {
+    const std::string& name = result.groups[g].name;
+    const std::string kind = name.substr(0, name.find('.'));
+    for (const std::string& named : options.no_detail)
+      if (named == name || named == kind) left_out[g] = true;
+  }
+  return left_out;
+}
+
+// Whether the observation's entry is written.
+bool listed(const models::ObservationResult& observation, const std::vector<bool>& left_out) {
+  const bool in_left_out_group = observation.group >= 0 &&
+                                 static_cast<std::size_t>(observation.group) < left_out.size() &&
+                                 left_out[static_cast<std::size_t>(observation.group)];
+  return !in_left_out_group || observation.rejected || observation.weight != 1;
+}
+
+// Per group the number of observation entries left out.
+std::vector<std::int64_t> entries_left_out(const models::AdjustmentResult& result,
+                                           const std::vector<bool>& left_out) {
+  std::vector<std::int64_t> count(result.groups.size(), 0);
+  for (const auto& observation : result.observations)
+    if (!listed(observation, left_out)) ++count[static_cast<std::size_t>(observation.group)];
+  return count;
+}
+
+void write_groups(JsonWriter& w, const models::AdjustmentResult& result,
+                  const std::vector<bool>& left_out) {
+  const std::vector<std::int64_t> not_written = entries_left_out(result, left_out);
   w.begin_array();
-  for (const auto& group : result.groups) {
+  for (std::size_t g = 0; g < result.groups.size(); ++g) {
+    const auto& group = result.groups[g];
     w.begin_object();
     w.member("name", group.name);
     w.member("count", group.count);
@@ -39,6 +72,7 @@ void write_groups(JsonWriter& w, const models::AdjustmentResult& result) {
     w.member("estimated_factor", group.estimated_factor);
     w.member("factor_kept", group.factor_kept);
     w.member("rms", group.rms);
+    if (left_out[g]) w.member("observations_left_out", not_written[g]);
     w.end_object();
   }
   w.end_array();
@@ -87,9 +121,11 @@ void write_observation_identity(JsonWriter& w, const Observation& observation) {
   w.end_array();
 }
 
-void write_observations(JsonWriter& w, const models::AdjustmentResult& result) {
+void write_observations(JsonWriter& w, const models::AdjustmentResult& result,
+                        const std::vector<bool>& left_out) {
   w.begin_array();
   for (const auto& observation : result.observations) {
+    if (!listed(observation, left_out)) continue;
     w.begin_object(Layout::one_line);
     write_observation_identity(w, observation);
     w.member("residual", observation.residual);
@@ -248,15 +284,17 @@ void write_production(JsonWriter& w, const models::AdjustmentResult& result) {
 
 }  // namespace
 
-void write_result_json(const models::AdjustmentResult& result, std::ostream& out) {
+void write_result_json(const models::AdjustmentResult& result, std::ostream& out,
+                       const ResultJsonOptions& options) {
+  const std::vector<bool> left_out = groups_left_out(result, options);
   JsonWriter w(out);
   w.begin_object();
   write_adjustment(w, result);
   w.key("global_test"), write_global_test(w, result);
-  w.key("groups"), write_groups(w, result);
+  w.key("groups"), write_groups(w, result, left_out);
   w.key("parameters"), write_parameters(w, result);
   w.key("correlations"), write_correlations(w, result);
-  w.key("observations"), write_observations(w, result);
+  w.key("observations"), write_observations(w, result, left_out);
   w.key("checkpoints"), write_checkpoints(w, result);
   w.key("rejections"), write_rejections(w, result);
   w.member("rejection_check", rejection_check_json(result));
@@ -268,9 +306,9 @@ void write_result_json(const models::AdjustmentResult& result, std::ostream& out
   w.end_object();
 }
 
-json result_json(const models::AdjustmentResult& result) {
+json result_json(const models::AdjustmentResult& result, const ResultJsonOptions& options) {
   std::stringstream text;
-  write_result_json(result, text);
+  write_result_json(result, text, options);
   return json::parse(text);
 }
 

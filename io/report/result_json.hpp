@@ -23,17 +23,31 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace alidade::io {
 
+// What result.json leaves out (docs/results.md, "Observation detail left
+// out"): the `observations` entries of the groups named in `no_detail`, by
+// group name (`image.CAMERA`, `gps`, `imu`, `control`) or by kind (`image`:
+// every image group). An observation that is rejected or down-weighted
+// (weight != 1) keeps its entry, so that the stored state of the adjustment
+// (`alidade explain`) stays complete; each group left out has
+// `observations_left_out`, the number of entries not written.
+struct ResultJsonOptions {
+  std::vector<std::string> no_detail;
+};
+
 // The document as a tree: write_result_json's text parsed back (for
 // callers that read it, such as tests; its size is the document's).
-nlohmann::ordered_json result_json(const models::AdjustmentResult& result);
+nlohmann::ordered_json result_json(const models::AdjustmentResult& result,
+                                   const ResultJsonOptions& options = {});
 
 // Writes the document as a stream, section by section, without building
 // it in memory (io/report/json_writer.hpp: indented by two spaces, the
 // entries of parameters, observations and robust.downweighted and every
 // array of numbers on one line).
-void write_result_json(const models::AdjustmentResult& result, std::ostream& out);
+void write_result_json(const models::AdjustmentResult& result, std::ostream& out,
+                       const ResultJsonOptions& options = {});
 
 }  // namespace alidade::io

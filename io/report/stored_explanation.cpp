@@ -73,13 +73,14 @@ void read_parameters(const json& document, const Reader& reader, StoredExplanati
   }
 }
 
-void read_groups(const json& document, const Reader& reader, models::AdjustedState& state) {
+void read_groups(const json& document, const Reader& reader, StoredExplanationInput& input) {
   const json& groups = reader.member(document, "groups", "");
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const std::string where = "groups[" + std::to_string(i) + "].";
     const std::string name = reader.text(reader.member(groups[i], "name", where), where + "name");
-    state.variance_factor[name] = reader.number(reader.member(groups[i], "variance_factor", where),
-                                                where + "variance_factor");
+    input.state.variance_factor[name] = reader.number(
+        reader.member(groups[i], "variance_factor", where), where + "variance_factor");
+    if (groups[i].contains("observations_left_out")) input.groups_left_out.push_back(name);
   }
 }
 
@@ -127,7 +128,7 @@ StoredExplanationInput read_explanation_input(const std::string& path) {
     reader.fail("the adjustment did not converge: there is nothing to explain");
   input.sigma0 = reader.number(reader.member(document, "sigma0", ""), "sigma0");
   read_parameters(document, reader, input);
-  read_groups(document, reader, input.state);
+  read_groups(document, reader, input);
   read_observations(document, reader, input);
   input.cofactors = read_stored_result(path);
   return input;

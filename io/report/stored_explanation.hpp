@@ -35,6 +35,10 @@ struct StoredExplanationInput {
   double sigma0 = 0;
   models::AdjustedState state;
   std::map<models::ObservationKey, StoredObservation> observations;
+  // Groups whose entries result.json left out (`observations_left_out`,
+  // `alidade adjust --no-detail`): their observations in the adjustment with
+  // weight 1, not rejected, and not in `observations`.
+  std::vector<std::string> groups_left_out;
   std::map<std::string, StoredParameter> parameters;
   StoredResult cofactors;  // the auxiliary cofactor matrix and its names
 };

@@ -9,10 +9,11 @@
 #include "lsq/statistics.hpp"
 #include "models/block.hpp"
 #include "models/checks/warning.hpp"
-#include "models/pipeline/rejection_check.hpp"
 #include "models/pipeline/a_priori_sigmas.hpp"
+#include "models/pipeline/observation_rows.hpp"
 #include "models/pipeline/point_residuals.hpp"
 #include "models/pipeline/precision_summary.hpp"
+#include "models/pipeline/rejection_check.hpp"
 #include "models/pipeline/run_record.hpp"
 #include "models/problem_builder.hpp"
 
@@ -44,13 +45,15 @@ struct CorrelationResult {
 
 struct ObservationResult {
   models::ObservationKind kind{};
-  int index = 0;                 // into the block's vector of its kind
-                                 // (models/observations/observation_kind.hpp)
-  std::string photo, point;      // IDs (empty where not applicable)
-  std::vector<int> components;   // per residual row its index in the kind's full set
-  std::vector<double> residual;  // v = computed - observed, SI
-  std::vector<double> sigma;     // a priori sigma incl. the group's variance factor, SI
-  std::vector<double> redundancy, w, tau, gross_error, mdb, external;
+  int index = 0;             // into the block's vector of its kind
+                             // (models/observations/observation_kind.hpp)
+  std::string photo, point;  // IDs (empty where not applicable)
+  int group = -1;            // into groups (its lsq group); -1 where not known
+  // Per residual row, held inline (models/pipeline/observation_rows.hpp):
+  ObservationRows<int> components;   // its index in the kind's full set
+  ObservationRows<double> residual;  // v = computed - observed, SI
+  ObservationRows<double> sigma;     // a priori sigma incl. the group's variance factor, SI
+  ObservationRows<double> redundancy, w, tau, gross_error, mdb, external;
   double block_test = 0;  // e^T R^-1 e, chi-square with residual.size() dof
   bool rejected = false;  // by data snooping: not in the adjustment, tested as prediction
   double weight = 1;      // robust weight factor in the final adjustment (P -> weight P)

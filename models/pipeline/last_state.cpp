@@ -20,6 +20,7 @@ ObservationResult last_observation(const BlockProblem& built, const Block& block
   ObservationResult observation;
   observation.kind = built.source[static_cast<std::size_t>(i)].kind;
   observation.index = built.source[static_cast<std::size_t>(i)].index;
+  observation.group = record.group;
   describe_source(block, built.source[static_cast<std::size_t>(i)], observation.photo,
                   observation.point);
   observation.components = describe(observation.kind).observed(block, observation.index);

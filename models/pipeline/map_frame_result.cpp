@@ -96,11 +96,11 @@ void convert_parameters(const MapFrame& map, const Block& cartesian, AdjustmentR
 // Signed per-component quantities J v, positive ones as sigmas.
 void convert_position_observation(const Eigen::Matrix3d& j, ObservationResult& o) {
   if (o.residual.size() != 3) return;
-  const auto signed_xyz = [&](std::vector<double>& v) {
+  const auto signed_xyz = [&](ObservationRows<double>& v) {
     const Eigen::Vector3d u = j * Eigen::Vector3d(v[0], v[1], v[2]);
     v = {u(0), u(1), u(2)};
   };
-  const auto sigma_xyz = [&](std::vector<double>& v) {
+  const auto sigma_xyz = [&](ObservationRows<double>& v) {
     const Eigen::Vector3d u = transformed_sigma(j, {v[0], v[1], v[2]});
     v = {u(0), u(1), u(2)};
   };

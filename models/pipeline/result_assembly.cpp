@@ -25,6 +25,32 @@ std::vector<bool> photo_or_point_blocks(const models::BlockProblem& built) {
   return marked;
 }
 
+// One reported block's parameters into parameters[first ...]; each block's
+// entries are independent of the others', so the blocks fill in parallel.
+void fill_block_parameters(const lsq::Problem& problem, const lsq::Covariance& covariance,
+                           const Eigen::VectorXd& given, double sigma0, lsq::BlockId b,
+                           bool is_auxiliary, ParameterResult* parameters) {
+  const Eigen::MatrixXd q = covariance.cofactor(b, b);
+  const auto values = problem.values(b);
+  for (int c = 0; c < problem.block_size(b); ++c) {
+    ParameterResult& parameter = parameters[c];
+    parameter.name = problem.component_name(b, c);
+    parameter.value = values[c];
+    parameter.given = given(problem.offset(b) + c);
+    parameter.difference = parameter.value - parameter.given;
+    parameter.auxiliary = is_auxiliary;
+    const auto state = problem.state(b, c);
+    parameter.state = state == lsq::ComponentState::free       ? "free"
+                      : state == lsq::ComponentState::weighted ? "weighted"
+                                                               : "fixed";
+    if (state != lsq::ComponentState::fixed) {
+      parameter.sigma = sigma0 * std::sqrt(std::max(q(c, c), 0.0));
+      if (is_auxiliary && parameter.sigma > 0)
+        parameter.t_value = parameter.difference / parameter.sigma;
+    }
+  }
+}
+
 }  // namespace
 
 void describe_source(const models::Block& block, const models::ObservationSource& source,
@@ -39,33 +65,28 @@ void describe_source(const models::Block& block, const models::ObservationSource
 void fill_parameters(const models::BlockProblem& built, const lsq::Covariance& covariance,
                      const Eigen::VectorXd& given, double sigma0, AdjustmentResult& result) {
   const lsq::Problem& problem = built.problem;
-  std::vector<lsq::BlockId> auxiliary;
   const std::vector<bool> photo_or_point = photo_or_point_blocks(built);
+  // The reported blocks in order, each with the index of its first entry.
+  std::vector<lsq::BlockId> reported;
+  std::vector<std::size_t> first;
+  std::size_t count = result.parameters.size();
   for (lsq::BlockId b = 0; b < problem.block_count(); ++b) {
     if (!built.reported[b]) continue;
-    const bool is_auxiliary = !photo_or_point[b];
-    const Eigen::MatrixXd q = covariance.cofactor(b, b);
-    const auto values = problem.values(b);
-    for (int c = 0; c < problem.block_size(b); ++c) {
-      ParameterResult parameter;
-      parameter.name = problem.component_name(b, c);
-      parameter.value = values[c];
-      parameter.given = given(problem.offset(b) + c);
-      parameter.difference = parameter.value - parameter.given;
-      parameter.auxiliary = is_auxiliary;
-      const auto state = problem.state(b, c);
-      parameter.state = state == lsq::ComponentState::free       ? "free"
-                        : state == lsq::ComponentState::weighted ? "weighted"
-                                                                 : "fixed";
-      if (state != lsq::ComponentState::fixed) {
-        parameter.sigma = sigma0 * std::sqrt(std::max(q(c, c), 0.0));
-        if (is_auxiliary && parameter.sigma > 0)
-          parameter.t_value = parameter.difference / parameter.sigma;
-      }
-      result.parameters.push_back(std::move(parameter));
-    }
-    if (is_auxiliary && !problem.is_block_fixed(b)) auxiliary.push_back(b);
+    reported.push_back(b);
+    first.push_back(count);
+    count += static_cast<std::size_t>(problem.block_size(b));
   }
+  result.parameters.resize(count);
+  const auto blocks = static_cast<std::int64_t>(reported.size());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::int64_t k = 0; k < blocks; ++k) {
+    const lsq::BlockId b = reported[k];
+    fill_block_parameters(problem, covariance, given, sigma0, b, !photo_or_point[b],
+                          result.parameters.data() + first[k]);
+  }
+  std::vector<lsq::BlockId> auxiliary;
+  for (const lsq::BlockId b : reported)
+    if (!photo_or_point[b] && !problem.is_block_fixed(b)) auxiliary.push_back(b);
 
   // Auxiliary cofactor matrix over the non-fixed components (complete: the
   // auxiliary blocks keep joint cofactors, problem_builder), and correlations.
@@ -144,41 +165,49 @@ void fill_block_tests(const lsq::Problem& problem, const Eigen::VectorXd& given,
   }
 }
 
+// Observation i's record; the records are independent of each other, so
+// they fill in parallel.
+void fill_observation(const models::BlockProblem& built, const models::Block& block,
+                      const lsq::Reliability& r, const std::vector<double>& weight,
+                      lsq::ObservationId i, ObservationResult& observation) {
+  const lsq::Problem& problem = built.problem;
+  const auto& record = problem.observation(i);
+  observation.kind = built.source[i].kind;
+  observation.index = built.source[i].index;
+  observation.group = record.group;
+  describe_source(block, built.source[i], observation.photo, observation.point);
+  observation.components = describe(observation.kind).observed(block, observation.index);
+  const auto covariance = problem.covariance(i);
+  const double factor = problem.variance_factor(record.group);
+  const int m = problem.residual_size(i);
+  const auto rows = [&](const auto& all, ObservationRows<double>& out) {
+    const auto* first = all.data() + r.first[i];
+    out.assign(first, first + m);
+  };
+  rows(r.residual, observation.residual);
+  observation.sigma.resize(m);
+  for (int c = 0; c < m; ++c) observation.sigma[c] = std::sqrt(covariance(c, c) * factor);
+  rows(r.redundancy, observation.redundancy);
+  rows(r.w, observation.w);
+  rows(r.tau, observation.tau);
+  rows(r.gross_error, observation.gross_error);
+  rows(r.mdb, observation.mdb);
+  rows(r.external, observation.external);
+  observation.block_test = r.block_test[i];
+  observation.rejected = !record.active;
+  observation.weight = weight[i];
+}
+
 void fill_observations(const models::BlockProblem& built, const models::Block& block,
                        const lsq::Reliability& r, const std::vector<double>& weight,
                        AdjustmentResult& result) {
-  const lsq::Problem& problem = built.problem;
-  result.observations.reserve(result.observations.size() + problem.observation_count());
-  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
-    const auto& record = problem.observation(i);
-    ObservationResult observation;
-    observation.kind = built.source[i].kind;
-    observation.index = built.source[i].index;
-    describe_source(block, built.source[i], observation.photo, observation.point);
-    observation.components = describe(observation.kind).observed(block, observation.index);
-    const auto covariance = problem.covariance(i);
-    const double factor = problem.variance_factor(record.group);
-    const int m = problem.residual_size(i);
-    for (auto* v :
-         {&observation.residual, &observation.sigma, &observation.redundancy, &observation.w,
-          &observation.tau, &observation.gross_error, &observation.mdb, &observation.external})
-      v->reserve(m);  // one allocation each
-    for (int c = 0; c < m; ++c) {
-      const auto k = r.first[i] + c;
-      observation.residual.push_back(r.residual[k]);
-      observation.sigma.push_back(std::sqrt(covariance(c, c) * factor));
-      observation.redundancy.push_back(r.redundancy[k]);
-      observation.w.push_back(r.w[k]);
-      observation.tau.push_back(r.tau[k]);
-      observation.gross_error.push_back(r.gross_error[k]);
-      observation.mdb.push_back(r.mdb[k]);
-      observation.external.push_back(r.external[k]);
-    }
-    observation.block_test = r.block_test[i];
-    observation.rejected = !record.active;
-    observation.weight = weight[i];
-    result.observations.push_back(std::move(observation));
-  }
+  const std::size_t first = result.observations.size();
+  const std::int64_t count = built.problem.observation_count();
+  result.observations.resize(first + static_cast<std::size_t>(count));
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::int64_t i = 0; i < count; ++i)
+    fill_observation(built, block, r, weight, static_cast<lsq::ObservationId>(i),
+                     result.observations[first + static_cast<std::size_t>(i)]);
 }
 
 // RMS per component of the full set of the group's kind (a gps group may mix

@@ -17,6 +17,7 @@
 #include <catch2/catch.hpp>
 
 #include <limits>
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -54,7 +55,7 @@ json parameters_json(const models::AdjustmentResult& result) {
 }
 
 // Names of the residual rows: "x", "y"; "X", "Y", "Z"; "roll", ... (observed only).
-json component_names(models::ObservationKind kind, const std::vector<int>& components) {
+json component_names(models::ObservationKind kind, std::span<const int> components) {
   const models::ObservationKindInfo& info = models::describe(kind);
   json names = json::array();
   for (const int c : components) names.push_back(info.component_name(c));
@@ -74,12 +75,12 @@ json observations_json(const models::AdjustmentResult& result) {
   json observations = json::array();
   for (const auto& observation : result.observations) {
     json entry = observation_identity(observation);
-    entry.update({{"residual", observation.residual},
-                  {"sigma", observation.sigma},
-                  {"redundancy", observation.redundancy},
-                  {"w", observation.w},
-                  {"tau", observation.tau},
-                  {"mdb", observation.mdb},
+    entry.update({{"residual", observation.residual.to_vector()},
+                  {"sigma", observation.sigma.to_vector()},
+                  {"redundancy", observation.redundancy.to_vector()},
+                  {"w", observation.w.to_vector()},
+                  {"tau", observation.tau.to_vector()},
+                  {"mdb", observation.mdb.to_vector()},
                   {"block_test", observation.block_test},
                   {"rejected", observation.rejected},
                   {"weight", observation.weight}});
@@ -187,34 +188,34 @@ json reference_result_json(const models::AdjustmentResult& result) {
     correlations.push_back({{"a", correlation.a}, {"b", correlation.b}, {"rho", correlation.rho}});
   const auto& test = result.global_test;
   json document = {{"format", "alidade-result/1"},
-          {"method", result.method},
-          {"project", result.project},
-          {"calibration", calibration_json(result.block)},
-          {"title", result.title},
-          {"converged", result.summary.converged()},
-          {"termination", lsq::termination_name(result.summary.termination)},
-          {"message", result.summary.message},
-          {"warnings", io::warnings_json(result)},
-          {"iterations", result.summary.iterations},
-          {"sigma0", result.summary.sigma0},
-          {"redundancy", result.summary.redundancy},
-          {"datum", {{"kind", result.datum}, {"detail", result.datum_detail}}},
-          {"global_test",
-           {{"statistic", test.statistic},
-            {"lower", test.lower},
-            {"upper", test.upper},
-            {"passed", test.passed}}},
-          {"groups", groups_json(result)},
-          {"parameters", parameters_json(result)},
-          {"correlations", std::move(correlations)},
-          {"observations", observations_json(result)},
-          {"checkpoints", checkpoints_json(result)},
-          {"rejections", rejections_json(result)},
-          {"rejection_check", io::rejection_check_json(result)},
-          {"robust", robust_json(result)},
-          {"variance_components", variance_components_json(result)},
-          {"tests", tests_json(result)},
-          {"auxiliary_cofactors", cofactors_json(result)}};
+                   {"method", result.method},
+                   {"project", result.project},
+                   {"calibration", calibration_json(result.block)},
+                   {"title", result.title},
+                   {"converged", result.summary.converged()},
+                   {"termination", lsq::termination_name(result.summary.termination)},
+                   {"message", result.summary.message},
+                   {"warnings", io::warnings_json(result)},
+                   {"iterations", result.summary.iterations},
+                   {"sigma0", result.summary.sigma0},
+                   {"redundancy", result.summary.redundancy},
+                   {"datum", {{"kind", result.datum}, {"detail", result.datum_detail}}},
+                   {"global_test",
+                    {{"statistic", test.statistic},
+                     {"lower", test.lower},
+                     {"upper", test.upper},
+                     {"passed", test.passed}}},
+                   {"groups", groups_json(result)},
+                   {"parameters", parameters_json(result)},
+                   {"correlations", std::move(correlations)},
+                   {"observations", observations_json(result)},
+                   {"checkpoints", checkpoints_json(result)},
+                   {"rejections", rejections_json(result)},
+                   {"rejection_check", io::rejection_check_json(result)},
+                   {"robust", robust_json(result)},
+                   {"variance_components", variance_components_json(result)},
+                   {"tests", tests_json(result)},
+                   {"auxiliary_cofactors", cofactors_json(result)}};
   io::add_production_keys(result, document);
   return document;
 }
