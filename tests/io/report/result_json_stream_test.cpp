@@ -16,10 +16,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace alidade;
 
@@ -295,4 +298,77 @@ TEST_CASE("the streamed result.json of an adjusted block equals its document tre
   REQUIRE(result.summary.converged());
   REQUIRE(result.observations.size() > 100);
   CHECK(streamed(result).dump() == reference_result_json(result).dump());
+}
+
+namespace {
+
+// The entries of `full` (every observation listed) that --no-detail on the
+// groups named `left_out` keeps: those of other groups, the rejected and the
+// down-weighted ones.
+json kept_entries(const json& full, const std::vector<std::string>& left_out_kinds) {
+  json kept = json::array();
+  for (const json& entry : full["observations"]) {
+    const std::string kind = entry["kind"].get<std::string>();
+    const bool in_left_out =
+        std::find(left_out_kinds.begin(), left_out_kinds.end(), kind) != left_out_kinds.end();
+    if (!in_left_out || entry["rejected"].get<bool>() || entry["weight"].get<double>() != 1)
+      kept.push_back(entry);
+  }
+  return kept;
+}
+
+models::AdjustmentResult adjusted_small_block() {
+  models::SimulationSpec spec;
+  spec.flights.front().strips = 2;
+  spec.flights.front().photos_per_strip = 5;
+  models::AdjustOptions options;
+  options.project = "small.adj";
+  options.threads = 1;
+  return models::adjust_block(models::simulate(spec).block, options);
+}
+
+}  // namespace
+
+TEST_CASE("each observation record names the group of its kind", "[io][result_json]") {
+  const models::AdjustmentResult result = adjusted_small_block();
+  REQUIRE(result.summary.converged());
+  for (const auto& observation : result.observations) {
+    REQUIRE(observation.group >= 0);
+    REQUIRE(static_cast<std::size_t>(observation.group) < result.groups.size());
+    const std::string& group = result.groups[static_cast<std::size_t>(observation.group)].name;
+    CHECK(group.rfind(models::describe(observation.kind).group, 0) == 0);
+  }
+}
+
+TEST_CASE("result.json without a group's observation detail lists the rest unchanged",
+          "[io][result_json]") {
+  models::AdjustmentResult result = adjusted_small_block();
+  REQUIRE(result.summary.converged());
+  // One down-weighted and one rejected image observation: both stay listed.
+  result.observations[3].weight = 0.5;
+  result.observations[7].rejected = true;
+  const json full = streamed(result);
+  for (const std::vector<std::string>& named :
+       {std::vector<std::string>{"image"}, std::vector<std::string>{"gps", "imu"}}) {
+    std::stringstream text;
+    io::write_result_json(result, text, {named});
+    json short_document = json::parse(text);
+    const json kept = kept_entries(full, named);
+    CHECK(short_document["observations"] == kept);
+    CHECK(short_document["observations"].size() < full["observations"].size());
+    // Each group left out counts its entries not written; every other key as in the full file.
+    std::int64_t left_out = 0;
+    for (json& group : short_document["groups"]) {
+      const std::string name = group["name"].get<std::string>();
+      const std::string kind = name.substr(0, name.find('.'));
+      const bool named_group = std::find(named.begin(), named.end(), kind) != named.end();
+      CHECK(group.contains("observations_left_out") == named_group);
+      if (!named_group) continue;
+      left_out += group["observations_left_out"].get<std::int64_t>();
+      group.erase("observations_left_out");
+    }
+    CHECK(left_out == static_cast<std::int64_t>(full["observations"].size() - kept.size()));
+    short_document["observations"] = full["observations"];
+    CHECK(short_document.dump() == full.dump());
+  }
 }
