@@ -248,6 +248,23 @@ set_tests_properties("cli: explain rejects an unknown observation" PROPERTIES
   FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "result.json: no such observation in result.json.*rejected")
 
+# adjust --no-detail image: result.json without the image entries (every
+# residuals.csv line kept); explain still explains a GPS observation from it
+# and names the group left out when asked about an image observation.
+set(no_detail_dir "${CMAKE_CURRENT_BINARY_DIR}/no-detail.out")
+add_test(NAME "cli: adjust --no-detail image leaves the image entries out of result.json"
+         COMMAND sh -c "\"$0\" adjust \"$1\" --out \"$2\" --threads 2 --no-detail image > /dev/null 2>&1 || exit 9
+           grep -c '{\"kind\":\"image\"' \"$2/result.json\"; grep -c '^image,' \"$2/residuals.csv\"
+           \"$0\" explain \"$2/result.json\" gps f1s1_01 | grep -c 'design-matrix row'
+           \"$0\" explain \"$2/result.json\" image f2s1_01 t27 2>&1; echo \"exit status $?\""
+                 $<TARGET_FILE:alidade> "${PROJECT_SOURCE_DIR}/examples/calibration/calibration.adj"
+                 "${no_detail_dir}")
+# 0 image entries in result.json, 3940 image rows (1970 image observations,
+# x and y) in residuals.csv, the GPS observation explained.
+set_tests_properties("cli: adjust --no-detail image leaves the image entries out of result.json"
+  PROPERTIES PASS_REGULAR_EXPRESSION
+  "^0\n3940\n1\n.*leaves out the observations of image\\.cam.*exit status 1")
+
 # The course (docs/course): every command a chapter quotes in a ```console
 # block is run, and the lines it quotes must still be printed
 # (tests/cli/course_examples.py says how).
