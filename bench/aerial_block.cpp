@@ -33,6 +33,7 @@
 int main(int argc, char** argv) {
   using namespace alidade;
   lsq::keep_freed_memory();  // as the alidade command does
+  lsq::set_blas_threads(1);  // likewise
   const auto command_line = bench::parse_aerial_command_line(
       argc, argv, {"--reliability"}, {"--factorization", "--start-lambda"},
       "[--reliability] [--factorization tree|cholmod] "

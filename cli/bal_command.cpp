@@ -31,13 +31,16 @@ struct BalArguments {
 
 int run_bal(const BalArguments& arguments) {
   const int threads = thread_count("bal", arguments.threads);
+  const auto read_start = std::chrono::steady_clock::now();
   io::BalProblem bal;
   const auto read = [&] {
-    bal = io::read_bal_file(arguments.file);
+    bal = io::read_bal_file(arguments.file, threads);
     return kSuccess;
   };
   if (const int status = run_guarded("bal", read); status != kSuccess) return status;
   lsq::Problem problem = io::make_bal_problem(bal);
+  const double read_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - read_start).count();
   lsq::SolverOptions options = io::bal_solver_options();
   options.threads = threads;
   options.factorization = arguments.factorization;
@@ -59,8 +62,10 @@ int run_bal(const BalArguments& arguments) {
   const lsq::SolverSummary summary = adjustment.solve();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("initial cost: {:.10e}\nfinal cost: {:.10e}\niterations: {}\ntime: {:.3f} s\n",
-             summary.initial_vtpv / 2, summary.final_vtpv / 2, summary.iterations, seconds);
+  fmt::print(
+      "initial cost: {:.10e}\nfinal cost: {:.10e}\niterations: {}\ntime: {:.3f} s\nread time: "
+      "{:.3f} s\n",
+      summary.initial_vtpv / 2, summary.final_vtpv / 2, summary.iterations, seconds, read_seconds);
   if (!summary.converged()) {
     fmt::print(stderr, "alidade bal: {}\n", summary.message);
     return kNotSolved;

@@ -7,6 +7,7 @@
 #include "cli/usage_error.hpp"
 #include "cli/version.hpp"
 #include "lsq/memory_policy.hpp"
+#include "lsq/thread_policy.hpp"
 
 #include <iostream>
 #include <string>
@@ -14,6 +15,7 @@
 int main(int argc, char** argv) {
   alidade::cli::handle_interrupts();
   alidade::lsq::keep_freed_memory();
+  alidade::lsq::set_blas_threads(1);
   CLI::App app{"alidade: sparse least-squares adjustment for photogrammetry and geodesy",
                "alidade"};
   app.set_version_flag("--version", std::string("alidade ") + alidade::cli::kVersion);

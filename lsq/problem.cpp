@@ -3,6 +3,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -77,13 +78,11 @@ ModelId Problem::add_model(std::shared_ptr<const ObservationModel> model) {
   return static_cast<ModelId>(models_.size() - 1);
 }
 
-ObservationId Problem::add_observation(ModelId model, std::span<const BlockId> blocks,
-                                       std::span<const double> data,
-                                       const Eigen::Ref<const Eigen::MatrixXd>& covariance,
-                                       GroupId group) {
-  const ObservationModel& m = *models_.at(model);
+// The checks every observation passes: its blocks' number and sizes, at most
+// one eliminated block, its data size and its group.
+void Problem::check_observation(const ObservationModel& m, std::span<const BlockId> blocks,
+                                std::span<const double> data, GroupId group) const {
   const auto sizes = m.block_sizes();
-  const int n = m.residual_size();
   if (blocks.size() != sizes.size())
     throw std::invalid_argument("add_observation: wrong number of blocks for " + m.kind());
   int eliminated = 0;
@@ -97,18 +96,15 @@ ObservationId Problem::add_observation(ModelId model, std::span<const BlockId> b
     throw std::invalid_argument("add_observation: touches more than one eliminated block");
   if (static_cast<int>(data.size()) != m.data_size())
     throw std::invalid_argument("add_observation: wrong data size for " + m.kind());
-  if (covariance.rows() != n || covariance.cols() != n)
-    throw std::invalid_argument("add_observation: covariance has the wrong size for " + m.kind());
   if (group < 0 || group >= group_count())
     throw std::invalid_argument("add_observation: unknown group");
+}
 
-  const Eigen::MatrixXd sym = 0.5 * (covariance + covariance.transpose());
-  Eigen::LLT<Eigen::MatrixXd> llt(sym);
-  if (llt.info() != Eigen::Success || !sym.allFinite())
-    throw std::invalid_argument("add_observation: covariance is not positive definite");
-  const Eigen::MatrixXd whitening =
-      llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));  // W = L^-1, W^T W = Sigma^-1
-
+// Appends a checked observation with its m x m covariance and whitening
+// (column-major).
+ObservationId Problem::store_observation(ModelId model, std::span<const BlockId> blocks,
+                                         std::span<const double> data, const double* covariance,
+                                         const double* whitening, int m, GroupId group) {
   ObservationRecord record;
   record.model = model;
   record.group = group;
@@ -117,22 +113,58 @@ ObservationId Problem::add_observation(ModelId model, std::span<const BlockId> b
   record.weight_offset = static_cast<std::int64_t>(covariance_.size());
   observation_block_ids_.insert(observation_block_ids_.end(), blocks.begin(), blocks.end());
   observation_data_.insert(observation_data_.end(), data.begin(), data.end());
-  covariance_.insert(covariance_.end(), sym.data(), sym.data() + n * n);
-  whitening_.insert(whitening_.end(), whitening.data(), whitening.data() + n * n);
+  covariance_.insert(covariance_.end(), covariance, covariance + m * m);
+  whitening_.insert(whitening_.end(), whitening, whitening + m * m);
   observations_.push_back(record);
   return static_cast<ObservationId>(observations_.size() - 1);
 }
 
+ObservationId Problem::add_observation(ModelId model, std::span<const BlockId> blocks,
+                                       std::span<const double> data,
+                                       const Eigen::Ref<const Eigen::MatrixXd>& covariance,
+                                       GroupId group) {
+  const ObservationModel& m = *models_.at(model);
+  check_observation(m, blocks, data, group);
+  const int n = m.residual_size();
+  if (covariance.rows() != n || covariance.cols() != n)
+    throw std::invalid_argument("add_observation: covariance has the wrong size for " + m.kind());
+  const Eigen::MatrixXd sym = 0.5 * (covariance + covariance.transpose());
+  Eigen::LLT<Eigen::MatrixXd> llt(sym);
+  if (llt.info() != Eigen::Success || !sym.allFinite())
+    throw std::invalid_argument("add_observation: covariance is not positive definite");
+  const Eigen::MatrixXd whitening =
+      llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));  // W = L^-1, W^T W = Sigma^-1
+  return store_observation(model, blocks, data, sym.data(), whitening.data(), n, group);
+}
+
+// The diagonal case of add_observation without its dense algebra:
+// Sigma = diag(sigma^2), W = diag(1 / sqrt(sigma^2)) (the Cholesky factor's
+// inverse as add_observation computes it, to the last bit).
 ObservationId Problem::add_observation_sigmas(ModelId model, std::span<const BlockId> blocks,
                                               std::span<const double> data,
                                               std::span<const double> sigmas, GroupId group) {
-  Eigen::VectorXd s(static_cast<Eigen::Index>(sigmas.size()));
-  for (size_t k = 0; k < sigmas.size(); ++k) {
+  const ObservationModel& m = *models_.at(model);
+  check_observation(m, blocks, data, group);
+  const int n = m.residual_size();
+  if (static_cast<int>(sigmas.size()) != n)
+    throw std::invalid_argument("add_observation: covariance has the wrong size for " + m.kind());
+  constexpr int kStackSize = 6;  // image, GPS and IMU observations: 2 or 3 components
+  std::vector<double> heap;
+  double stack[2 * kStackSize * kStackSize];
+  double* covariance = stack;
+  if (n > kStackSize) {
+    heap.resize(2 * static_cast<size_t>(n) * n);
+    covariance = heap.data();
+  }
+  double* whitening = covariance + n * n;
+  std::fill(covariance, covariance + 2 * n * n, 0.0);
+  for (int k = 0; k < n; ++k) {
     if (!(sigmas[k] > 0) || !std::isfinite(sigmas[k]))
       throw std::invalid_argument("add_observation_sigmas: sigma must be positive and finite");
-    s[static_cast<Eigen::Index>(k)] = sigmas[k] * sigmas[k];
+    covariance[k * n + k] = sigmas[k] * sigmas[k];
+    whitening[k * n + k] = 1.0 / std::sqrt(covariance[k * n + k]);
   }
-  return add_observation(model, blocks, data, s.asDiagonal().toDenseMatrix(), group);
+  return store_observation(model, blocks, data, covariance, whitening, n, group);
 }
 
 std::span<const BlockId> Problem::observation_blocks(ObservationId i) const {

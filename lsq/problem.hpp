@@ -149,6 +149,12 @@ class Problem {
                 double* const* jacobians) const;
 
  private:
+  void check_observation(const ObservationModel& m, std::span<const BlockId> blocks,
+                         std::span<const double> data, GroupId group) const;
+  ObservationId store_observation(ModelId model, std::span<const BlockId> blocks,
+                                  std::span<const double> data, const double* covariance,
+                                  const double* whitening, int m, GroupId group);
+
   // blocks
   std::vector<std::string> block_name_;
   std::vector<std::shared_ptr<const std::vector<std::string>>> components_;

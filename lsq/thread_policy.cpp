@@ -5,6 +5,10 @@
 
 #include <algorithm>
 
+// OpenBLAS's thread control, where OpenBLAS is the BLAS loaded.
+extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
+extern "C" int blas_thread_shutdown_(void) __attribute__((weak));
+
 namespace alidade::lsq {
 
 int use_threads(int requested) {
@@ -12,6 +16,11 @@ int use_threads(int requested) {
   const int threads = requested > 0 ? std::min(requested, processors) : processors;
   omp_set_num_threads(threads);
   return threads;
+}
+
+void set_blas_threads(int threads) {
+  if (openblas_set_num_threads != nullptr) openblas_set_num_threads(threads);
+  if (threads == 1 && blas_thread_shutdown_ != nullptr) blas_thread_shutdown_();
 }
 
 }  // namespace alidade::lsq

@@ -1,10 +1,9 @@
 // BAL reader and problem builder (see bal_file.hpp).
 #include "io/formats/bal_file.hpp"
+#include "io/formats/bzip2_decompression.hpp"
 
 #include "models/input_error.hpp"
 #include "models/observations/bal_camera_observation.hpp"
-
-#include <bzlib.h>
 
 #include <charconv>
 #include <cmath>
@@ -24,39 +23,22 @@ class Tokens {
 
   SourceLocation here() const { return {file_, line_}; }
 
-  std::string_view next(const char* what) {
-    while (pos_ < text_.size() && is_space(text_[pos_])) {
-      if (text_[pos_] == '\n') ++line_;
-      ++pos_;
-    }
-    if (pos_ == text_.size())  // at the end of the text: name the line of the last token
-      throw InputError({file_, last_token_line_}, std::string("missing ") + what);
-    last_token_line_ = line_;
-    const size_t start = pos_;
-    while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
-    return text_.substr(start, pos_ - start);
-  }
-
   double number(const char* what) {
-    const std::string_view t = next(what);
     double value = 0;
-    const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
-    if (error != std::errc() || end != t.data() + t.size() || !std::isfinite(value))
-      throw InputError(here(), std::string("expected a finite number for ") + what, std::string(t));
+    if (!parse_next(what, value) || !std::isfinite(value))
+      throw InputError(here(), std::string("expected a finite number for ") + what, last_token());
     return value;
   }
 
   int index(const char* what, int lower, int upper_exclusive) {
-    const std::string_view t = next(what);
     long value = 0;
-    const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
-    if (error != std::errc() || end != t.data() + t.size())
-      throw InputError(here(), std::string("expected an integer for ") + what, std::string(t));
+    if (!parse_next(what, value))
+      throw InputError(here(), std::string("expected an integer for ") + what, last_token());
     if (value < lower || value >= upper_exclusive)
       throw InputError(here(),
                        std::string(what) + " out of range [" + std::to_string(lower) + ", " +
                            std::to_string(upper_exclusive) + ")",
-                       std::string(t));
+                       last_token());
     return static_cast<int>(value);
   }
 
@@ -73,42 +55,46 @@ class Tokens {
 
  private:
   static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+  // To the next token; an error naming `what` at the end of the text.
+  void skip_space(const char* what) {
+    while (pos_ < text_.size() && is_space(text_[pos_])) {
+      if (text_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+    if (pos_ == text_.size())  // at the end of the text: name the line of the last token
+      throw InputError({file_, last_token_line_}, std::string("missing ") + what);
+    last_token_line_ = line_;
+  }
+
+  // The next token into `value` when std::from_chars reads all of it (the
+  // position then after it; else unchanged, at the token).
+  template <class T>
+  bool parse_next(const char* what, T& value) {
+    skip_space(what);
+    token_start_ = pos_;
+    const char* begin = text_.data() + pos_;
+    const char* end = text_.data() + text_.size();
+    const auto [stop, error] = std::from_chars(begin, end, value);
+    if (error != std::errc() || (stop != end && !is_space(*stop))) return false;
+    pos_ += static_cast<size_t>(stop - begin);
+    return true;
+  }
+
+  // The text of the token parse_next read last, for messages.
+  std::string last_token() const {
+    size_t end = token_start_;
+    while (end < text_.size() && !is_space(text_[end])) ++end;
+    return std::string(text_.substr(token_start_, end - token_start_));
+  }
+
   std::string_view text_;
   const std::string& file_;
   size_t pos_ = 0;
+  size_t token_start_ = 0;
   int line_ = 1;
   int last_token_line_ = 1;
 };
-
-// The whole decompressed content of a bzip2 file (all concatenated streams).
-std::string decompress_bzip2(std::FILE* in, const std::string& file) {
-  std::string text;
-  std::vector<char> unused;
-  char buffer[1 << 16];
-  for (;;) {
-    int error = BZ_OK;
-    BZFILE* bz = BZ2_bzReadOpen(&error, in, 0, 0, unused.data(), static_cast<int>(unused.size()));
-    if (error != BZ_OK) throw InputError({file, 0}, "cannot read the bzip2 stream");
-    while (error == BZ_OK) {
-      const int n = BZ2_bzRead(&error, bz, buffer, sizeof buffer);
-      if (error == BZ_OK || error == BZ_STREAM_END) text.append(buffer, n);
-    }
-    if (error != BZ_STREAM_END) {
-      BZ2_bzReadClose(&error, bz);
-      throw InputError({file, 0}, "corrupt or truncated bzip2 data");
-    }
-    void* rest = nullptr;
-    int rest_size = 0;
-    BZ2_bzReadGetUnused(&error, bz, &rest, &rest_size);
-    unused.assign(static_cast<char*>(rest), static_cast<char*>(rest) + rest_size);
-    BZ2_bzReadClose(&error, bz);
-    if (unused.empty()) {
-      const int c = std::fgetc(in);
-      if (c == EOF) return text;
-      unused.push_back(static_cast<char>(c));
-    }
-  }
-}
 
 // Minimal constraints of the datum (see make_bal_problem in bal_file.hpp).
 void hold_datum(const BalProblem& bal, const std::vector<lsq::BlockId>& cameras,
@@ -164,24 +150,20 @@ BalProblem parse_bal(std::string_view text, const std::string& file) {
   return bal;
 }
 
-BalProblem read_bal_file(const std::filesystem::path& path) {
+BalProblem read_bal_file(const std::filesystem::path& path, int threads) {
   const std::string file = path.string();
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(file.c_str(), "rb"), &std::fclose);
   if (!in) throw InputError({file, 0}, "cannot open the file");
-  char magic[3] = {};
-  const bool bzip2 = std::fread(magic, 1, 3, in.get()) == 3 && magic[0] == 'B' && magic[1] == 'Z' &&
-                     magic[2] == 'h';
-  std::rewind(in.get());
-  std::string text;
-  if (bzip2) {
-    text = decompress_bzip2(in.get(), file);
-  } else {
-    char buffer[1 << 16];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, in.get())) > 0) text.append(buffer, n);
-    if (std::ferror(in.get())) throw InputError({file, 0}, "cannot read the file");
-  }
-  return parse_bal(text, file);
+  std::vector<unsigned char> bytes;
+  unsigned char buffer[1 << 16];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, in.get())) > 0)
+    bytes.insert(bytes.end(), buffer, buffer + n);
+  if (std::ferror(in.get())) throw InputError({file, 0}, "cannot read the file");
+  if (!is_bzip2(bytes))
+    return parse_bal(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                     file);
+  return parse_bal(decompress_bzip2(bytes, file, threads), file);
 }
 
 lsq::Problem make_bal_problem(const BalProblem& bal) {

@@ -37,7 +37,9 @@ struct BalProblem {
 
 // `file` names the source in error messages.
 BalProblem parse_bal(std::string_view text, const std::string& file);
-BalProblem read_bal_file(const std::filesystem::path& path);
+// A plain or bzip2-compressed file (by its first bytes, "BZh"), decompressed
+// on `threads` threads (bzip2_decompression.hpp).
+BalProblem read_bal_file(const std::filesystem::path& path, int threads = 1);
 
 // The adjustment problem: block "camera.I" (w, t, f, k1, k2) per camera,
 // reduced; block "point.J" (X, Y, Z) per point, eliminated (Schur

@@ -18,6 +18,7 @@
 #include "lsq/detail/linear_solver.hpp"
 #include "lsq/detail/selected_inverse.hpp"
 #include "lsq/huge_pages.hpp"
+#include "lsq/thread_policy.hpp"
 
 #include <cholmod.h>
 
@@ -27,10 +28,6 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
-
-// OpenBLAS, when it is the BLAS under CHOLMOD, lets the thread count be set;
-// declared weak so that another BLAS links too.
-extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
 
 namespace alidade::lsq {
 namespace {
@@ -85,9 +82,7 @@ class BlasThreads {
   ~BlasThreads() { set(1); }
   BlasThreads(const BlasThreads&) = delete;
   BlasThreads& operator=(const BlasThreads&) = delete;
-  static void set(int threads) {
-    if (openblas_set_num_threads != nullptr) openblas_set_num_threads(threads);
-  }
+  static void set(int threads) { set_blas_threads(threads); }
 };
 
 class CholmodSolver final : public LinearSolver {
