@@ -68,13 +68,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   alidade::lsq::Problem problem;
+  const auto read_start = std::chrono::steady_clock::now();
   try {
-    problem = alidade::io::make_bal_problem(alidade::io::read_bal_file(file));
+    // The same reader as `alidade bal`, on as many threads.
+    problem = alidade::io::make_bal_problem(alidade::io::read_bal_file(file, threads));
   } catch (const alidade::models::InputError& e) {
     fmt::print(stderr, "ERROR: {}\n", e.what());
     return 1;
   }
 
+  const double read_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - read_start).count();
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   problem_options.manifold_ownership = ceres::TAKE_OWNERSHIP;
@@ -118,8 +122,10 @@ int main(int argc, char** argv) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print(stderr, "{}\n", summary.BriefReport());
-  fmt::print("initial cost: {:.10e}\nfinal cost: {:.10e}\niterations: {}\ntime: {:.3f} s\n",
-             summary.initial_cost, summary.final_cost,
-             summary.num_successful_steps + summary.num_unsuccessful_steps, seconds);
+  fmt::print(
+      "initial cost: {:.10e}\nfinal cost: {:.10e}\niterations: {}\ntime: {:.3f} s\nread time: "
+      "{:.3f} s\n",
+      summary.initial_cost, summary.final_cost,
+      summary.num_successful_steps + summary.num_unsuccessful_steps, seconds, read_seconds);
   return summary.IsSolutionUsable() ? 0 : 2;
 }

@@ -33,7 +33,8 @@ trap 'rm -rf "$work"' EXIT
 median() { sort -g | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'; }
 field() { sed -n "s/^$1: \([^ ]*\).*/\1/p" "$2"; }
 
-# once NAME COMMAND...: one run, appends "time cost iterations memory_kB status whole_s" to NAME.runs
+# once NAME COMMAND...: one run, appends "time cost iterations memory_kB status whole_s read_s"
+# to NAME.runs
 # and keeps its per-iteration log (stderr) as NAME.K.err.
 once() {
   local name=$1 out=$work/$1
@@ -44,7 +45,7 @@ once() {
   /usr/bin/time -f '%M %e' -o "$out.mem" "$@" > "$out.out" 2> "$out.$k.err" || status=$?
   echo "$(field time "$out.out") $(field 'final cost' "$out.out") \
 $(field iterations "$out.out") $(tail -1 "$out.mem" | awk '{print $1}') $status \
-$(tail -1 "$out.mem" | awk '{print $2}')" >> "$out.runs"
+$(tail -1 "$out.mem" | awk '{print $2}') $(field 'read time' "$out.out")" >> "$out.runs"
 }
 
 # reach K TARGET: "elapsed iteration" of the first accepted iteration of alidade run K
@@ -58,15 +59,16 @@ reach() {
     END { if (!found) print "-", "-" }' "$work/alidade.$1.err"
 }
 
-# summary NAME: "time cost iterations memory_MB status whole_s": median time, memory and
-# whole-process time; cost, iterations and status of the median-time run.
+# summary NAME: "time cost iterations memory_MB status whole_s read_s": median time, memory,
+# whole-process and read time; cost, iterations and status of the median-time run.
 summary() {
-  local runs_file=$work/$1.runs t memory whole
+  local runs_file=$work/$1.runs t memory whole read_s
   t=$(awk '{print $1}' "$runs_file" | median)
   memory=$(awk '{print $4}' "$runs_file" | median)
   whole=$(awk '{print $6}' "$runs_file" | median)
-  awk -v t="$t" -v m="$memory" -v w="$whole" \
-    '$1 == t {printf "%s %s %s %.0f %s %s\n", $1, $2, $3, m / 1024, $5, w; exit}' "$runs_file"
+  read_s=$(awk '{print $7}' "$runs_file" | median)
+  awk -v t="$t" -v m="$memory" -v w="$whole" -v r="$read_s" \
+    '$1 == t {printf "%s %s %s %.0f %s %s %s\n", $1, $2, $3, m / 1024, $5, w, r; exit}' "$runs_file"
 }
 
 rows=()
@@ -82,11 +84,11 @@ for file in "$data"/problem-*.txt.bz2; do
     if [ "$free" = 1 ]; then once free "$ceres" "$file" --threads "$threads" --free; fi
   done
   load_after=$(cut -d' ' -f1 /proc/loadavg)
-  read -r a_time a_cost a_iter a_mem a_status a_whole < <(summary alidade)
-  read -r c_time c_cost c_iter c_mem c_status c_whole < <(summary ceres)
+  read -r a_time a_cost a_iter a_mem a_status a_whole a_read < <(summary alidade)
+  read -r c_time c_cost c_iter c_mem c_status c_whole c_read < <(summary ceres)
   free_cell="-"
   if [ "$free" = 1 ]; then
-    read -r f_time f_cost f_iter f_mem f_status f_whole < <(summary free)
+    read -r f_time f_cost f_iter f_mem f_status f_whole f_read < <(summary free)
     free_cell="$f_time, $f_cost, $f_iter"
   fi
   target=$(awk -v c="$c_cost" 'BEGIN {printf "%.12e", c * (1 + 1e-6)}')
@@ -108,7 +110,7 @@ for file in "$data"/problem-*.txt.bz2; do
     'BEGIN {print (st == 0 && ri != "-" && ri + 0 <= ci + 0 && aw <= 0.3 * cw) ? "yes" : "no"}')
   conv() { [ "$1" = 0 ] && echo "" || echo " (not converged)"; }
   rows+=("| $problem | $sizes | $r_time | $a_time | $c_time | $(ratio "$r_time" "$c_time") \
-| $(ratio "$a_time" "$c_time") | $a_whole | $c_whole | $(ratio "$a_whole" "$c_whole") \
+| $(ratio "$a_time" "$c_time") | $a_read / $c_read | $a_whole | $c_whole | $(ratio "$a_whole" "$c_whole") \
 | $a_cost$(conv "$a_status") | $c_cost$(conv "$c_status") | $excess \
 | $r_iter / $a_iter / $c_iter | $a_mem / $c_mem | $load_before, $load_after | $free_cell | $verdict |")
 done
@@ -128,7 +130,9 @@ section=$work/section.md
   echo "initial trust region radius 1e4, alidade with lambda 1e-4 (\`--start-lambda\`)."
   echo
   echo "Times are wall times of the solve alone (reading excluded), medians of $runs runs with the"
-  echo "solvers taking turns (A B A B ...), and of the whole process (*whole*: reading the file,"
+  echo "solvers taking turns (A B A B ...), of reading the file and building the problem (*read*:"
+  echo "both executables use alidade's reader, io/formats/bal_file.hpp, on the same threads: a"
+  echo "bzip2 file is decoded block by block), and of the whole process (*whole*: reading the file,"
   echo "solving, writing; /usr/bin/time); cost (half the sum of squared residuals) and iterations are"
   echo "those of the median-time run, peak resident memory (reading included) the median. *Reach* is the"
   echo "time from the start of alidade's adjustment to its first accepted iteration with cost <="
@@ -137,12 +141,13 @@ section=$work/section.md
   echo "iterations than Ceres takes, and its whole process takes at most 0.3 of Ceres'. Iterations:"
   echo "alidade's at reach / alidade's total / Ceres' (successful plus unsuccessful steps)."
   echo
-  echo "Machine: $(nproc) cores shared with other work, $(. /etc/os-release && echo "$PRETTY_NAME"); $(date -u '+%Y-%m-%d %H:%M UTC')."
+  echo "Machine: $(nproc) cores, $(. /etc/os-release && echo "$PRETTY_NAME"); $(date -u '+%Y-%m-%d %H:%M UTC'); the load"
+  echo "average (1 min) before and after each problem's runs is in the load column."
   echo
   echo "| problem | cameras / points / observations | alidade reach s | alidade full s | Ceres s \
-| reach / Ceres | full / Ceres | whole s a | whole s c | whole a / c | alidade cost | Ceres cost | (a - c) / c | iterations reach / a / c \
+| reach / Ceres | full / Ceres | read s a / c | whole s a | whole s c | whole a / c | alidade cost | Ceres cost | (a - c) / c | iterations reach / a / c \
 | peak MB a / c | load before, after | Ceres free network: s, cost, iterations | target met |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   printf '%s\n' "${rows[@]}"
 } > "$section"
 
