@@ -347,7 +347,7 @@ void NormalEquations::subtract_schur(int p, const double* E, const PointCache& c
       with_size(na, [&](auto size_a) {
         with_size(nc, [&](auto size_c) {
           constexpr int Na = decltype(size_a)::value, Nc = decltype(size_c)::value;
-          add_product<Na, Nc, 3, -1>(target, stride, Fa, na, Ec, nc, na, nc);
+          add_block_product<Na, Nc, 3, -1>(target, stride, Fa, na, Ec, nc, na, nc);
         });
       });
     }

@@ -7,6 +7,11 @@
 
 namespace alidade::lsq {
 
+const bool kWideProducts = [] {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") != 0;
+}();
+
 bool add_dynamic_terms(const ObservationModel& model, const NormalTermTargets& t) {
   using RowMajorMap =
       Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;

@@ -23,7 +23,12 @@
 // as compile-time constants over pairs of rows in 2-wide vectors. (At these
 // sizes, a 9 x 2 times 2 x 9 say, Eigen's product heuristic picks its
 // blocked GEMM, whose packing costs more than the product, and its
-// coefficient-based product into a strided block is not vectorised.)
+// coefficient-based product into a strided block is not vectorised.) The
+// products of two blocks of at least 6 parameters each go through
+// add_block_product(), which on a processor with AVX2 takes four rows at a
+// time (add_product_wide): every entry gets the same multiplications and
+// additions in the same order, without fused multiply-adds, so that the
+// result is the same to the last bit on every processor.
 #pragma once
 
 #include <Eigen/Core>
@@ -114,6 +119,67 @@ inline void add_product(double* __restrict T, int ld, const double* __restrict X
   }
 }
 
+// add_product for fixed Rows and Depth in 4-wide vectors (AVX2), then pairs,
+// then the odd row: the same operations per entry as add_product. Only to
+// be called where kWideProducts is true.
+template <int Rows, int Cols, int Depth, int Sign = 1>
+__attribute__((target("avx2"))) void add_product_wide(double* __restrict T, int ld,
+                                                      const double* __restrict X, int x_stride,
+                                                      const double* __restrict Y, int y_stride) {
+  typedef double Quad __attribute__((vector_size(32)));
+  typedef double Pair __attribute__((vector_size(16)));
+  for (int j = 0; j < Cols; ++j) {
+    double* column = T + static_cast<std::ptrdiff_t>(j) * ld;
+    double y[Depth];
+    for (int d = 0; d < Depth; ++d) y[d] = Sign * Y[d * y_stride + j];
+    int i = 0;
+    for (; i + 4 <= Rows; i += 4) {
+      Quad sum;
+      __builtin_memcpy(&sum, column + i, sizeof sum);
+      for (int d = 0; d < Depth; ++d) {
+        Quad x;
+        __builtin_memcpy(&x, X + d * x_stride + i, sizeof x);
+        sum += x * y[d];
+      }
+      __builtin_memcpy(column + i, &sum, sizeof sum);
+    }
+    for (; i + 2 <= Rows; i += 2) {
+      Pair sum;
+      __builtin_memcpy(&sum, column + i, sizeof sum);
+      for (int d = 0; d < Depth; ++d) {
+        Pair x;
+        __builtin_memcpy(&x, X + d * x_stride + i, sizeof x);
+        sum += x * y[d];
+      }
+      __builtin_memcpy(column + i, &sum, sizeof sum);
+    }
+    for (; i < Rows; ++i) {
+      double sum = column[i];
+      for (int d = 0; d < Depth; ++d) sum += X[d * x_stride + i] * y[d];
+      column[i] = sum;
+    }
+  }
+}
+
+// True where the processor (and the operating system) supports AVX2; set
+// when the program starts.
+extern const bool kWideProducts;
+
+// add_product, through add_product_wide for two fixed sizes of at least 6
+// where kWideProducts holds (below that the call costs more than the
+// wider vectors save).
+template <int Rows, int Cols, int Depth, int Sign = 1>
+inline void add_block_product(double* __restrict T, int ld, const double* __restrict X,
+                              int x_stride, const double* __restrict Y, int y_stride,
+                              int rows = Rows, int cols = Cols, int depth = Depth) {
+  if constexpr (Rows != Eigen::Dynamic && Cols != Eigen::Dynamic && Depth != Eigen::Dynamic &&
+                Rows >= 6 && Cols >= 6) {
+    if (kWideProducts)
+      return add_product_wide<Rows, Cols, Depth, Sign>(T, ld, X, x_stride, Y, y_stride);
+  }
+  add_product<Rows, Cols, Depth, Sign>(T, ld, X, x_stride, Y, y_stride, rows, cols, depth);
+}
+
 namespace detail {
 
 template <int Rows, int Cols>
@@ -167,10 +233,10 @@ struct FixedSizeTerms {
       const double* Al = A + offsets[l];
       double* target = t.S + t.S_offset[k * NormalTermTargets::kMaxBlocks + l];
       if (rk <= rl) {
-        add_product<Nk, Nl, M>(target, t.S_stride[l], Ak, Nk, Al, Nl);
-        if (rk == rl) add_product<Nl, Nk, M>(target, t.S_stride[l], Al, Nl, Ak, Nk);
+        add_block_product<Nk, Nl, M>(target, t.S_stride[l], Ak, Nk, Al, Nl);
+        if (rk == rl) add_block_product<Nl, Nk, M>(target, t.S_stride[l], Al, Nl, Ak, Nk);
       } else {
-        add_product<Nl, Nk, M>(target, t.S_stride[k], Al, Nl, Ak, Nk);
+        add_block_product<Nl, Nk, M>(target, t.S_stride[k], Al, Nl, Ak, Nk);
       }
     }
   }
@@ -194,8 +260,8 @@ struct FixedSizeTerms {
         Ak.transpose().lazyProduct(e);
     Eigen::Map<Eigen::Matrix<double, Nk, 1>>(t.diag + t.rhs_start[k]) +=
         Ak.colwise().squaredNorm().transpose();
-    add_product<Nk, Nk, M>(t.S + t.S_offset[k * NormalTermTargets::kMaxBlocks + k], t.S_stride[k],
-                           A + offsets[k], Nk, A + offsets[k], Nk);
+    add_block_product<Nk, Nk, M>(t.S + t.S_offset[k * NormalTermTargets::kMaxBlocks + k],
+                                 t.S_stride[k], A + offsets[k], Nk, A + offsets[k], Nk);
     (add_pair<k, l>(t, A, jacobians), ...);
   }
 

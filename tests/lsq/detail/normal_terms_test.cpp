@@ -116,3 +116,29 @@ TEST_CASE("fixed-size and run-time-size terms agree with every block reduced", "
   check_same({0, 1, 2}, false, false);
   check_same({2, 0, 1}, false, true);
 }
+
+// The 4-wide block product gives add_product's bits: the same operations in
+// the same order per entry, only wider vectors (normal_terms.hpp).
+template <int Rows, int Cols, int Depth, int Sign>
+void check_wide_product_bits() {
+  std::vector<double> X(Depth * Rows), Y(Depth * Cols);
+  for (size_t k = 0; k < X.size(); ++k) X[k] = std::sin(1.0 + 0.7 * k) * std::exp(0.3 * (k % 5));
+  for (size_t k = 0; k < Y.size(); ++k) Y[k] = std::cos(2.0 + 1.3 * k) / (1.0 + k % 7);
+  const int ld = Rows + 3;  // a block inside a larger column-major matrix
+  std::vector<double> narrow(ld * Cols), wide(ld * Cols);
+  for (size_t k = 0; k < narrow.size(); ++k) narrow[k] = wide[k] = 0.1 * std::sqrt(1.0 + k);
+  lsq::add_product<Rows, Cols, Depth, Sign>(narrow.data(), ld, X.data(), Rows, Y.data(), Cols);
+  lsq::add_product_wide<Rows, Cols, Depth, Sign>(wide.data(), ld, X.data(), Rows, Y.data(), Cols);
+  CHECK(std::equal(narrow.begin(), narrow.end(), wide.begin()));
+}
+
+TEST_CASE("the wide block products give the narrow ones' bits", "[lsq][terms]") {
+  if (!lsq::kWideProducts) {
+    WARN("skipped: this processor has no AVX2, the assembly uses add_product alone");
+    return;
+  }
+  check_wide_product_bits<9, 9, 3, -1>();  // BAL camera pair in the Schur complement
+  check_wide_product_bits<6, 6, 2, 1>();   // photo orientation, image observation
+  check_wide_product_bits<6, 9, 3, 1>();
+  check_wide_product_bits<7, 10, 2, -1>();
+}
