@@ -3,7 +3,10 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace alidade::models {
 namespace {
@@ -41,6 +44,39 @@ Eigen::Matrix3d angle_axis_matrix(const Eigen::Vector3d& w, Eigen::Matrix3d* rig
   return Eigen::Matrix3d::Identity() + a * W + b * W2;
 }
 
+namespace {
+
+// One camera's rotation: the Rodrigues coefficients, R and J.
+struct CameraRotation {
+  double w[3];
+  double a, b, c;
+  Eigen::Matrix3d R, J;
+  bool filled;
+};
+
+// The rotation of the camera whose angle-axis vector `w` points at,
+// remembered per thread: every observation of a camera needs the same one
+// (about 1700 per camera and pass on BAL problem-21). Direct-mapped by the
+// address of the camera's block of 9; an entry is used only for the angles it
+// was computed from, bit for bit, so a remembered rotation is the one
+// computed afresh and the cache never changes a result.
+const CameraRotation& camera_rotation(const double* w) {
+  constexpr std::size_t kEntries = 256;
+  thread_local std::array<CameraRotation, kEntries> cache{};
+  CameraRotation& entry =
+      cache[(reinterpret_cast<std::uintptr_t>(w) / (9 * sizeof(double))) % kEntries];
+  if (!entry.filled || std::memcmp(entry.w, w, sizeof entry.w) != 0) {
+    std::memcpy(entry.w, w, sizeof entry.w);
+    const Eigen::Map<const Eigen::Vector3d> angles(w);
+    rodrigues_coefficients(angles.squaredNorm(), entry.a, entry.b, entry.c);
+    entry.R = angle_axis_matrix(angles, &entry.J);
+    entry.filled = true;
+  }
+  return entry;
+}
+
+}  // namespace
+
 bool BalCameraObservationModel::evaluate(const double* data, const double* const* blocks,
                                          double* residual, double* const* jacobians) const {
   const Eigen::Map<const Eigen::Vector2d> observed(data);
@@ -51,10 +87,9 @@ bool BalCameraObservationModel::evaluate(const double* data, const double* const
 
   if (!jacobians) {
     // Cost only: R X = X + a w x X + b w x (w x X), without forming R.
-    double a, b, c;
-    rodrigues_coefficients(w.squaredNorm(), a, b, c);
+    const CameraRotation& rotation = camera_rotation(blocks[0]);
     const Eigen::Vector3d wX = w.cross(X);
-    const Eigen::Vector3d P = X + a * wX + b * w.cross(wX) + t;
+    const Eigen::Vector3d P = X + rotation.a * wX + rotation.b * w.cross(wX) + t;
     if (P(2) == 0) return false;
     const Eigen::Vector2d p = -P.head<2>() / P(2);
     const double r2 = p.squaredNorm();
@@ -63,8 +98,9 @@ bool BalCameraObservationModel::evaluate(const double* data, const double* const
     return v.allFinite();
   }
   const bool want_camera = jacobians[0] != nullptr;
-  Eigen::Matrix3d J;
-  const Eigen::Matrix3d R = angle_axis_matrix(w, want_camera ? &J : nullptr);
+  const CameraRotation& rotation = camera_rotation(blocks[0]);
+  const Eigen::Matrix3d& R = rotation.R;
+  const Eigen::Matrix3d& J = rotation.J;
   const Eigen::Vector3d P = R * X + t;
   if (P(2) == 0) return false;
   const Eigen::Vector2d p = -P.head<2>() / P(2);

@@ -121,3 +121,38 @@ TEST_CASE("bal camera: the rotation and its right Jacobian on both sides of the 
     }
   }
 }
+
+// The model remembers each camera's rotation per thread by the address of its
+// block: a block whose angles change in place must give what a fresh block
+// with the new angles gives, residuals and Jacobians alike.
+TEST_CASE("bal camera: a camera changed in place is not answered from the remembered rotation") {
+  const BalCameraObservationModel model;
+  const Eigen::Vector2d observed(12.0, -7.0);
+  std::vector<double> camera = kCamera;
+  std::vector<double> changed = kCamera;
+  changed[0] += 1e-9;  // one ulp-scale change is enough to count as different angles
+  changed[2] -= 0.25;
+  const auto evaluate = [&](const std::vector<double>& c, Eigen::Vector2d& r,
+                            Eigen::Matrix<double, 2, 12>& J) {
+    double jc[18], jp[6];
+    double* jacobians[] = {jc, jp};
+    const double* blocks[] = {c.data(), kPoint.data()};
+    REQUIRE(model.evaluate(observed.data(), blocks, r.data(), jacobians));
+    for (int row = 0; row < 2; ++row) {
+      for (int k = 0; k < 9; ++k) J(row, k) = jc[row * 9 + k];
+      for (int k = 0; k < 3; ++k) J(row, 9 + k) = jp[row * 3 + k];
+    }
+  };
+  Eigen::Vector2d r_before, r_in_place, r_fresh;
+  Eigen::Matrix<double, 2, 12> J_before, J_in_place, J_fresh;
+  evaluate(camera, r_before, J_before);
+  const Eigen::Vector2d cost_before = residual(camera, kPoint, observed);
+  camera = changed;  // the same storage: std::vector assignment of equal size keeps it
+  evaluate(camera, r_in_place, J_in_place);
+  evaluate(std::vector<double>(changed), r_fresh, J_fresh);
+  CHECK(r_in_place != r_before);
+  CHECK(r_in_place == r_fresh);
+  CHECK(J_in_place == J_fresh);
+  CHECK(residual(camera, kPoint, observed) == residual(changed, kPoint, observed));
+  CHECK(residual(camera, kPoint, observed) != cost_before);
+}
