@@ -29,10 +29,10 @@ callgrind_annotate --inclusive=yes --threshold=100 "$out" 2> /dev/null | awk '
     ir = count($1)
     if ($0 ~ /alidade::lsq::Adjustment::solve\(\)/) { if (ir > solve) solve = ir }
     else if ($0 ~ /alidade::lsq::make_linearized_system\(/) setup += ir
-    else if ($0 ~ /NormalEquations::assemble\(.*_omp_fn/) assembly += ir
+    else if ($0 ~ /NormalEquations::assemble\(/) assembly += ir
     else if ($0 ~ /Solver::factorize\(/) factorisation += ir
     else if ($0 ~ /CholmodSolver::solve\(|DenseSolver::solve\(/) solve_reduced += ir
-    else if ($0 ~ /NormalEquations::back_substitute\(.*_omp_fn/) back += ir
+    else if ($0 ~ /NormalEquations::back_substitute\(/) back += ir
     else if ($0 ~ /weighted_square_sum\(.*_omp_fn/) cost += ir
     else if ($0 ~ /alidade::lsq::Adjustment::covariance\(\)/) { if (ir > covariance) covariance = ir }
   }
