@@ -1,5 +1,6 @@
 // The `adjust` sub-command (see adjust_command.hpp).
 #include "cli/adjust_command.hpp"
+#include "cli/calibration_options.hpp"
 #include "cli/factorization_option.hpp"
 #include "cli/output_directory.hpp"
 #include "cli/progress_printer.hpp"
@@ -35,6 +36,7 @@ struct AdjustArguments {
   lsq::Factorization factorization = lsq::Factorization::tree;
   bool ray_fan = false;                // block_layout.svg with the ray fan
   std::vector<std::string> no_detail;  // groups whose observations result.json leaves out
+  CalibrationArguments calibration;
 };
 
 // The command as run: "alidade adjust PROJECT --out DIR --threads N --factorization F".
@@ -48,6 +50,7 @@ models::RunInformation run_information(const AdjustArguments& arguments) {
   run.command_line += fmt::format(" --threads {} --factorization {}", arguments.threads,
                                   cholmod ? "cholmod" : "tree");
   if (arguments.ray_fan) run.command_line += " --ray-fan";
+  run.command_line += calibration_command_line(arguments.calibration);
   for (const std::string& group : arguments.no_detail) run.command_line += " --no-detail " + group;
   return run;
 }
@@ -102,7 +105,9 @@ models::AdjustmentResult read_and_adjust(const AdjustArguments& arguments, int t
   std::vector<models::PhaseTime> reading;
   models::Block block =
       models::Progress(options.on_progress, reading).phase("reading the project", [&] {
-        return io::parse_project(arguments.project);
+        models::Block parsed = io::parse_project(arguments.project);
+        carry_command_line_calibration(arguments.calibration, arguments.project, parsed);
+        return parsed;
       });
   outputs.prepare();
   models::AdjustmentResult result = models::adjust_block(std::move(block), options);
@@ -176,6 +181,8 @@ void add_adjust_command(CLI::App& app, Action& action) {
   add_factorization_option(*command, arguments->factorization);
   command->add_flag("--ray-fan", arguments->ray_fan,
                     "draw the ray fan (photo centre to point) in block_layout.svg");
+  add_calibration_options(*command, arguments->calibration,
+                          "the carried parameters weighted by it, one correlated prior");
   command->add_option("--no-detail", arguments->no_detail,
                       "leave the observation entries of GROUP (image.CAMERA, gps, imu, control, "
                       "calibration; "

@@ -1,9 +1,9 @@
 // The `georeference` sub-command (see georeference_command.hpp).
 #include "cli/georeference_command.hpp"
+#include "cli/calibration_options.hpp"
 #include "cli/output_directory.hpp"
 #include "cli/run_guarded.hpp"
 
-#include "io/project/calibration_carry_over.hpp"
 #include "io/project/project_parser.hpp"
 #include "io/report/estimates_csv.hpp"
 #include "io/report/georeference_report.hpp"
@@ -23,9 +23,7 @@ namespace {
 struct GeoreferenceArguments {
   std::string project;
   std::string out;
-  std::string calibration;  // a result.json, or empty
-  std::string use = "camera,mount,sync";
-  bool weighted = false;
+  CalibrationArguments calibration;
 };
 
 // The output set of a direct georeferencing (docs/command-line.md, "Output files").
@@ -39,13 +37,7 @@ void write_outputs(const models::AdjustmentResult& result, io::OutputSet& set) {
 
 models::Block read_block(const GeoreferenceArguments& arguments) {
   models::Block block = io::parse_project(arguments.project);
-  if (arguments.calibration.empty()) return block;
-  io::CalibrationRequest request;
-  request.file = arguments.calibration;
-  request.weighted = arguments.weighted;
-  request.where = {"--calibration " + arguments.calibration, 0};
-  io::set_calibration_groups(arguments.use, request);
-  io::carry_calibration(request, arguments.project, block);
+  carry_command_line_calibration(arguments.calibration, arguments.project, block);
   return block;
 }
 
@@ -83,12 +75,7 @@ void add_georeference_command(CLI::App& app, Action& action) {
       "points; writes result.json, eo.csv, points.csv, report.txt and SVG plots");
   command->add_option("project", arguments->project, "PROJECT.adj")->required();
   command->add_option("--out", arguments->out, "output directory (default: PROJECT.georeference)");
-  command->add_option("--calibration", arguments->calibration,
-                      "result.json of a calibration whose auxiliary parameters are used");
-  command->add_option("--use", arguments->use,
-                      "groups taken from --calibration: camera,mount,sync (default: all)");
-  command->add_flag("--weighted", arguments->weighted,
-                    "propagate the calibration's covariance into the precision");
+  add_calibration_options(*command, arguments->calibration, "propagated into the precision");
   command->callback([&action, arguments] {
     action = [arguments] {
       return run_guarded("georeference", [&] { return run_georeference(*arguments); });

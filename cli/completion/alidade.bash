@@ -9,7 +9,7 @@ _alidade() {
   prev="${COMP_WORDS[COMP_CWORD - 1]}"
   command="${COMP_WORDS[1]}"
   if [[ ${COMP_CWORD} -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "adjust check georeference simulate test compare bal --help --version" -- "${cur}"))
+    COMPREPLY=($(compgen -W "adjust check georeference simulate test compare explain bal import export --help --version" -- "${cur}"))
     return
   fi
   case "${prev}" in
@@ -27,10 +27,11 @@ _alidade() {
   esac
   local options="--help"
   case "${command}" in
-    adjust) options="--out --threads --factorization --ray-fan --no-detail --help" ;;
+    adjust) options="--out --threads --factorization --ray-fan --calibration --use --weighted --no-detail --help" ;;
+    georeference) options="--out --calibration --use --weighted --help" ;;
     simulate) options="--out --help" ;;
     test | compare) options="--alpha --help" ;;
-    bal) options="--threads --iterations --correction-tolerance --covariance --factorization --help" ;;
+    bal) options="--threads --iterations --correction-tolerance --function-tolerance --start-lambda --covariance --factorization --help" ;;
   esac
   if [[ "${cur}" == -* ]]; then
     COMPREPLY=($(compgen -W "${options}" -- "${cur}"))

@@ -120,6 +120,19 @@ set_tests_properties("cli: adjust a block carrying a weighted calibration" PROPE
   FIXTURES_REQUIRED calibration_result
   PASS_REGULAR_EXPRESSION "written to .*calibration +1 obs\\.  camera\\.cam\\.c 0\\.[0-9]+ mm.*calibration +9 +[0-9.]+ +[0-9.]+ +1\\.0000")
 
+# The same carried from the command line (--calibration FILE --weighted, the
+# project without the record): the same estimates and sigmas, eo.csv and
+# points.csv byte for byte, and the run's command line in result.json.
+set(weighted_option_dir "${CMAKE_CURRENT_BINARY_DIR}/guissona-weighted-option")
+add_test(NAME "cli: adjust --calibration --weighted equals the calibration record"
+         COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && cp \"$2\" \"$1/guissona.adj\" && cp \"$2\" \"$1/recorded.adj\" && echo \"calibration $3 weighted\" >> \"$1/recorded.adj\" && \"$0\" adjust \"$1/recorded.adj\" --out \"$1/record\" --threads 2 > /dev/null && \"$0\" adjust \"$1/guissona.adj\" --out \"$1/option\" --threads 2 --calibration \"$3\" --weighted > /dev/null && cmp \"$1/record/eo.csv\" \"$1/option/eo.csv\" && cmp \"$1/record/points.csv\" \"$1/option/points.csv\" && grep -o 'weighted\",' \"$1/option/result.json\" | head -1 && grep -o '\\-\\-calibration [^ ]* --use camera,mount,sync --weighted' \"$1/option/result.json\""
+                 $<TARGET_FILE:alidade> "${weighted_option_dir}"
+                 "${PROJECT_SOURCE_DIR}/examples/guissona/guissona.adj"
+                 "${tested_result_dir}/result.json")
+set_tests_properties("cli: adjust --calibration --weighted equals the calibration record" PROPERTIES
+  FIXTURES_REQUIRED calibration_result
+  PASS_REGULAR_EXPRESSION "--calibration [^ ]*result\\.json --use camera,mount,sync --weighted")
+
 add_test(NAME "cli: test the boresight of the calibration example"
          COMMAND $<TARGET_FILE:alidade> test "${tested_result_dir}/result.json" mount.m1.boresight)
 set_tests_properties("cli: test the boresight of the calibration example" PROPERTIES

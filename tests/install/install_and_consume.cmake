@@ -52,6 +52,8 @@ run(bash -c "source '${completion}' && COMP_WORDS=(alidade sim) && COMP_CWORD=1 
 expect("${output}" "^simulate\n$" "completion of a sub-command")
 run(bash -c "source '${completion}' && COMP_WORDS=(alidade adjust --factorization '') && COMP_CWORD=3 && _alidade && echo \"\${COMPREPLY[*]}\"")
 expect("${output}" "^tree cholmod\n$" "completion of --factorization")
+run(bash -c "source '${completion}' && COMP_WORDS=(alidade adjust --cal) && COMP_CWORD=2 && _alidade && echo \"\${COMPREPLY[*]}\"")
+expect("${output}" "^--calibration\n$" "completion of adjust's --calibration")
 
 run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/consumer -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_PREFIX_PATH=${prefix})
