@@ -14,6 +14,7 @@
 // that the two blocks share exactly the camera and the mount, in
 // `frame utm model=plane` so that the joint block's larger extent changes no
 // map frame.
+#include "io/formats/scratch_directory.hpp"
 #include "io/project/calibration_carry_over.hpp"
 #include "io/report/report_text.hpp"
 #include "io/report/result_json.hpp"
@@ -72,12 +73,15 @@ models::Block calibration_block() {
   return block;
 }
 
-// The calibration's result.json, adjusted once per test run.
+// The calibration's result.json, adjusted once per test process, in a
+// directory of the process's own (ctest runs the test cases of this file as
+// processes side by side).
 const std::string& stored_calibration() {
+  static const testing::ScratchDirectory directory("alidade-prior-calibration");
   static const std::string path = [] {
     const models::AdjustmentResult result = models::adjust_block(calibration_block(), {});
     REQUIRE(result.summary.converged());
-    const auto file = std::filesystem::temp_directory_path() / "alidade_prior_calibration.json";
+    const auto file = directory.path() / "calibration.json";
     std::ofstream out(file);
     io::write_result_json(result, out);
     return file.string();

@@ -4,6 +4,7 @@
 // calibration's true camera and mount; direct georeferencing of those
 // blocks checked at their check points (given = truth) against the
 // precision the run predicts.
+#include "io/formats/scratch_directory.hpp"
 #include "io/project/calibration_carry_over.hpp"
 #include "io/report/georeference_report.hpp"
 #include "io/report/result_json.hpp"
@@ -52,14 +53,17 @@ models::SimulationSpec production_spec(std::uint32_t seed) {
   return spec;
 }
 
-// The calibration's result.json, adjusted once per test run.
+// The calibration's result.json, adjusted once per test process, in a
+// directory of the process's own (ctest runs the test cases of this file as
+// processes side by side).
 const std::string& stored_calibration() {
+  static const testing::ScratchDirectory directory("alidade-chain-calibration");
   static const std::string path = [] {
     models::Block block = models::simulate(calibration_truth()).block;
     free_calibration(block);
     const models::AdjustmentResult result = models::adjust_block(block, {});
     REQUIRE(result.summary.converged());
-    const auto file = std::filesystem::temp_directory_path() / "alidade_chain_calibration.json";
+    const auto file = directory.path() / "calibration.json";
     std::ofstream out(file);
     io::write_result_json(result, out);
     return file.string();
