@@ -71,6 +71,48 @@ struct NormalTermTargets {
 // the model is undefined.
 bool add_dynamic_terms(const ObservationModel& model, const NormalTermTargets& t);
 
+namespace detail {
+
+// Rows i, i + Width, ... (while a whole vector fits below `rows`) of one
+// column of T += X^T y, in the compiler's generic vectors of Width doubles,
+// each entry summed over d in order; returns the first row not done. Inlined
+// into its caller, so that the vectors are those of the caller's target.
+template <int Width, int Depth>
+__attribute__((always_inline)) inline int add_rows(double* __restrict column,
+                                                   const double* __restrict X, int x_stride,
+                                                   const double* y, int i, int rows) {
+  typedef double Vector __attribute__((vector_size(8 * Width)));
+  for (; i + Width <= rows; i += Width) {
+    Vector sum;
+    __builtin_memcpy(&sum, column + i, sizeof sum);
+    for (int d = 0; d < Depth; ++d) {
+      Vector x;
+      __builtin_memcpy(&x, X + d * x_stride + i, sizeof x);
+      sum += x * y[d];
+    }
+    __builtin_memcpy(column + i, &sum, sizeof sum);
+  }
+  return i;
+}
+
+// The columns of T += sign X^T Y for fixed Rows and Depth: rows in vectors
+// of the given widths, widest first (1: the odd row).
+template <int Rows, int Depth, int Sign, int... Widths>
+__attribute__((always_inline)) inline void add_columns(double* __restrict T, int ld,
+                                                       const double* __restrict X, int x_stride,
+                                                       const double* __restrict Y, int y_stride,
+                                                       int cols) {
+  for (int j = 0; j < cols; ++j) {
+    double* column = T + static_cast<std::ptrdiff_t>(j) * ld;
+    double y[Depth];
+    for (int d = 0; d < Depth; ++d) y[d] = Sign * Y[d * y_stride + j];
+    int i = 0;
+    ((i = add_rows<Widths, Depth>(column, X, x_stride, y, i, Rows)), ...);
+  }
+}
+
+}  // namespace detail
+
 // T(i, j) += sign * sum_d X[d * x_stride + i] * Y[d * y_stride + j] for
 // i < rows, j < cols, d < depth, T column-major with leading dimension ld:
 // T += X^T Y for row-major X, Y (stride = their column count), or
@@ -82,30 +124,8 @@ inline void add_product(double* __restrict T, int ld, const double* __restrict X
                         int depth = Depth) {
   const int nc = Cols != Eigen::Dynamic ? Cols : cols;
   if constexpr (Rows != Eigen::Dynamic && Depth != Eigen::Dynamic) {
-    // Pairs of rows in 2-wide vectors (the compiler's generic vector type,
-    // SSE2 on x86-64), the odd row last.
-    typedef double Pair __attribute__((vector_size(16)));
-    for (int j = 0; j < nc; ++j) {
-      double* column = T + static_cast<std::ptrdiff_t>(j) * ld;
-      double y[Depth];
-      for (int d = 0; d < Depth; ++d) y[d] = Sign * Y[d * y_stride + j];
-      int i = 0;
-      for (; i + 2 <= Rows; i += 2) {
-        Pair sum;
-        __builtin_memcpy(&sum, column + i, sizeof sum);
-        for (int d = 0; d < Depth; ++d) {
-          Pair x;
-          __builtin_memcpy(&x, X + d * x_stride + i, sizeof x);
-          sum += x * y[d];
-        }
-        __builtin_memcpy(column + i, &sum, sizeof sum);
-      }
-      for (; i < Rows; ++i) {
-        double sum = column[i];
-        for (int d = 0; d < Depth; ++d) sum += X[d * x_stride + i] * y[d];
-        column[i] = sum;
-      }
-    }
+    // Pairs of rows in 2-wide vectors (SSE2 on x86-64), the odd row last.
+    detail::add_columns<Rows, Depth, Sign, 2, 1>(T, ld, X, x_stride, Y, y_stride, nc);
   } else {
     const int nr = Rows != Eigen::Dynamic ? Rows : rows;
     const int nd = Depth != Eigen::Dynamic ? Depth : depth;
@@ -126,39 +146,7 @@ template <int Rows, int Cols, int Depth, int Sign = 1>
 __attribute__((target("avx2"))) void add_product_wide(double* __restrict T, int ld,
                                                       const double* __restrict X, int x_stride,
                                                       const double* __restrict Y, int y_stride) {
-  typedef double Quad __attribute__((vector_size(32)));
-  typedef double Pair __attribute__((vector_size(16)));
-  for (int j = 0; j < Cols; ++j) {
-    double* column = T + static_cast<std::ptrdiff_t>(j) * ld;
-    double y[Depth];
-    for (int d = 0; d < Depth; ++d) y[d] = Sign * Y[d * y_stride + j];
-    int i = 0;
-    for (; i + 4 <= Rows; i += 4) {
-      Quad sum;
-      __builtin_memcpy(&sum, column + i, sizeof sum);
-      for (int d = 0; d < Depth; ++d) {
-        Quad x;
-        __builtin_memcpy(&x, X + d * x_stride + i, sizeof x);
-        sum += x * y[d];
-      }
-      __builtin_memcpy(column + i, &sum, sizeof sum);
-    }
-    for (; i + 2 <= Rows; i += 2) {
-      Pair sum;
-      __builtin_memcpy(&sum, column + i, sizeof sum);
-      for (int d = 0; d < Depth; ++d) {
-        Pair x;
-        __builtin_memcpy(&x, X + d * x_stride + i, sizeof x);
-        sum += x * y[d];
-      }
-      __builtin_memcpy(column + i, &sum, sizeof sum);
-    }
-    for (; i < Rows; ++i) {
-      double sum = column[i];
-      for (int d = 0; d < Depth; ++d) sum += X[d * x_stride + i] * y[d];
-      column[i] = sum;
-    }
-  }
+  detail::add_columns<Rows, Depth, Sign, 4, 2, 1>(T, ld, X, x_stride, Y, y_stride, Cols);
 }
 
 // True where the processor (and the operating system) supports AVX2; set

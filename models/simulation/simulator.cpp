@@ -98,7 +98,8 @@ void set_up_sensors(const SimulationSpec& spec, SimulatedBlock& out) {
   block.sigmas = {Eigen::Vector2d::Constant(spec.image_sigma_m),
                   Eigen::Vector3d::Constant(spec.gps_sigma_m),
                   Eigen::Vector3d::Constant(spec.imu_sigma_rad),
-                  Eigen::Vector3d::Constant(spec.control_sigma_m)};
+                  Eigen::Vector3d::Constant(spec.control_sigma_m),
+                  {}};  // no `sigma` record: the spec's values
   truth.camera = spec.camera;
   Camera given_camera = spec.camera_given.id.empty() ? spec.camera : spec.camera_given;
   given_camera.id = spec.camera.id.empty() ? "cam" : spec.camera.id;
