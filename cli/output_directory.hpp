@@ -13,6 +13,7 @@
 #include "cli/interrupts.hpp"
 #include "io/files/output_set.hpp"
 
+#include <atomic>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -32,7 +33,9 @@ class OutputDirectory {
   std::string command_;
   std::filesystem::path directory_;
   std::optional<io::OutputSet> set_;
-  std::optional<InterruptCleanup> cleanup_;  // destroyed before set_
+  enum class Making { running, done, failed };
+  std::atomic<Making> making_{Making::running};  // set_, for the cleanup's thread
+  std::optional<InterruptCleanup> cleanup_;      // destroyed before set_
 };
 
 }  // namespace alidade::cli
