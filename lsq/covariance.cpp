@@ -191,11 +191,12 @@ bool needs_joint_columns(const Covariance::Impl& impl, const std::vector<int>& m
   return false;
 }
 
-// Q_joint: the columns of S^-1 for the marked blocks' free components, by
-// solving S x = e_j with the factor, restricted to the marked rows; only for
-// blocks with a partner outside the selected inverse (reduced_block reads
-// Q_joint only there, and the pairs on the pattern keep its values). Fixed
-// components have zero columns (cofactor() zeroes them anyway).
+// Q_joint: S^-1 at the marked blocks' free components, one block of the
+// inverse from solves restricted to the tree above them
+// (LinearSolver::inverse_block); only when a marked pair lies outside the
+// selected inverse (reduced_block reads Q_joint only there, and the pairs
+// on the pattern keep its values). Fixed components have zero rows and
+// columns (cofactor() zeroes them anyway).
 void gather_joint_cofactors(const Problem& problem, const LinearSolver& solver,
                             Covariance::Impl& impl) {
   const BlockSparseMatrix& S = *impl.Q_reduced;
@@ -210,21 +211,23 @@ void gather_joint_cofactors(const Problem& problem, const LinearSolver& solver,
     m += S.block_size(r);
   }
   impl.Q_joint.setZero(m, m);
-  Eigen::VectorXd x;
+  const bool needed = std::any_of(marked.begin(), marked.end(),
+                                  [&](int r) { return needs_joint_columns(impl, marked, r); });
+  if (!needed) return;
+  std::vector<int> scalar, joint;  // free components: index in S and in Q_joint
   for (const int r : marked) {
-    if (!needs_joint_columns(impl, marked, r)) continue;
     const BlockId b = impl.reduced_block_id[r];
     for (int c = 0; c < S.block_size(r); ++c) {
       if (problem.state(b, c) == ComponentState::fixed) continue;
-      x.setZero(S.scalar_size());
-      x(S.block_start(r) + c) = 1;
-      solver.solve(x);
-      for (const int t : marked)
-        impl.Q_joint.col(impl.joint_start[b] + c)
-            .segment(impl.joint_start[impl.reduced_block_id[t]], S.block_size(t)) =
-            x.segment(S.block_start(t), S.block_size(t));
+      scalar.push_back(S.block_start(r) + c);
+      joint.push_back(impl.joint_start[b] + c);
     }
   }
+  const Eigen::MatrixXd block = solver.inverse_block(scalar);
+  for (std::size_t j = 0; j < joint.size(); ++j)
+    for (std::size_t i = 0; i < joint.size(); ++i)
+      impl.Q_joint(joint[i], joint[j]) =
+          block(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
 }
 
 // The slots of every point (from the normal equations) and room for its Q_pr.

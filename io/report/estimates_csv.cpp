@@ -1,11 +1,13 @@
 // The estimates as CSV tables (see estimates_csv.hpp).
 #include "io/report/estimates_csv.hpp"
 
-#include <fmt/core.h>
-#include <fmt/ostream.h>
+#include <fmt/compile.h>
+#include <fmt/format.h>
 
+#include <iterator>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -14,26 +16,51 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-// The parameter results by name.
-std::unordered_map<std::string, const models::ParameterResult*> by_name(
-    const models::AdjustmentResult& result) {
-  std::unordered_map<std::string, const models::ParameterResult*> index;
-  for (const auto& parameter : result.parameters) index[parameter.name] = &parameter;
-  return index;
-}
-
-// The named components of `stem`, or an empty vector when any is missing.
-std::vector<const models::ParameterResult*> components(
-    const std::unordered_map<std::string, const models::ParameterResult*>& index,
-    const std::string& stem, std::initializer_list<const char*> names) {
-  std::vector<const models::ParameterResult*> out;
-  for (const char* name : names) {
-    const auto it = index.find(stem + name);
-    if (it == index.end()) return {};
-    out.push_back(it->second);
+// The parameter results by stem (a name without its last component,
+// "point.t45." of "point.t45.X"): the range of entries of each photo's and
+// point's block. The components of one block are consecutive entries
+// (result assembly writes a block at a time), so a stem is looked up once
+// and its components found among its few entries, without a key per
+// component.
+class StemIndex {
+ public:
+  explicit StemIndex(const std::vector<models::ParameterResult>& parameters)
+      : parameters_(parameters) {
+    first_.reserve(parameters.size() / 3 + 1);
+    for (std::size_t k = 0; k < parameters.size(); ++k)
+      first_.try_emplace(stem(parameters[k].name), k);
   }
-  return out;
-}
+
+  // The named components of `stem`, in the order of `names`; empty when any is missing.
+  std::vector<const models::ParameterResult*> components(
+      std::string_view stem_of_block, std::initializer_list<std::string_view> names) const {
+    const auto found = first_.find(stem_of_block);
+    if (found == first_.end()) return {};
+    std::vector<const models::ParameterResult*> out;
+    for (const std::string_view name : names) {
+      const models::ParameterResult* p = component(found->second, stem_of_block, name);
+      if (!p) return {};
+      out.push_back(p);
+    }
+    return out;
+  }
+
+ private:
+  static std::string_view stem(std::string_view name) {
+    return name.substr(0, name.rfind('.') + 1);
+  }
+  const models::ParameterResult* component(std::size_t first, std::string_view stem_of_block,
+                                           std::string_view name) const {
+    for (std::size_t k = first;
+         k < parameters_.size() && stem(parameters_[k].name) == stem_of_block; ++k)
+      if (std::string_view(parameters_[k].name).substr(stem_of_block.size()) == name)
+        return &parameters_[k];
+    return nullptr;
+  }
+
+  const std::vector<models::ParameterResult>& parameters_;
+  std::unordered_map<std::string_view, std::size_t> first_;
+};
 
 const char* kind_name(models::PointKind kind) {
   switch (kind) {
@@ -47,39 +74,71 @@ const char* kind_name(models::PointKind kind) {
   return "tie";
 }
 
+// The lines go through one buffer, written out when it is full.
+class LineBuffer {
+ public:
+  explicit LineBuffer(std::ostream& out) : out_(out) {}
+  ~LineBuffer() { flush(); }
+  LineBuffer(const LineBuffer&) = delete;
+  LineBuffer& operator=(const LineBuffer&) = delete;
+  fmt::memory_buffer& text() { return text_; }
+  void end_line() {
+    text_.push_back('\n');
+    if (text_.size() >= kFlushBytes) flush();
+  }
+
+ private:
+  static constexpr std::size_t kFlushBytes = 1 << 16;
+  void flush() {
+    out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+    text_.clear();
+  }
+  std::ostream& out_;
+  fmt::memory_buffer text_;
+};
+
+void append_number(fmt::memory_buffer& text, double value) {
+  fmt::format_to(std::back_inserter(text), FMT_COMPILE(",{:.17g}"), value);
+}
+
 }  // namespace
 
 void write_eo_csv(const models::AdjustmentResult& result, std::ostream& out) {
-  fmt::print(out,
-             "photo,X,Y,Z,omega,phi,kappa,sigma_X,sigma_Y,sigma_Z,sigma_omega,sigma_phi,"
-             "sigma_kappa\n");
-  const auto index = by_name(result);
+  out << "photo,X,Y,Z,omega,phi,kappa,sigma_X,sigma_Y,sigma_Z,sigma_omega,sigma_phi,"
+         "sigma_kappa\n";
+  const StemIndex index(result.parameters);
+  LineBuffer lines(out);
+  std::string stem;
   for (const auto& photo : result.block.photos) {
-    const auto p =
-        components(index, "photo." + photo.id + ".", {"X", "Y", "Z", "omega", "phi", "kappa"});
+    stem = "photo." + photo.id + ".";
+    const auto p = index.components(stem, {"X", "Y", "Z", "omega", "phi", "kappa"});
     if (p.empty()) continue;
-    std::string line = photo.id;
-    for (int c = 0; c < 6; ++c)
-      line += fmt::format(",{:.17g}", p[c]->value * (c < 3 ? 1 : kDegPerRad));
-    for (int c = 0; c < 6; ++c)
-      line += fmt::format(",{:.17g}", p[c]->sigma * (c < 3 ? 1 : kDegPerRad));
-    fmt::print(out, "{}\n", line);
+    lines.text().append(photo.id);
+    for (int c = 0; c < 6; ++c) append_number(lines.text(), p[c]->value * (c < 3 ? 1 : kDegPerRad));
+    for (int c = 0; c < 6; ++c) append_number(lines.text(), p[c]->sigma * (c < 3 ? 1 : kDegPerRad));
+    lines.end_line();
   }
 }
 
 void write_points_csv(const models::AdjustmentResult& result, std::ostream& out) {
-  fmt::print(out, "point,kind,X,Y,Z,sigma_X,sigma_Y,sigma_Z,rays\n");
-  const auto index = by_name(result);
+  out << "point,kind,X,Y,Z,sigma_X,sigma_Y,sigma_Z,rays\n";
+  const StemIndex index(result.parameters);
   const auto& block = result.block;
   std::vector<int> rays(block.points.size(), 0);
   for (const auto& image : block.images) ++rays[image.point];
+  LineBuffer lines(out);
+  std::string stem;
   for (size_t q = 0; q < block.points.size(); ++q) {
     const auto& point = block.points[q];
-    const auto p = components(index, "point." + point.id + ".", {"X", "Y", "Z"});
+    stem = "point." + point.id + ".";
+    const auto p = index.components(stem, {"X", "Y", "Z"});
     if (p.empty()) continue;
-    fmt::print(out, "{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", point.id,
-               kind_name(point.kind), p[0]->value, p[1]->value, p[2]->value, p[0]->sigma,
-               p[1]->sigma, p[2]->sigma, rays[q]);
+    fmt::format_to(std::back_inserter(lines.text()), FMT_COMPILE("{},{}"), point.id,
+                   kind_name(point.kind));
+    for (const auto* component : p) append_number(lines.text(), component->value);
+    for (const auto* component : p) append_number(lines.text(), component->sigma);
+    fmt::format_to(std::back_inserter(lines.text()), FMT_COMPILE(",{}"), rays[q]);
+    lines.end_line();
   }
 }
 

@@ -64,6 +64,16 @@ class DenseSolver final : public LinearSolver {
     return std::make_unique<DenseInverse>(llt_.solve(Eigen::MatrixXd::Identity(n_, n_)));
   }
 
+  Eigen::MatrixXd inverse_block(const std::vector<int>& indices) const override {
+    const auto n = static_cast<Eigen::Index>(indices.size());
+    Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(n_, n);
+    for (Eigen::Index b = 0; b < n; ++b) unit(indices[b], b) = 1;
+    const Eigen::MatrixXd columns = llt_.solve(unit);
+    Eigen::MatrixXd out(n, n);
+    for (Eigen::Index a = 0; a < n; ++a) out.row(a) = columns.row(indices[a]);
+    return out;
+  }
+
   std::string ordering_description() const override {
     return "natural order (dense), " + std::to_string(n_ * (n_ + 1) / 2) + " factor entries";
   }

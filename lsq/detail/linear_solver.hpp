@@ -46,6 +46,9 @@ class LinearSolver {
   virtual Eigen::VectorXd null_vector(int factor_column) const = 0;
   // S^-1 on the pattern of the factor (sparse) or whole (dense).
   virtual std::unique_ptr<SelectedInverse> selected_inverse() const = 0;
+  // The block (S^-1)(indices, indices) (original scalar indices), also
+  // where it lies outside the factor's pattern (inverse_block.hpp).
+  virtual Eigen::MatrixXd inverse_block(const std::vector<int>& indices) const = 0;
   // The fill-reducing ordering in use and the size of the factor, in words.
   virtual std::string ordering_description() const = 0;
 };

@@ -15,6 +15,7 @@
 #include "lsq/detail/cholmod/block_ordering.hpp"
 #include "lsq/detail/cholmod/cholmod_header.hpp"
 #include "lsq/detail/cholmod/supernodal_numeric.hpp"
+#include "lsq/detail/inverse_block.hpp"
 #include "lsq/detail/linear_solver.hpp"
 #include "lsq/detail/selected_inverse.hpp"
 #include "lsq/huge_pages.hpp"
@@ -197,8 +198,18 @@ class CholmodSolver final : public LinearSolver {
   }
 
   std::unique_ptr<SelectedInverse> selected_inverse() const override {
+    return std::make_unique<CholmodInverse>(supernodal_factor(), factor_positions());
+  }
+
+  Eigen::MatrixXd inverse_block(const std::vector<int>& indices) const override {
+    return lsq::inverse_block(supernodal_factor(), factor_positions(), indices, threads_);
+  }
+
+ private:
+  // The numeric factor's layout and values (selected_inverse.hpp).
+  SupernodalFactor supernodal_factor() const {
     if (!factor_->is_super || !factor_->is_ll || factor_->xtype != CHOLMOD_REAL)
-      throw std::logic_error("selected inverse: needs a numeric supernodal L L^T factor");
+      throw std::logic_error("inverse of the factor: needs a numeric supernodal L L^T factor");
     const int n = static_cast<int>(factor_->n), ns = static_cast<int>(factor_->nsuper);
     const int* super = static_cast<const int*>(factor_->super);
     const int* pi = static_cast<const int*>(factor_->pi);
@@ -214,13 +225,18 @@ class CholmodSolver final : public LinearSolver {
     for (int s = 0; s < ns; ++s)
       std::fill(f.supernode_of.begin() + super[s], f.supernode_of.begin() + super[s + 1], s);
     f.values = static_cast<const double*>(factor_->x);
+    return f;
+  }
+
+  // The factor position of each original index (the inverse of Perm).
+  std::vector<int> factor_positions() const {
+    const int n = static_cast<int>(factor_->n);
     std::vector<int> inverse(n);
     const int* perm = static_cast<const int*>(factor_->Perm);
     for (int k = 0; k < n; ++k) inverse[perm[k]] = k;
-    return std::make_unique<CholmodInverse>(std::move(f), std::move(inverse));
+    return inverse;
   }
 
- private:
   void configure() {
     common_.supernodal = CHOLMOD_SUPERNODAL;
     common_.print = 0;  // statuses are handled here, not printed
