@@ -4,8 +4,10 @@
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iterator>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -20,28 +22,30 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // "point.t45." of "point.t45.X"): the range of entries of each photo's and
 // point's block. The components of one block are consecutive entries
 // (result assembly writes a block at a time), so a stem is looked up once
-// and its components found among its few entries, without a key per
-// component.
+// and its components found among its few entries. The blocks are asked for
+// in the order of the block's photos and points, which is mostly the order
+// of the entries too: a stem is first looked for right after the entries
+// found last, and only when it is not there in a map of every stem, made
+// on that first need.
 class StemIndex {
  public:
   explicit StemIndex(const std::vector<models::ParameterResult>& parameters)
-      : parameters_(parameters) {
-    first_.reserve(parameters.size() / 3 + 1);
-    for (std::size_t k = 0; k < parameters.size(); ++k)
-      first_.try_emplace(stem(parameters[k].name), k);
-  }
+      : parameters_(parameters) {}
 
   // The named components of `stem`, in the order of `names`; empty when any is missing.
   std::vector<const models::ParameterResult*> components(
-      std::string_view stem_of_block, std::initializer_list<std::string_view> names) const {
-    const auto found = first_.find(stem_of_block);
-    if (found == first_.end()) return {};
+      std::string_view stem_of_block, std::initializer_list<std::string_view> names) {
+    const std::optional<std::size_t> first = find(stem_of_block);
+    if (!first) return {};
     std::vector<const models::ParameterResult*> out;
+    std::size_t last = *first;
     for (const std::string_view name : names) {
-      const models::ParameterResult* p = component(found->second, stem_of_block, name);
-      if (!p) return {};
-      out.push_back(p);
+      const std::optional<std::size_t> k = component(*first, stem_of_block, name);
+      if (!k) return {};
+      out.push_back(&parameters_[*k]);
+      last = std::max(last, *k);
     }
+    next_ = last + 1;
     return out;
   }
 
@@ -49,16 +53,29 @@ class StemIndex {
   static std::string_view stem(std::string_view name) {
     return name.substr(0, name.rfind('.') + 1);
   }
-  const models::ParameterResult* component(std::size_t first, std::string_view stem_of_block,
-                                           std::string_view name) const {
-    for (std::size_t k = first;
-         k < parameters_.size() && stem(parameters_[k].name) == stem_of_block; ++k)
-      if (std::string_view(parameters_[k].name).substr(stem_of_block.size()) == name)
-        return &parameters_[k];
-    return nullptr;
+  bool has_stem(std::size_t k, std::string_view stem_of_block) const {
+    return k < parameters_.size() && stem(parameters_[k].name) == stem_of_block;
+  }
+  // The first entry of the block, if any.
+  std::optional<std::size_t> find(std::string_view stem_of_block) {
+    if (has_stem(next_, stem_of_block) && (next_ == 0 || !has_stem(next_ - 1, stem_of_block)))
+      return next_;
+    if (first_.empty())
+      for (std::size_t k = 0; k < parameters_.size(); ++k)
+        first_.try_emplace(stem(parameters_[k].name), k);
+    const auto found = first_.find(stem_of_block);
+    if (found == first_.end()) return std::nullopt;
+    return found->second;
+  }
+  std::optional<std::size_t> component(std::size_t first, std::string_view stem_of_block,
+                                       std::string_view name) const {
+    for (std::size_t k = first; has_stem(k, stem_of_block); ++k)
+      if (std::string_view(parameters_[k].name).substr(stem_of_block.size()) == name) return k;
+    return std::nullopt;
   }
 
   const std::vector<models::ParameterResult>& parameters_;
+  std::size_t next_ = 0;  // the entry after the block found last
   std::unordered_map<std::string_view, std::size_t> first_;
 };
 
@@ -106,7 +123,7 @@ void append_number(fmt::memory_buffer& text, double value) {
 void write_eo_csv(const models::AdjustmentResult& result, std::ostream& out) {
   out << "photo,X,Y,Z,omega,phi,kappa,sigma_X,sigma_Y,sigma_Z,sigma_omega,sigma_phi,"
          "sigma_kappa\n";
-  const StemIndex index(result.parameters);
+  StemIndex index(result.parameters);
   LineBuffer lines(out);
   std::string stem;
   for (const auto& photo : result.block.photos) {
@@ -122,7 +139,7 @@ void write_eo_csv(const models::AdjustmentResult& result, std::ostream& out) {
 
 void write_points_csv(const models::AdjustmentResult& result, std::ostream& out) {
   out << "point,kind,X,Y,Z,sigma_X,sigma_Y,sigma_Z,rays\n";
-  const StemIndex index(result.parameters);
+  StemIndex index(result.parameters);
   const auto& block = result.block;
   std::vector<int> rays(block.points.size(), 0);
   for (const auto& image : block.images) ++rays[image.point];

@@ -1,6 +1,7 @@
 // Filling an AdjustmentResult from an adjusted block (see result_assembly.hpp).
 #include "models/pipeline/result_assembly.hpp"
 
+#include "lsq/huge_pages.hpp"
 #include "lsq/statistics.hpp"
 #include "models/observations/calibration_prior.hpp"
 #include "models/observations/observation_kind.hpp"
@@ -207,6 +208,7 @@ void fill_observations(const models::BlockProblem& built, const models::Block& b
                        AdjustmentResult& result) {
   const std::size_t first = result.observations.size();
   const std::int64_t count = built.problem.observation_count();
+  lsq::reserve_advised(result.observations, first + static_cast<std::size_t>(count));
   result.observations.resize(first + static_cast<std::size_t>(count));
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < count; ++i)

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -95,6 +96,25 @@ TEST_CASE("eo.csv and points.csv hold result.json's values", "[system][csv]") {
   SECTION("after direct georeferencing") {
     check_csv_against_json(models::georeference_block(block, "p"));
   }
+}
+
+TEST_CASE("eo.csv and points.csv do not depend on the order of the parameters", "[system][csv]") {
+  const models::Block block = models::simulate(small_spec(3)).block;
+  const models::AdjustmentResult result = models::adjust_block(block, {});
+  REQUIRE(result.summary.converged());
+  // The entries in reverse: no block is where the photos' and points' order
+  // would put it, so every one is found by its name.
+  models::AdjustmentResult reversed = result;
+  std::reverse(reversed.parameters.begin(), reversed.parameters.end());
+  std::ostringstream eo, points, eo_reversed, points_reversed;
+  io::write_eo_csv(result, eo);
+  io::write_points_csv(result, points);
+  io::write_eo_csv(reversed, eo_reversed);
+  io::write_points_csv(reversed, points_reversed);
+  const std::string eo_text = eo.str();
+  CHECK(std::count(eo_text.begin(), eo_text.end(), '\n') > 1);
+  CHECK(eo_reversed.str() == eo.str());
+  CHECK(points_reversed.str() == points.str());
 }
 
 }  // namespace alidade::testing
