@@ -25,8 +25,8 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // and its components found among its few entries. The blocks are asked for
 // in the order of the block's photos and points, which is mostly the order
 // of the entries too: a stem is first looked for right after the entries
-// found last, and only when it is not there in a map of every stem, made
-// on that first need.
+// found last, then (until the map exists) in one scan of the entries after
+// those, and only then in a map of every stem, made on that first need.
 class StemIndex {
  public:
   explicit StemIndex(const std::vector<models::ParameterResult>& parameters)
@@ -60,6 +60,12 @@ class StemIndex {
   std::optional<std::size_t> find(std::string_view stem_of_block) {
     if (has_stem(next_, stem_of_block) && (next_ == 0 || !has_stem(next_ - 1, stem_of_block)))
       return next_;
+    if (first_.empty()) {
+      // The first blocks asked for come after the auxiliary parameters (and
+      // the points after the photos): one scan ahead, before the map.
+      for (std::size_t k = next_; k < parameters_.size(); ++k)
+        if (has_stem(k, stem_of_block)) return k;
+    }
     if (first_.empty())
       for (std::size_t k = 0; k < parameters_.size(); ++k)
         first_.try_emplace(stem(parameters_[k].name), k);
