@@ -30,16 +30,27 @@ const models::ObservationKindInfo* kind_named(const std::string& word) {
   return nullptr;
 }
 
-// `image PHOTO POINT`, `gps PHOTO`, `imu PHOTO`, `control POINT`.
+// The IDs that name an observation of the kind: photo and point for a ray,
+// the point for a control observation, none for the calibration prior (one
+// per block), the photo for the others.
+std::size_t id_count(const models::ObservationKindInfo& kind) {
+  if (kind.ray) return 2;
+  return std::string(kind.name) == "calibration" ? 0 : 1;
+}
+
+// `image PHOTO POINT`, `gps PHOTO`, `imu PHOTO`, `control POINT`, `calibration`.
 models::ObservationKey observation_key(const std::vector<std::string>& words) {
   const models::ObservationKindInfo& kind = *kind_named(words[0]);
-  const std::size_t ids = kind.ray ? 2 : 1;
+  const std::size_t ids = id_count(kind);
   if (words.size() != ids + 1)
     throw models::InputError({},
                              fmt::format("a {} observation is named by {}", words[0],
-                                         kind.ray ? "its photo and point" : "one ID"),
+                                         ids == 2   ? "its photo and point"
+                                         : ids == 0 ? "its kind alone (no ID)"
+                                                    : "one ID"),
                              fmt::format("{}", fmt::join(words, " ")));
-  if (kind.ray) return {words[0], words[1], words[2]};
+  if (ids == 2) return {words[0], words[1], words[2]};
+  if (ids == 0) return {words[0], "", ""};
   const bool has_photo = std::string(kind.name) != "control";
   return {words[0], has_photo ? words[1] : "", has_photo ? "" : words[1]};
 }
@@ -100,7 +111,8 @@ int run_explain(const std::string& file, const std::vector<std::string>& what) {
                              "directory (it is named as it was given to adjust: run explain "
                              "where adjust ran)",
                              input.project);
-  const models::Block block = io::parse_project(input.project);
+  models::Block block = io::parse_project(input.project);
+  if (input.calibration) io::carry_calibration(*input.calibration, input.project, block);
   if (kind_named(what[0])) return explain_observation(input, block, observation_key(what));
   if (what.size() != 1)
     throw models::InputError({}, "expected one parameter name or KIND IDS",
@@ -115,8 +127,8 @@ void add_explain_command(CLI::App& app, Action& action) {
   auto what = std::make_shared<std::vector<std::string>>();
   CLI::App* command = app.add_subcommand(
       "explain",
-      "one observation (image PHOTO POINT, gps PHOTO, imu PHOTO, control POINT) or one "
-      "parameter of a result.json: its equation, design-matrix row and statistics");
+      "one observation (image PHOTO POINT, gps PHOTO, imu PHOTO, control POINT, calibration) or "
+      "one parameter of a result.json: its equation, design-matrix row and statistics");
   command->add_option("result", *file, "RESULT.json")->required();
   command->add_option("what", *what, "KIND IDS (image PHOTO POINT, gps PHOTO, ...) or PARAMETER")
       ->required();

@@ -115,6 +115,25 @@ void read_observations(const json& document, const Reader& reader, StoredExplana
   }
 }
 
+// The groups of the carried parameters' names: camera.ID.*, mount.ID.lever
+// and boresight, mount.ID.sync.
+void read_calibration(const json& document, const Reader& reader, StoredExplanationInput& input) {
+  if (!document.contains("calibration") || document["calibration"].is_null()) return;
+  const json& stored = document["calibration"];
+  CalibrationRequest request;
+  request.file = reader.text(reader.member(stored, "file", "calibration."), "calibration.file");
+  request.weighted = reader.member(stored, "weighted", "calibration.").get<bool>();
+  request.where = {input.file + " (its calibration)", 0};
+  request.camera = request.mount = request.sync = false;
+  for (const json& name : reader.member(stored, "parameters", "calibration.")) {
+    const std::string text = reader.text(name, "calibration.parameters");
+    request.camera |= text.starts_with("camera.");
+    request.sync |= text.starts_with("mount.") && text.ends_with(".sync");
+    request.mount |= text.starts_with("mount.") && !text.ends_with(".sync");
+  }
+  input.calibration = request;
+}
+
 }  // namespace
 
 StoredExplanationInput read_explanation_input(const std::string& path) {
@@ -130,6 +149,7 @@ StoredExplanationInput read_explanation_input(const std::string& path) {
   read_parameters(document, reader, input);
   read_groups(document, reader, input);
   read_observations(document, reader, input);
+  read_calibration(document, reader, input);
   input.cofactors = read_stored_result(path);
   return input;
 }

@@ -3,14 +3,16 @@
 // (models/pipeline/adjusted_state.hpp: parameter values, group variance
 // factors, robust weights and rejections), and per observation its
 // statistics as written: residual, sigma, redundancy number, w-test, MDB per
-// row, and its robust weight. SI units, as in result.json. A missing or
-// mistyped key throws models::InputError naming the file and the key.
+// row, and its robust weight; and the calibration it carried. SI units, as in result.json. A
+// missing or mistyped key throws models::InputError naming the file and the key.
 #pragma once
 
+#include "io/project/calibration_carry_over.hpp"
 #include "io/report/stored_result.hpp"
 #include "models/pipeline/adjusted_state.hpp"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,11 @@ struct StoredExplanationInput {
   std::vector<std::string> groups_left_out;
   std::map<std::string, StoredParameter> parameters;
   StoredResult cofactors;  // the auxiliary cofactor matrix and its names
+  // The calibration the run carried over (result.json `calibration`: its
+  // file, its groups as the parameter names show them, weighted or not), to
+  // be carried again into the project as read: the run may have taken it
+  // from `--calibration` instead of the project's record.
+  std::optional<CalibrationRequest> calibration;
 };
 
 StoredExplanationInput read_explanation_input(const std::string& path);

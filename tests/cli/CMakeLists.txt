@@ -381,6 +381,13 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME "cli: minimal AT recovers the heading drifts and the camera"
            COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/minimal_at_test.py"
                    $<TARGET_FILE:alidade> "${PROJECT_SOURCE_DIR}")
+  # explain of the calibration prior carried by `adjust --calibration`
+  # (tests/cli/explain_calibration_test.py).
+  set(explain_calibration_dir "${CMAKE_CURRENT_BINARY_DIR}/explain-calibration")
+  file(MAKE_DIRECTORY "${explain_calibration_dir}")
+  add_test(NAME "cli: explain the calibration prior carried from the command line"
+           COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/explain_calibration_test.py"
+                   $<TARGET_FILE:alidade> "${PROJECT_SOURCE_DIR}" "${explain_calibration_dir}")
 endif()
 # adjust: every phase of the run on stderr with its time, the cofactors, the
 # reliability and the writing after the last iteration included (docs/command-line.md).
