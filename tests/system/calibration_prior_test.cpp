@@ -20,6 +20,7 @@
 #include "io/report/result_json.hpp"
 #include "models/pipeline/adjust_block.hpp"
 #include "system/calibration_spec.hpp"
+#include "system/stored_calibration.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -78,14 +79,7 @@ models::Block calibration_block() {
 // processes side by side).
 const std::string& stored_calibration() {
   static const testing::ScratchDirectory directory("alidade-prior-calibration");
-  static const std::string path = [] {
-    const models::AdjustmentResult result = models::adjust_block(calibration_block(), {});
-    REQUIRE(result.summary.converged());
-    const auto file = directory.path() / "calibration.json";
-    std::ofstream out(file);
-    io::write_result_json(result, out);
-    return file.string();
-  }();
+  static const std::string path = write_calibration_result(calibration_block(), directory);
   return path;
 }
 

@@ -12,6 +12,7 @@
 #include "models/pipeline/adjust_block.hpp"
 #include "models/pipeline/georeference_block.hpp"
 #include "system/calibration_spec.hpp"
+#include "system/stored_calibration.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -61,12 +62,7 @@ const std::string& stored_calibration() {
   static const std::string path = [] {
     models::Block block = models::simulate(calibration_truth()).block;
     free_calibration(block);
-    const models::AdjustmentResult result = models::adjust_block(block, {});
-    REQUIRE(result.summary.converged());
-    const auto file = directory.path() / "calibration.json";
-    std::ofstream out(file);
-    io::write_result_json(result, out);
-    return file.string();
+    return write_calibration_result(block, directory);
   }();
   return path;
 }
