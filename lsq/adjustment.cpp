@@ -14,6 +14,7 @@
 #include <numeric>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 namespace alidade::lsq {
 namespace {
@@ -579,6 +580,10 @@ Adjustment::Adjustment(Problem& problem, SolverOptions options)
 
 Adjustment::~Adjustment() = default;
 
+void Adjustment::release_structure() {
+  system_.reset();
+}
+
 LinearSolverType Adjustment::path() const {
   return system_ ? system_->path : options_.linear_solver;
 }
@@ -591,6 +596,7 @@ SolverSummary Adjustment::solve() {
     summary.message = "invalid solver options: " + problem_text;
     return summary;
   }
+  if (!system_) throw std::logic_error("adjustment: solve() after release_structure()");
   summary.linear_solver = system_->path;
   summary.ordering = system_->solver->ordering_description();
   summary.observations = problem_.observation_component_count();

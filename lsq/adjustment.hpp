@@ -26,6 +26,11 @@ class Adjustment {
   // or, as Covariance does, when the normal equations are singular there.
   Covariance covariance() const;
   LinearSolverType path() const;
+  // Frees the structure (normal equations, factor) once no solve and no
+  // covariance will follow, so that its memory serves what comes next (the
+  // result records of a large block) instead of fresh pages; a later solve()
+  // or covariance() throws std::logic_error.
+  void release_structure();
 
  private:
   Problem& problem_;

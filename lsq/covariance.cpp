@@ -365,6 +365,8 @@ void Covariance::cofactor(BlockId a, BlockId b, Eigen::MatrixXd& Q) const {
 }
 
 Covariance Adjustment::covariance() const {
+  if (!system_ && options_.validate().empty())
+    throw std::logic_error("adjustment: covariance() after release_structure()");
   if (!system_)
     throw std::runtime_error("covariance: invalid solver options: " + options_.validate());
   return Covariance(make_impl(problem_, *system_));

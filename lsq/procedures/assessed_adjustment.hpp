@@ -59,6 +59,9 @@ class AssessedAdjustment {
   // The quality of the latest solve; throws std::logic_error unless assessed().
   const Quality& quality() const;
 
+  // Adjustment::release_structure: no solve follows; the quality is kept.
+  void release_structure() { adjustment_.release_structure(); }
+
   Problem& problem() { return problem_; }
   const Problem& problem() const { return problem_; }
   const TestSettings& settings() const { return settings_; }

@@ -285,6 +285,7 @@ void finish_result(BlockRun& run, models::BlockProblem& built, const Eigen::Vect
   AdjustmentResult& result = run.result;
   result.summary = run.solves.summary;
   explain_missing_datum(result.block, result.summary);
+  run.adjustment.release_structure();  // its memory for the records
   if (assessed) {
     progress.phase("result assembly", [&] {
       express_in_free_network_datum(built, given_values);

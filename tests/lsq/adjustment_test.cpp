@@ -37,6 +37,20 @@ TEST_CASE("adjustment with invalid options: solve reports them, covariance throw
   CHECK_THROWS_WITH(adjustment.covariance(), Catch::Contains("max_iterations must be at least 1"));
 }
 
+TEST_CASE("adjustment: after release_structure a covariance made before is kept and no solve runs",
+          "[lsq][adjustment]") {
+  auto bundle = testing::make_pinhole_bundle({});
+  lsq::Adjustment adjustment(bundle.problem, lsq::SolverOptions{});
+  REQUIRE(adjustment.solve().converged());
+  const lsq::Covariance covariance = adjustment.covariance();
+  const Eigen::MatrixXd before = covariance.cofactor(0, 0);
+  adjustment.release_structure();
+  // The covariance holds its own cofactors, not the released factor's.
+  CHECK(covariance.cofactor(0, 0) == before);
+  CHECK_THROWS_AS(adjustment.solve(), std::logic_error);
+  CHECK_THROWS_AS(adjustment.covariance(), std::logic_error);
+}
+
 TEST_CASE("adjustment: an overshooting Gauss-Newton step is damped and a = 2 is reached",
           "[lsq][adjustment]") {
   lsq::Problem problem = cube_problem(0.01, 3);
