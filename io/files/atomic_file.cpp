@@ -1,7 +1,11 @@
 // Atomic output files (see atomic_file.hpp). The content goes through a
 // stream buffer over the POSIX descriptor, which keeps the errno of the
 // first failed write(2), so the error names the reason (ENOSPC, EDQUOT,
-// EIO) instead of a bare stream failure.
+// EIO) instead of a bare stream failure. On Linux the buffer starts the
+// write-back of every kWriteBackBytes written (sync_file_range, which does
+// not wait for it), so that the disk writes a large file while the rest is
+// formatted and the closing fsync waits only for the tail: the flush of a
+// 470 MB result.json is then mostly hidden behind its formatting.
 #include "io/files/atomic_file.hpp"
 #include "io/files/output_error.hpp"
 
@@ -37,17 +41,31 @@ class DescriptorBuffer final : public std::streambuf {
     const char* next = pbase();
     while (error_ == 0 && next < pptr()) {
       const ssize_t written = ::write(descriptor_, next, static_cast<size_t>(pptr() - next));
-      if (written >= 0)
+      if (written >= 0) {
         next += written;
-      else if (errno != EINTR)
+        written_ += written;
+      } else if (errno != EINTR) {
         error_ = errno;
+      }
     }
     reset();
+    start_write_back();
     return error_ == 0;
   }
 
+  // The write-back of what was written since the last start, once it is kWriteBackBytes.
+  void start_write_back() {
+#if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
+    if (written_ - written_back_ < kWriteBackBytes) return;
+    ::sync_file_range(descriptor_, written_back_, written_ - written_back_, SYNC_FILE_RANGE_WRITE);
+    written_back_ = written_;
+#endif
+  }
+
+  static constexpr off_t kWriteBackBytes = off_t{1} << 24;
   int descriptor_;
   int error_ = 0;
+  off_t written_ = 0, written_back_ = 0;
   std::array<char, 1 << 16> buffer_;
 };
 

@@ -43,9 +43,31 @@ void add(Accumulator& a, double sigma, std::string_view id) {
   if (sigma > a.summary.largest) a.summary.largest = sigma, a.summary.worst = std::string(id);
 }
 
+// Whether point ID is a tie point; the components of one point come one
+// after another, so its ID is looked up once for all three.
+class TiePoints {
+ public:
+  explicit TiePoints(const Block& block) {
+    kind_of_.reserve(block.points.size());
+    for (const Point& point : block.points) kind_of_.emplace(point.id, point.kind);
+  }
+  bool tie(std::string_view id) {
+    if (id != last_id_) {
+      const auto kind = kind_of_.find(id);
+      last_id_ = id;
+      last_tie_ = kind != kind_of_.end() && kind->second == PointKind::tie;
+    }
+    return last_tie_;
+  }
+
+ private:
+  std::unordered_map<std::string_view, PointKind> kind_of_;
+  std::string_view last_id_;
+  bool last_tie_ = false;
+};
+
 std::vector<SigmaSummary> sigma_summaries(const AdjustmentResult& result) {
-  std::unordered_map<std::string_view, PointKind> kind_of;
-  for (const Point& point : result.block.points) kind_of.emplace(point.id, point.kind);
+  TiePoints tie_points(result.block);
   std::vector<Accumulator> accumulators;
   for (const Quantity& quantity : kQuantities)
     for (const char* component : quantity.components)
@@ -57,9 +79,7 @@ std::vector<SigmaSummary> sigma_summaries(const AdjustmentResult& result) {
         const std::string_view id =
             id_of(p.name, kQuantities[q].prefix, kQuantities[q].components[c]);
         if (id.empty()) continue;
-        const auto kind = kind_of.find(id);
-        const bool tie = kind != kind_of.end() && kind->second == PointKind::tie;
-        if (std::string_view(kQuantities[q].prefix) == "point." && !tie) continue;
+        if (std::string_view(kQuantities[q].prefix) == "point." && !tie_points.tie(id)) continue;
         add(accumulators[q * 3 + c], p.sigma, id);
       }
   }
