@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <deque>
 
 #include <string>
 #include <vector>
@@ -167,7 +168,10 @@ struct AdjustmentResult {
   std::vector<GroupResult> groups;
   std::vector<ParameterResult> parameters;
   std::vector<CorrelationResult> correlations;  // auxiliary pairs with |rho| >= 0.9
-  std::vector<ObservationResult> observations;
+  // One allocation per record, not one block for all: a large block's
+  // records then take the memory the adjustment freed (the normal equations,
+  // Adjustment::release_structure) piece by piece instead of fresh pages.
+  std::deque<ObservationResult> observations;
   std::vector<CheckpointResult> checkpoints;
   std::vector<Rejection> rejections;
   RobustResult robust;

@@ -208,7 +208,6 @@ void fill_observations(const models::BlockProblem& built, const models::Block& b
                        AdjustmentResult& result) {
   const std::size_t first = result.observations.size();
   const std::int64_t count = built.problem.observation_count();
-  lsq::reserve_advised(result.observations, first + static_cast<std::size_t>(count));
   result.observations.resize(first + static_cast<std::size_t>(count));
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < count; ++i)
