@@ -8,12 +8,17 @@
 // that every image record names a photo and a point declared later (the
 // parser's slower path).
 // It then parses the project RUNS times (default 5) and prints each wall
-// time and the median. With --write DIR it only writes the synthetic project
+// time and the median, reading on --threads T threads (default 1). With --build it also times
+// models::build_problem on each parsed block (after compute_approximations, as `alidade adjust`
+// does), the "problem set-up" phase. With --write DIR it only writes the synthetic project
 // into DIR (DIR/block.adj and DIR/images.adj), e.g. to time `alidade check`.
 //
-// Usage: parse_project [--images N] [--runs R] [--forward] [--write DIR | PROJECT.adj]
+// Usage: parse_project [--images N] [--runs R] [--forward] [--threads T] [--build] [--write DIR |
+// PROJECT.adj]
 #include "io/project/project_parser.hpp"
 #include "models/input_error.hpp"
+#include "models/photogrammetry/approximations.hpp"
+#include "models/problem_builder.hpp"
 
 #include <fmt/core.h>
 #include <fmt/format.h>
@@ -89,12 +94,25 @@ std::filesystem::path write_project(const std::filesystem::path& dir, long image
   return project;
 }
 
+// The wall time of build_problem on `block`, after its approximations.
+double time_build(alidade::models::Block& block) {
+  alidade::models::compute_approximations(block);
+  const auto start = std::chrono::steady_clock::now();
+  const alidade::models::BlockProblem built = alidade::models::build_problem(block);
+  const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+  fmt::print("  problem set-up: {:.3f} s wall ({} observations)\n", took.count(),
+             built.problem.observation_count());
+  return took.count();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   long images = 5'000'000;
   int runs = 5;
   bool forward = false;
+  bool build = false;
+  int threads = 1;
   std::filesystem::path project;
   std::filesystem::path write_only;
   for (int i = 1; i < argc; ++i) {
@@ -105,13 +123,18 @@ int main(int argc, char** argv) {
       runs = std::max(1, std::stoi(argv[++i]));
     } else if (argument == "--forward") {
       forward = true;
+    } else if (argument == "--threads" && i + 1 < argc) {
+      threads = std::max(1, std::stoi(argv[++i]));
+    } else if (argument == "--build") {
+      build = true;
     } else if (argument == "--write" && i + 1 < argc) {
       write_only = argv[++i];
     } else if (!argument.starts_with("--") && project.empty()) {
       project = argument;
     } else {
       fmt::print(stderr,
-                 "usage: {} [--images N] [--runs R] [--forward] [--write DIR | PROJECT.adj]\n",
+                 "usage: {} [--images N] [--runs R] [--forward] [--threads T] [--build] [--write "
+                 "DIR | PROJECT.adj]\n",
                  argv[0]);
       return 2;
     }
@@ -135,13 +158,13 @@ int main(int argc, char** argv) {
     const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     fmt::print("wrote {} ({} image records) in {:.2f} s\n", project.string(), images, took.count());
   }
-  std::vector<double> seconds, cpu_seconds;
+  std::vector<double> seconds, cpu_seconds, build_seconds;
   int status = 0;
   try {
     for (int run = 0; run < runs; ++run) {
       const auto start = std::chrono::steady_clock::now();
       const std::clock_t cpu_start = std::clock();
-      const alidade::models::Block block = alidade::io::parse_project(project);
+      alidade::models::Block block = alidade::io::parse_project(project, threads);
       const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
       const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
       seconds.push_back(took.count());
@@ -151,11 +174,16 @@ int main(int argc, char** argv) {
           "records)\n",
           run + 1, took.count(), cpu, block.photos.size(), block.points.size(), block.images.size(),
           block.gps.size(), block.imu.size());
+      if (build) build_seconds.push_back(time_build(block));
     }
     std::sort(seconds.begin(), seconds.end());
     std::sort(cpu_seconds.begin(), cpu_seconds.end());
     fmt::print("median of {} runs: {:.3f} s wall, {:.3f} s CPU\n", runs,
                seconds[seconds.size() / 2], cpu_seconds[cpu_seconds.size() / 2]);
+    if (build) {
+      std::sort(build_seconds.begin(), build_seconds.end());
+      fmt::print("median problem set-up: {:.3f} s wall\n", build_seconds[build_seconds.size() / 2]);
+    }
   } catch (const alidade::models::InputError& error) {
     fmt::print(stderr, "{}\n", error.what());
     status = 1;

@@ -105,7 +105,7 @@ models::AdjustmentResult read_and_adjust(const AdjustArguments& arguments, int t
   std::vector<models::PhaseTime> reading;
   models::Block block =
       models::Progress(options.on_progress, reading).phase("reading the project", [&] {
-        models::Block parsed = io::parse_project(arguments.project);
+        models::Block parsed = io::parse_project(arguments.project, threads);
         carry_command_line_calibration(arguments.calibration, arguments.project, parsed);
         return parsed;
       });

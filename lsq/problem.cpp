@@ -1,6 +1,8 @@
 // Flat storage of blocks, groups and observations; see problem.hpp.
 #include "lsq/problem.hpp"
 
+#include "lsq/huge_pages.hpp"
+
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -29,6 +31,39 @@ BlockId Problem::add_block(std::string name,
   prior_value_.insert(prior_value_.end(), initial_value.size(), 0.0);
   prior_sigma_.insert(prior_sigma_.end(), initial_value.size(), 0.0);
   return id;
+}
+
+namespace {
+
+// Room for `more` elements beyond the current size, in advised memory.
+template <class T>
+void reserve_more(std::vector<T>& buffer, std::int64_t more) {
+  reserve_advised(buffer,
+                  buffer.size() + static_cast<std::size_t>(std::max<std::int64_t>(more, 0)));
+}
+
+}  // namespace
+
+void Problem::reserve_blocks(std::int64_t blocks, std::int64_t components) {
+  reserve_more(block_name_, blocks);
+  reserve_more(components_, blocks);
+  reserve_more(block_offset_, blocks);
+  reserve_more(block_size_, blocks);
+  reserve_more(eliminate_, blocks);
+  reserve_more(joint_cofactors_, blocks);
+  reserve_more(values_, components);
+  reserve_more(state_, components);
+  reserve_more(prior_value_, components);
+  reserve_more(prior_sigma_, components);
+}
+
+void Problem::reserve_observations(std::int64_t observations, std::int64_t block_ids,
+                                   std::int64_t data, std::int64_t weight_entries) {
+  reserve_more(observations_, observations);
+  reserve_more(observation_block_ids_, block_ids);
+  reserve_more(observation_data_, data);
+  reserve_more(covariance_, weight_entries);
+  reserve_more(whitening_, weight_entries);
 }
 
 void Problem::set_block_fixed(BlockId block) {

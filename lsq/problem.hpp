@@ -54,6 +54,11 @@ class Problem {
   BlockId add_block(std::string name, std::shared_ptr<const std::vector<std::string>> components,
                     std::span<const double> initial_value, bool eliminate = false);
 
+  // Makes room for `blocks` more parameter blocks of `components` components
+  // in all, so that adding them moves no storage. Capacity only: the
+  // problem is unchanged.
+  void reserve_blocks(std::int64_t blocks, std::int64_t components);
+
   void set_block_fixed(BlockId block);
   void set_component_state(BlockId block, int component, ComponentState state);
   // A prior on one component: weighted around `prior_value` with `sigma`.
@@ -113,6 +118,12 @@ class Problem {
   ObservationId add_observation(ModelId model, std::span<const BlockId> blocks,
                                 std::span<const double> data,
                                 const Eigen::Ref<const Eigen::MatrixXd>& covariance, GroupId group);
+  // Makes room for `observations` more observations touching `block_ids`
+  // blocks in all, with `data` data values and `weight_entries` entries of
+  // their m x m covariances (m*m each) in all, so that adding millions of
+  // observations moves no storage. Capacity only: the problem is unchanged.
+  void reserve_observations(std::int64_t observations, std::int64_t block_ids, std::int64_t data,
+                            std::int64_t weight_entries);
   // Diagonal covariance from standard deviations.
   ObservationId add_observation_sigmas(ModelId model, std::span<const BlockId> blocks,
                                        std::span<const double> data, std::span<const double> sigmas,

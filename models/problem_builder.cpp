@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <span>
 
 namespace alidade::models {
 namespace {
@@ -70,6 +71,7 @@ class Builder {
     apply_photo_point_requests(block_, out_);
     if (block_.free_network.free) hold_minimal_datum(block_, out_);
     add_groups();
+    reserve_observations();
     add_image_observations();
     add_gps_observations();
     add_imu_observations();
@@ -79,16 +81,16 @@ class Builder {
   }
 
  private:
-  lsq::BlockId add_block(const std::string& name, const Names& components,
-                         std::vector<double> values, bool reported, bool eliminate = false) {
-    const auto id = out_.problem.add_block(name, components, values, eliminate);
+  lsq::BlockId add_block(std::string name, const Names& components, std::span<const double> values,
+                         bool reported, bool eliminate = false) {
+    const auto id = out_.problem.add_block(std::move(name), components, values, eliminate);
     out_.reported.push_back(reported);
     return id;
   }
 
   lsq::BlockId add_fixed(const std::string& name, const Names& components,
                          std::vector<double> values, bool reported) {
-    const auto id = add_block(name, components, std::move(values), reported);
+    const auto id = add_block(name, components, values, reported);
     out_.problem.set_block_fixed(id);
     if (reported) {
       auxiliary_.push_back(id);
@@ -186,12 +188,17 @@ class Builder {
   }
 
   void add_photos_and_points() {
+    const auto photos = static_cast<std::int64_t>(block_.photos.size());
+    const auto points = static_cast<std::int64_t>(block_.points.size());
+    out_.problem.reserve_blocks(photos + points, 6 * photos + 3 * points);
+    out_.reported.reserve(out_.reported.size() + block_.photos.size() + block_.points.size());
+    out_.photo.reserve(block_.photos.size());
+    out_.point.reserve(block_.points.size());
     for (const auto& photo : block_.photos) {
       if (!photo.eo)
         throw InputError(photo.where, "photo has no approximate exterior orientation", photo.id);
       const auto& eo = *photo.eo;
-      out_.photo.push_back(add_block("photo." + photo.id, kPhotoNames,
-                                     std::vector<double>(eo.begin(), eo.end()), true));
+      out_.photo.push_back(add_block("photo." + photo.id, kPhotoNames, eo, true));
     }
     std::vector<int> image_count(block_.points.size(), 0);
     for (const auto& image : block_.images) ++image_count[image.point];
@@ -212,8 +219,8 @@ class Builder {
             throw InputError(point.where,
                              "control point has no approximation for its unobserved coordinates",
                              point.id);
-      const auto id = add_block("point." + point.id, kPointNames, {start.x(), start.y(), start.z()},
-                                true, /*eliminate=*/true);
+      const std::array<double, 3> values{start.x(), start.y(), start.z()};
+      const auto id = add_block("point." + point.id, kPointNames, values, true, /*eliminate=*/true);
       out_.point.push_back(id);
       if (point.kind == PointKind::control)
         for (int c = 0; c < 3; ++c)
@@ -232,6 +239,22 @@ class Builder {
     out_.gps_group = out_.problem.add_group(group_of(ObservationKind::gps));
     out_.imu_group = out_.problem.add_group(group_of(ObservationKind::imu));
     out_.control_group = out_.problem.add_group(group_of(ObservationKind::control));
+  }
+
+  // Room for every observation build() adds (image, GPS, IMU, control: at
+  // most 3 components each), so that filling the problem moves no storage.
+  void reserve_observations() {
+    std::int64_t images = 0;
+    for (const auto& image : block_.images) images += out_.point[image.point] >= 0;
+    std::int64_t controls = 0;
+    for (const auto& point : block_.points) controls += point.kind == PointKind::control;
+    const auto gps = static_cast<std::int64_t>(block_.gps.size());
+    const auto imu = static_cast<std::int64_t>(block_.imu.size());
+    const std::int64_t count = images + gps + imu + controls;
+    out_.problem.reserve_observations(count, 3 * images + 6 * gps + 4 * imu + controls,
+                                      2 * images + 7 * gps + 7 * imu + 3 * controls,
+                                      4 * images + 9 * (gps + imu + controls));
+    out_.source.reserve(static_cast<std::size_t>(count) + 1);  // + the calibration prior
   }
 
   void record(ObservationKind kind, int index) { out_.source.push_back({kind, index}); }

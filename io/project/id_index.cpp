@@ -66,4 +66,12 @@ int IdIndex::find(std::string_view id) const {
   }
 }
 
+std::vector<std::string_view> IdIndex::ids_by_value() const {
+  std::vector<std::string_view> ids(size_);
+  for (const Slot& slot : slots_) {
+    if (slot.data) ids[static_cast<std::size_t>(slot.value)] = {slot.data, slot.size};
+  }
+  return ids;
+}
+
 }  // namespace alidade::io

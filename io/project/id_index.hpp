@@ -27,6 +27,10 @@ class IdIndex {
 
   std::size_t size() const { return size_; }
 
+  // The identifiers by their values, for an index whose values are
+  // 0 .. size() - 1 (each declared as the next element of a vector).
+  std::vector<std::string_view> ids_by_value() const;
+
  private:
   struct Slot {
     const char* data = nullptr;  // nullptr: empty slot

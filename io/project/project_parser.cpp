@@ -1,12 +1,16 @@
 // Reading a project file and its includes (see project_parser.hpp): each line
-// goes to the reader its record name registers (record_parsers.hpp).
+// goes to the reader its record name registers (record_parsers.hpp); on
+// several threads, long runs of independent records go to read_run
+// (record_runs.hpp) instead.
 #include "io/project/project_parser.hpp"
 
 #include "io/files/text_file.hpp"
+#include "io/project/line_survey.hpp"
 #include "io/project/parse_state.hpp"
 #include "io/project/quantity.hpp"
 #include "io/project/record.hpp"
 #include "io/project/record_parsers.hpp"
+#include "io/project/record_runs.hpp"
 #include "io/project/reference_resolver.hpp"
 #include "io/project/tokenizer.hpp"
 #include "io/project/trajectory_attachment.hpp"
@@ -33,55 +37,10 @@ std::vector<RecordReader> all_records() {
   return all;
 }
 
-// The records whose readers make room ahead (RecordReader::reserve), one
-// entry per reserve function with the names of its records.
-struct Reservation {
-  void (*reserve)(ParseState& state, std::size_t count);
-  std::vector<std::string_view> names;
-};
-
-std::vector<Reservation> reservations(const std::vector<RecordReader>& readers) {
-  std::vector<Reservation> out;
-  for (const RecordReader& reader : readers) {
-    if (!reader.reserve) continue;
-    const auto same = [&](const Reservation& r) { return r.reserve == reader.reserve; };
-    auto found = std::find_if(out.begin(), out.end(), same);
-    if (found == out.end()) found = out.insert(out.end(), {reader.reserve, {}});
-    found->names.push_back(reader.name);
-  }
-  return out;
-}
-
-// Makes room for the records of `text` that come by the million at once, so
-// that they are not moved again and again as the vectors grow.
-void reserve_records(std::string_view text, const std::vector<Reservation>& reservations,
-                     ParseState& state) {
-  std::vector<std::size_t> counts(reservations.size(), 0);
-  const auto starts = [](std::string_view line, std::string_view word) {
-    return line.size() > word.size() && line.starts_with(word) &&
-           (line[word.size()] == ' ' || line[word.size()] == '\t');
-  };
-  const auto count_line = [&](std::string_view line) {
-    for (std::size_t r = 0; r < reservations.size(); ++r)
-      for (const std::string_view name : reservations[r].names)
-        if (starts(line, name)) return void(++counts[r]);
-  };
-  while (!text.empty()) {
-    const std::size_t start = text.find_first_not_of(" \t");
-    if (start == std::string_view::npos) break;
-    text.remove_prefix(start);
-    const auto* newline = static_cast<const char*>(std::memchr(text.data(), '\n', text.size()));
-    const std::size_t length =
-        newline ? static_cast<std::size_t>(newline - text.data()) : text.size();
-    count_line(text.substr(0, length));
-    text.remove_prefix(newline ? length + 1 : length);
-  }
-  for (std::size_t r = 0; r < reservations.size(); ++r) reservations[r].reserve(state, counts[r]);
-}
-
 class ProjectReader {
  public:
-  explicit ProjectReader(const IncludeReader& read_include) : read_include_(read_include) {}
+  ProjectReader(const IncludeReader& read_include, int threads)
+      : read_include_(read_include), threads_(threads) {}
 
   // Reads one file with the default units in force where it is included.
   void read_file(std::string name, std::string text, Units units) {
@@ -89,9 +48,20 @@ class ProjectReader {
     include_stack_.push_back(file);
     std::string_view rest = state_.texts.emplace_back(std::move(text));
     if (rest.starts_with("\xEF\xBB\xBF")) rest.remove_prefix(3);  // UTF-8 byte order mark
-    reserve_records(rest, reservations_, state_);
+    const LineSurvey survey =
+        survey_lines(rest, reservations_, independent_, threads_ > 1 ? kMinParallelRunLines : 0);
+    reserve_records(survey, reservations_, state_);
+    const std::string_view whole = rest;
+    auto run = survey.runs.begin();
     int line_number = 0;
     while (!rest.empty()) {
+      if (run != survey.runs.end() && rest.data() == whole.data() + run->begin) {
+        read_run(whole, *run, file, units, records_, reservations_, threads_, state_);
+        rest.remove_prefix(run->end - run->begin);
+        line_number += run->line_count;
+        ++run;
+        continue;
+      }
       const auto* newline = static_cast<const char*>(std::memchr(rest.data(), '\n', rest.size()));
       const std::size_t length =
           newline ? static_cast<std::size_t>(newline - rest.data()) : rest.size();
@@ -155,8 +125,10 @@ class ProjectReader {
   }
 
   const IncludeReader& read_include_;
+  const int threads_;
   const std::vector<RecordReader> records_ = all_records();
   const std::vector<Reservation> reservations_ = reservations(records_);
+  const std::vector<std::string_view> independent_ = independent_names(records_);
   ParseState state_;
   std::vector<std::string> include_stack_;
   std::vector<Token> tokens_;
@@ -165,21 +137,21 @@ class ProjectReader {
 
 }  // namespace
 
-models::Block parse_project(const std::filesystem::path& path) {
+models::Block parse_project(const std::filesystem::path& path, int threads) {
   const std::string name = path.string();
   std::optional<std::string> text = read_text_file(path);
   if (!text) throw models::InputError({}, "cannot read project file", name);
   const IncludeReader from_disk = [](const std::filesystem::path& included) {
     return read_text_file(included);
   };
-  ProjectReader reader(from_disk);
+  ProjectReader reader(from_disk, threads);
   reader.read_file(name, std::move(*text), Units{});
   return reader.finish(name);
 }
 
 models::Block parse_project_text(std::string_view text, const std::string& name,
-                                 const IncludeReader& read_include) {
-  ProjectReader reader(read_include);
+                                 const IncludeReader& read_include, int threads) {
+  ProjectReader reader(read_include, threads);
   reader.read_file(name, std::string(text), Units{});
   return reader.finish(name);
 }

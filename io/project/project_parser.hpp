@@ -36,12 +36,14 @@ namespace alidade::io {
 using IncludeReader = std::function<std::optional<std::string>(const std::filesystem::path& path)>;
 
 // Reads the project file `path` and the files it includes. `path` names the
-// file in messages as given.
-models::Block parse_project(const std::filesystem::path& path);
+// file in messages as given. With `threads` > 1, long runs of image, point,
+// control and check records are read in chunks on that many threads
+// (record_runs.hpp); the block and every error are the same as on one.
+models::Block parse_project(const std::filesystem::path& path, int threads = 1);
 
 // Reads a project from `text`, named `name` in messages; includes are read
 // through `read_include`, and are errors when it is empty.
 models::Block parse_project_text(std::string_view text, const std::string& name,
-                                 const IncludeReader& read_include = {});
+                                 const IncludeReader& read_include = {}, int threads = 1);
 
 }  // namespace alidade::io

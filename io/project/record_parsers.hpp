@@ -25,10 +25,17 @@ namespace alidade::io {
 // in force at its line (`units` changes them). A record that may come by the
 // million also names how to make room for `count` more of it before a file
 // is read; records that share that function share one count.
+//
+// An `independent` reader changes no units and looks nothing up in the
+// state: it only appends to the block's images and points (declaring the
+// points' identifiers) and to the references resolved later. Long runs of
+// such records are read on several threads, each chunk into a state of its
+// own, and appended in file order (record_runs.hpp).
 struct RecordReader {
   std::string_view name;
   void (*read)(Record& record, Units& units, ParseState& state);
   void (*reserve)(ParseState& state, std::size_t count) = nullptr;
+  bool independent = false;
 };
 
 // Each reader file registers the readers of its records, the most frequent first.

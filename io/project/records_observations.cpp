@@ -147,7 +147,8 @@ std::optional<Eigen::Matrix3d> covariance_key(Record& record, double unit_si,
 
 std::span<const RecordReader> observation_records() {
   static constexpr RecordReader kRecords[] = {
-      {"image", [](Record& r, Units& u, ParseState& s) { read_image(r, u, s); }, reserve_images},
+      {"image", [](Record& r, Units& u, ParseState& s) { read_image(r, u, s); }, reserve_images,
+       true},
       {"gps", [](Record& r, Units& u, ParseState& s) { read_gps(r, u, s); }},
       {"imu", [](Record& r, Units& u, ParseState& s) { read_imu(r, u, s); }},
   };

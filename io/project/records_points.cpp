@@ -96,10 +96,12 @@ void reserve_points(ParseState& state, std::size_t count) {
 
 std::span<const RecordReader> point_records() {
   static constexpr RecordReader kRecords[] = {
-      {"point", [](Record& r, Units& u, ParseState& s) { read_point(r, u, s); }, reserve_points},
-      {"control", [](Record& r, Units& u, ParseState& s) { read_control(r, u, s); },
-       reserve_points},
-      {"check", [](Record& r, Units& u, ParseState& s) { read_check(r, u, s); }, reserve_points},
+      {"point", [](Record& r, Units& u, ParseState& s) { read_point(r, u, s); }, reserve_points,
+       true},
+      {"control", [](Record& r, Units& u, ParseState& s) { read_control(r, u, s); }, reserve_points,
+       true},
+      {"check", [](Record& r, Units& u, ParseState& s) { read_check(r, u, s); }, reserve_points,
+       true},
   };
   return kRecords;
 }

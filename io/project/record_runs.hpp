@@ -1,0 +1,40 @@
+// Reading a run of independent records (line_survey.hpp) on several threads,
+// with the result and the first error exactly those of reading it line by
+// line.
+//
+// The run is cut at line boundaries (its marks) into one chunk per thread.
+// Each chunk is read with the same readers, the units in force at the run,
+// and the exact file:line of every line, into a ParseState of its own; a
+// chunk stops at its first error. The chunks are then appended to `state`
+// in file order: each point declared in turn (a duplicate of an identifier
+// of an earlier chunk fails at its own line, naming the first declaration,
+// as it would have line by line), then the chunk's image observations, left
+// to the reference resolver with their photo and point identifiers. A
+// chunk's error is thrown once the chunks before it, and its own records
+// before the error, are appended, so the error reported is the first in
+// file order. Internal to io.
+#pragma once
+
+#include "io/project/line_survey.hpp"
+#include "io/project/parse_state.hpp"
+#include "io/project/quantity.hpp"
+#include "io/project/record_parsers.hpp"
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace alidade::io {
+
+// The fewest lines of a run read on several threads: shorter runs are read
+// line by line, where starting threads would cost more than they save.
+inline constexpr int kMinParallelRunLines = 16384;
+
+// Reads `run` of `text` (the surveyed text of `file`) on `threads` threads
+// (at least 2) into `state`.
+void read_run(std::string_view text, const LineRun& run, const std::string& file,
+              const Units& units, std::span<const RecordReader> readers,
+              const std::vector<Reservation>& reservations, int threads, ParseState& state);
+
+}  // namespace alidade::io
