@@ -73,6 +73,8 @@ struct ParseState {
   std::vector<EventsRecord> events;
 
   std::size_t record_count = 0;
+  // The threads that read long runs of records and resolve forward images.
+  int threads = 1;
 };
 
 }  // namespace alidade::io

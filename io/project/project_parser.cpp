@@ -40,7 +40,9 @@ std::vector<RecordReader> all_records() {
 class ProjectReader {
  public:
   ProjectReader(const IncludeReader& read_include, int threads)
-      : read_include_(read_include), threads_(threads) {}
+      : read_include_(read_include), threads_(threads) {
+    state_.threads = threads;
+  }
 
   // Reads one file with the default units in force where it is included.
   void read_file(std::string name, std::string text, Units units) {

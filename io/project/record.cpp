@@ -1,5 +1,6 @@
 #include "io/project/record.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace alidade::io {
@@ -29,7 +30,8 @@ void Record::expect_fields(std::size_t min, std::size_t max, std::string_view us
 
 std::string_view Record::id(std::size_t i) const {
   const std::string_view text = field(i);
-  check_id(text, position_);
+  // An unquoted token is never empty and holds no blanks: only a quoted one needs the check.
+  if (scratch_.positional[i + 1]->quoted) check_id(text, position_);
   return text;
 }
 
@@ -63,7 +65,7 @@ void Record::finish() const {
 
 void check_id(std::string_view text, const SourcePosition& position) {
   if (text.empty()) fail(position, "expected an identifier, got an empty one", text);
-  if (text.find_first_of(" \t") != std::string_view::npos) {
+  if (std::any_of(text.begin(), text.end(), [](char ch) { return ch == ' ' || ch == '\t'; })) {
     fail(position, "an identifier may not hold blanks", text);
   }
 }

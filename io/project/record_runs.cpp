@@ -29,10 +29,10 @@ const RecordReader& reader_of(std::span<const RecordReader> readers, std::string
                        [&](const RecordReader& reader) { return reader.name == name; });
 }
 
-// Reads the chunk's lines as ProjectReader::read_file does; the survey made
-// sure that each names an independent record or holds none.
-void read_lines(Chunk& chunk, const std::string& file, Units units,
-                std::span<const RecordReader> readers) {
+// Reads the chunk's lines into `target` as ProjectReader::read_file does;
+// the survey made sure that each names an independent record or holds none.
+void read_lines(const Chunk& chunk, const std::string& file, Units units,
+                std::span<const RecordReader> readers, ParseState& target) {
   std::vector<Token> tokens;
   RecordScratch scratch;
   std::string_view rest = chunk.text;
@@ -47,18 +47,32 @@ void read_lines(Chunk& chunk, const std::string& file, Units units,
     tokenize_line(line, position, tokens);
     if (tokens.empty()) continue;
     Record record(line, tokens, position, scratch);
-    ++chunk.state.record_count;
-    reader_of(readers, record.name()).read(record, units, chunk.state);
+    ++target.record_count;
+    reader_of(readers, record.name()).read(record, units, target);
   }
 }
 
-void read_chunk(Chunk& chunk, const std::string& file, const Units& units,
-                std::span<const RecordReader> readers,
-                const std::vector<Reservation>& reservations) {
+// The first chunk, read straight into the parse's state (which has made
+// room for the whole file), as line by line.
+void read_first_chunk(Chunk& chunk, const std::string& file, const Units& units,
+                      std::span<const RecordReader> readers, ParseState& state) {
+  try {
+    read_lines(chunk, file, units, readers, state);
+  } catch (...) {
+    chunk.error = std::current_exception();
+  }
+}
+
+// A later chunk, into a state of its own with room for its records; all its
+// images wait for the reference resolver.
+void read_later_chunk(Chunk& chunk, const std::string& file, const Units& units,
+                      std::span<const RecordReader> readers,
+                      const std::vector<Reservation>& reservations) {
   try {
     const LineSurvey survey = survey_lines(chunk.text, reservations, {}, 0);
     reserve_records(survey, reservations, chunk.state);
-    read_lines(chunk, file, units, readers);
+    lsq::reserve_advised(chunk.state.forward_images, chunk.state.block.images.capacity());
+    read_lines(chunk, file, units, readers, chunk.state);
   } catch (...) {
     chunk.error = std::current_exception();
   }
@@ -129,11 +143,16 @@ void read_run(std::string_view text, const LineRun& run, const std::string& file
   {
     std::vector<std::jthread> helpers;
     for (std::size_t c = 1; c < chunks.size(); ++c) {
-      helpers.emplace_back([&, c] { read_chunk(chunks[c], file, units, readers, reservations); });
+      helpers.emplace_back(
+          [&, c] { read_later_chunk(chunks[c], file, units, readers, reservations); });
     }
-    read_chunk(chunks[0], file, units, readers, reservations);
+    read_first_chunk(chunks[0], file, units, readers, state);
   }
-  for (Chunk& chunk : chunks) append_chunk(chunk, file, state);
+  if (chunks[0].error) std::rethrow_exception(chunks[0].error);
+  std::size_t forward = state.forward_images.size();
+  for (std::size_t c = 1; c < chunks.size(); ++c) forward += chunks[c].state.forward_images.size();
+  lsq::reserve_advised(state.forward_images, forward);
+  for (std::size_t c = 1; c < chunks.size(); ++c) append_chunk(chunks[c], file, state);
 }
 
 }  // namespace alidade::io

@@ -4,10 +4,14 @@
 
 #include <algorithm>
 #include <limits>
+#include <thread>
 
 namespace alidade::io {
 
 namespace {
+
+// Fewer forward images than this are looked up on one thread.
+constexpr std::size_t kForwardImagesPerThread = 65536;
 
 [[noreturn]] void fail_at(const models::SourceLocation& where, const std::string& message,
                           std::string_view token) {
@@ -48,14 +52,61 @@ void resolve_photos(ParseState& state) {
   }
 }
 
+// Looks up the forward images [begin, end) that the index resolves; returns
+// the first one left unresolved (an undeclared photo or point), or `end`.
+// Reads the indexes only, with a photo cache of its own, so that ranges may
+// be resolved side by side.
+std::size_t look_up_forward_images(ParseState& state, std::size_t begin, std::size_t end) {
+  std::string_view last_photo_id;
+  int last_photo = -1;
+  std::size_t first_unresolved = end;
+  for (std::size_t f = begin; f < end; ++f) {
+    const ParseState::ForwardImage& forward = state.forward_images[f];
+    models::ImageObservation& image = state.block.images[forward.image];
+    if (image.photo < 0) {
+      if (forward.photo != last_photo_id) {
+        last_photo_id = forward.photo;
+        last_photo = state.photos.find(forward.photo);
+      }
+      image.photo = last_photo;
+    }
+    if (image.point < 0) image.point = state.points.find(forward.point);
+    if ((image.photo < 0 || image.point < 0) && first_unresolved == end) first_unresolved = f;
+  }
+  return first_unresolved;
+}
+
+// The forward images looked up in one range per thread; fails at the first
+// unresolved one in file order.
+void resolve_forward_images(ParseState& state) {
+  const std::size_t count = state.forward_images.size();
+  const std::size_t ranges =
+      count < kForwardImagesPerThread
+          ? 1
+          : std::max<std::size_t>(1, static_cast<std::size_t>(state.threads));
+  std::vector<std::size_t> first(ranges, count);
+  {
+    std::vector<std::jthread> helpers;
+    for (std::size_t r = 1; r < ranges; ++r) {
+      helpers.emplace_back([&, r] {
+        first[r] = look_up_forward_images(state, count * r / ranges, count * (r + 1) / ranges);
+        if (first[r] == count * (r + 1) / ranges) first[r] = count;
+      });
+    }
+    first[0] = look_up_forward_images(state, 0, count / ranges);
+    if (first[0] == count / ranges) first[0] = count;
+  }
+  const std::size_t failed = *std::min_element(first.begin(), first.end());
+  if (failed == count) return;
+  const ParseState::ForwardImage& forward = state.forward_images[failed];
+  const models::ImageObservation& image = state.block.images[forward.image];
+  if (image.photo < 0) fail_at(image.where, "undeclared photo", forward.photo);
+  fail_at(image.where, "undeclared point", forward.point);
+}
+
 void resolve_images(ParseState& state) {
   auto& images = state.block.images;
-  for (const auto& forward : state.forward_images) {
-    models::ImageObservation& image = images[forward.image];
-    if (image.photo < 0) image.photo = state.photo_index(forward.photo);
-    if (image.photo < 0) fail_at(image.where, "undeclared photo", forward.photo);
-    if (image.point < 0) image.point = lookup(state.points, forward.point, "point", image.where);
-  }
+  resolve_forward_images(state);
   // Point measured twice on one photo: bucket the images by photo (stable),
   // then mark each point with the last photo it was seen on.
   const std::size_t photo_count = state.block.photos.size();

@@ -2,12 +2,27 @@
 
 #include "io/files/utf8.hpp"
 
+#include <array>
+
 namespace alidade::io {
 
 namespace {
 
 bool is_blank(char ch) {
   return ch == ' ' || ch == '\t' || ch == '\r';
+}
+
+// Printable ASCII that neither separates, quotes, comments nor splits a
+// key: the bytes of nearly every token, taken without further checks.
+constexpr std::array<bool, 256> kPlain = [] {
+  std::array<bool, 256> plain{};
+  for (int byte = 0x21; byte < 0x7f; ++byte) plain[byte] = true;
+  plain['"'] = plain['#'] = plain['='] = false;
+  return plain;
+}();
+
+bool is_plain(char ch) {
+  return kPlain[static_cast<unsigned char>(ch)];
 }
 
 // Checks the byte at `at` and returns the length of the character there.
@@ -46,8 +61,11 @@ void tokenize_line(std::string_view line, const SourcePosition& position,
     const std::size_t start = at;
     Token token;
     std::size_t value_start = start;
-    while (at < line.size() && !is_blank(line[at]) && line[at] != '#') {
+    while (at < line.size()) {
+      while (at < line.size() && is_plain(line[at])) ++at;
+      if (at == line.size()) break;
       const char ch = line[at];
+      if (is_blank(ch) || ch == '#') break;
       if (ch == '"') {
         if (at != value_start) {
           fail(position, "a quote may only open a token or a value", line.substr(start));
