@@ -8,21 +8,23 @@ namespace alidade::io {
 
 namespace {
 
-bool starts_with_word(std::string_view line, std::string_view word) {
-  return line.size() > word.size() && line.starts_with(word) &&
-         (line[word.size()] == ' ' || line[word.size()] == '\t');
+// The first word of `line` (leading blanks removed) when a space or a tab
+// follows it, else empty: a record name as the tokenizer will split it.
+std::string_view first_word(std::string_view line) {
+  std::size_t end = 0;
+  while (end < line.size() && line[end] != ' ' && line[end] != '\t') ++end;
+  return end < line.size() ? line.substr(0, end) : std::string_view();
 }
 
-bool starts_with_any(std::string_view line, std::span<const std::string_view> words) {
-  return std::any_of(words.begin(), words.end(),
-                     [&](std::string_view word) { return starts_with_word(line, word); });
+bool is_any(std::string_view word, std::span<const std::string_view> names) {
+  return std::find(names.begin(), names.end(), word) != names.end();
 }
 
-// Counts `line` (leading blanks removed) for the reservation of its record.
-void count_line(std::string_view line, const std::vector<Reservation>& reservations,
+// Counts a line whose first word is `word` for the reservation of its record.
+void count_word(std::string_view word, const std::vector<Reservation>& reservations,
                 std::vector<std::size_t>& counts) {
   for (std::size_t r = 0; r < reservations.size(); ++r) {
-    if (starts_with_any(line, reservations[r].names)) return void(++counts[r]);
+    if (is_any(word, reservations[r].names)) return void(++counts[r]);
   }
 }
 
@@ -89,11 +91,12 @@ LineSurvey survey_lines(std::string_view text, const std::vector<Reservation>& r
         static_cast<const char*>(std::memchr(text.data() + offset, '\n', text.size() - offset));
     const std::size_t end = newline ? static_cast<std::size_t>(newline - text.data()) : text.size();
     std::string_view line = text.substr(offset, end - offset);
-    line.remove_prefix(std::min(line.find_first_not_of(" \t"), line.size()));
-    count_line(line, reservations, survey.counts);
+    while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+    const std::string_view word = first_word(line);
+    if (!word.empty()) count_word(word, reservations, survey.counts);
     const std::size_t next = newline ? end + 1 : end;
     if (min_run_lines > 0) {
-      if (line.empty() || line.front() == '#' || starts_with_any(line, independent))
+      if (line.empty() || line.front() == '#' || (!word.empty() && is_any(word, independent)))
         run.add(offset, next, line_number);
       else
         run.close();

@@ -2,17 +2,18 @@
 // with the result and the first error exactly those of reading it line by
 // line.
 //
-// The run is cut at line boundaries (its marks) into one chunk per thread.
-// Each chunk is read with the same readers, the units in force at the run,
-// and the exact file:line of every line, into a ParseState of its own; a
-// chunk stops at its first error. The chunks are then appended to `state`
-// in file order: each point declared in turn (a duplicate of an identifier
-// of an earlier chunk fails at its own line, naming the first declaration,
-// as it would have line by line), then the chunk's image observations, left
-// to the reference resolver with their photo and point identifiers. A
-// chunk's error is thrown once the chunks before it, and its own records
-// before the error, are appended, so the error reported is the first in
-// file order. Internal to io.
+// The run is cut at line boundaries (its marks) into one chunk per thread,
+// each read with the same readers, the units in force at the run and the
+// exact file:line of every line. The first chunk is read straight into
+// `state`, as line by line; each later one into a ParseState of its own,
+// stopping at its first error. The later chunks are then appended to
+// `state` in file order: each point declared in turn (a duplicate of an
+// identifier of an earlier chunk fails at its own line, naming the first
+// declaration, as it would have line by line), then the chunk's image
+// observations, left to the reference resolver with their photo and point
+// identifiers. A chunk's error is thrown once the chunks before it, and its
+// own points before the error, are appended, so the error reported is the
+// first in file order. Internal to io.
 #pragma once
 
 #include "io/project/line_survey.hpp"

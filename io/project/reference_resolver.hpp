@@ -5,7 +5,9 @@
 // photo and a second gps or imu observation of one photo; gives a photo
 // without mount= the project's only mount; resolves each strip's t0 from its
 // photos (first: the earliest t; mean: the mean t) and rejects strips without
-// photos; rejects scope=strip drifts in a project without strips.
+// photos; rejects scope=strip drifts in a project without strips. Image
+// observations left for it are looked up on ParseState::threads threads,
+// the first unresolved one in file order failing as on one.
 // Internal to io.
 #pragma once
 
