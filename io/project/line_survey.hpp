@@ -56,8 +56,11 @@ struct LineSurvey {
   std::vector<LineRun> runs;        // in file order, none when min_run_lines is 0
 };
 
+// Surveys `text`, a large one in pieces on `threads` threads (the same
+// survey as on one).
 LineSurvey survey_lines(std::string_view text, const std::vector<Reservation>& reservations,
-                        std::span<const std::string_view> independent, int min_run_lines);
+                        std::span<const std::string_view> independent, int min_run_lines,
+                        int threads = 1);
 
 // Makes room in `state` for the records `survey` counted.
 void reserve_records(const LineSurvey& survey, const std::vector<Reservation>& reservations,

@@ -50,8 +50,8 @@ class ProjectReader {
     include_stack_.push_back(file);
     std::string_view rest = state_.texts.emplace_back(std::move(text));
     if (rest.starts_with("\xEF\xBB\xBF")) rest.remove_prefix(3);  // UTF-8 byte order mark
-    const LineSurvey survey =
-        survey_lines(rest, reservations_, independent_, threads_ > 1 ? kMinParallelRunLines : 0);
+    const LineSurvey survey = survey_lines(rest, reservations_, independent_,
+                                           threads_ > 1 ? kMinParallelRunLines : 0, threads_);
     reserve_records(survey, reservations_, state_);
     const std::string_view whole = rest;
     auto run = survey.runs.begin();

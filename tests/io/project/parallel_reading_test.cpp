@@ -7,6 +7,7 @@
 // exact file:line as on one thread, the first error in file order winning.
 // One thread is the reference: it reads line by line, the code path the rest
 // of the parser tests pin down.
+#include "io/project/line_survey.hpp"
 #include "io/project/project_parser.hpp"
 #include "io/project/record_runs.hpp"
 #include "models/input_error.hpp"
@@ -190,6 +191,35 @@ TEST_CASE("parallel reading: the same block and problem on 1, 2 and 3 threads") 
     const Block many = read(text, threads);
     check_same_block(one, many);
     check_same_problem(built_one.problem, alidade::models::build_problem(many).problem);
+  }
+}
+
+TEST_CASE("parallel reading: the line survey in pieces is the survey in one") {
+  using namespace alidade::io;
+  const std::string text = make_project().text();
+  static constexpr RecordReader kReaders[] = {{"image", nullptr, nullptr, true},
+                                              {"point", nullptr, nullptr, true},
+                                              {"control", nullptr, nullptr, true},
+                                              {"check", nullptr, nullptr, true}};
+  const std::vector<Reservation> none;
+  const std::vector<std::string_view> independent = independent_names(kReaders);
+  const LineSurvey one = survey_lines(text, none, independent, kMinParallelRunLines, 1);
+  REQUIRE(one.runs.size() == 2);  // run A and run B, the units record between them
+  for (const int threads : {2, 3, 4}) {
+    INFO(threads << " threads");
+    const LineSurvey many = survey_lines(text, none, independent, kMinParallelRunLines, threads);
+    REQUIRE(many.runs.size() == one.runs.size());
+    for (std::size_t r = 0; r < one.runs.size(); ++r) {
+      CHECK(many.runs[r].begin == one.runs[r].begin);
+      CHECK(many.runs[r].end == one.runs[r].end);
+      CHECK(many.runs[r].first_line == one.runs[r].first_line);
+      CHECK(many.runs[r].line_count == one.runs[r].line_count);
+      // Every mark is the start of a line, with that line's number (counted here).
+      for (const LineRun::Mark& mark : many.runs[r].marks) {
+        REQUIRE(text[mark.offset - 1] == '\n');
+        CHECK(mark.line == 1 + std::count(text.begin(), text.begin() + mark.offset, '\n'));
+      }
+    }
   }
 }
 
