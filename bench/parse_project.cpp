@@ -7,14 +7,15 @@
 // include stands after the declarations; with --forward it stands first, so
 // that every image record names a photo and a point declared later (the
 // parser's slower path).
-// It then parses the project RUNS times (default 5) and prints each wall
-// time and the median, reading on --threads T threads (default 1). With --build it also times
-// models::build_problem on each parsed block (after compute_approximations, as `alidade adjust`
-// does), the "problem set-up" phase. With --write DIR it only writes the synthetic project
-// into DIR (DIR/block.adj and DIR/images.adj), e.g. to time `alidade check`.
+// It then parses the project RUNS times (default 5) on --threads T threads
+// (default 1) and prints each wall time and the median. With --build it also
+// times models::build_problem on each parsed block (after
+// compute_approximations, as `alidade adjust` does): the "problem set-up"
+// phase. With --write DIR it only writes the synthetic project into DIR
+// (DIR/block.adj and DIR/images.adj), e.g. to time `alidade check`.
 //
-// Usage: parse_project [--images N] [--runs R] [--forward] [--threads T] [--build] [--write DIR |
-// PROJECT.adj]
+// Usage: parse_project [--images N] [--runs R] [--forward] [--threads T] [--build]
+//                      [--write DIR | PROJECT.adj]
 #include "io/project/project_parser.hpp"
 #include "models/input_error.hpp"
 #include "models/photogrammetry/approximations.hpp"
