@@ -15,7 +15,8 @@ kill:       a block of a few hundred photos is adjusted into a directory that
             leftover of the killed runs.
 signal:     SIGTERM and SIGINT during the adjustment and during the writing:
             the run ends by the signal, says so, and leaves the previous set
-            and no partial directory.
+            and no partial directory (a run that ends before the signal
+            reaches it is run again, up to 5 times).
 full-disk:  the outputs go to a small tmpfs that holds the previous set of a
             small block but not the new set beside it: exit status 3, the
             message names a file of the set and "No space left on device",
@@ -218,17 +219,34 @@ def kill_test(alidade, work):
     return failures
 
 
+ATTEMPTS = 5
+
+
+def signal_during(alidade, project, out, previous, phase, signal_number):
+    """A run sent `signal_number` once it is in `phase`, and its stderr; again when the run
+    ended before the signal reached it (a short writing phase on a fast disk), up to
+    ATTEMPTS times. (None, "") when no attempt caught the run."""
+    for _ in range(ATTEMPTS):
+        restore(out, previous)
+        process = adjust(alidade, project, out)
+        if wait_for_staging(process, out, 1 if phase == "writing" else 0) is not None:
+            process.send_signal(signal_number)
+        _, stderr = process.communicate()
+        if process.returncode != 0:
+            return process, stderr
+    return None, ""
+
+
 def signal_test(alidade, work):
     big, out, previous, _ = prepare_sets(alidade, work)
     failures = []
     for signal_number, name in ((signal.SIGTERM, "SIGTERM"), (signal.SIGINT, "SIGINT")):
         for phase in ("adjustment", "writing"):
-            restore(out, previous)
-            process = adjust(alidade, big, out)
-            wait_for_staging(process, out, 1 if phase == "writing" else 0)
-            process.send_signal(signal_number)
-            _, stderr = process.communicate()
             what = f"{name} during the {phase}"
+            process, stderr = signal_during(alidade, big, out, previous, phase, signal_number)
+            if process is None:
+                failures.append(f"{what}: the run ended before the signal in {ATTEMPTS} attempts")
+                continue
             if process.returncode != -signal_number:
                 failures.append(f"{what}: status {process.returncode}, not ended by the signal")
             if snapshot(out) != previous:
