@@ -54,7 +54,7 @@ struct ObservationResult {
   ObservationRows<int> components;   // its index in the kind's full set
   ObservationRows<double> residual;  // v = computed - observed, SI
   ObservationRows<double> sigma;     // a priori sigma incl. the group's variance factor, SI
-  ObservationRows<double> redundancy, w, tau, gross_error, mdb, external;
+  ObservationRows<double> redundancy, w, tau, mdb, external;
   double block_test = 0;  // e^T R^-1 e, chi-square with residual.size() dof
   bool rejected = false;  // by data snooping: not in the adjustment, tested as prediction
   double weight = 1;      // robust weight factor in the final adjustment (P -> weight P)

@@ -34,7 +34,7 @@ ObservationResult last_observation(const BlockProblem& built, const Block& block
   observation.residual = residual;
   for (int c = 0; c < m; ++c) observation.sigma.push_back(std::sqrt(covariance(c, c) * factor));
   observation.redundancy = observation.w = observation.tau = unknown;
-  observation.gross_error = observation.mdb = observation.external = unknown;
+  observation.mdb = observation.external = unknown;
   observation.block_test = kNaN;
   observation.rejected = !record.active;
   return observation;

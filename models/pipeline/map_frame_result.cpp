@@ -105,7 +105,6 @@ void convert_position_observation(const Eigen::Matrix3d& j, ObservationResult& o
     v = {u(0), u(1), u(2)};
   };
   signed_xyz(o.residual);
-  signed_xyz(o.gross_error);
   signed_xyz(o.external);
   sigma_xyz(o.sigma);
   sigma_xyz(o.mdb);

@@ -10,7 +10,7 @@
 //    by at most |sin 2 gamma| |rho| relative: 3.5 % |rho| at 1.5 deg from the
 //    central meridian at latitude 41.6 deg, nothing for heights);
 //  - photo attitudes relative to the grid at the photo;
-//  - GPS and control residuals, gross errors and external reliability in
+//  - GPS and control residuals and external reliability in
 //    E N h axes (J v), their sigmas and MDBs as above; check point
 //    differences in E N h axes;
 //  - the block with the adjusted values in UTM, and the utm frame.

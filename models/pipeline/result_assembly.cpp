@@ -195,7 +195,6 @@ void fill_observation(const models::BlockProblem& built, const models::Block& bl
   rows(r.redundancy, observation.redundancy);
   rows(r.w, observation.w);
   rows(r.tau, observation.tau);
-  rows(r.gross_error, observation.gross_error);
   rows(r.mdb, observation.mdb);
   rows(r.external, observation.external);
   observation.block_test = r.block_test[i];
