@@ -217,12 +217,22 @@ void OutputSet::swap_in() {
   }
 }
 
+// The writers of other threads may still add files to the sibling while it
+// is removed (an interrupt during the writing): removed again until it is
+// gone; once it is, their files cannot be created.
+void OutputSet::remove_staging() {
+  constexpr int kAttempts = 1000;
+  std::error_code error;
+  for (int attempt = 0; attempt < kAttempts && fs::exists(fs::symlink_status(staging_, error));
+       ++attempt)
+    fs::remove_all(staging_, error);
+}
+
 bool OutputSet::abandon() {
   const std::lock_guard lock(mutex_);
   if (state_ != State::open) return false;
   state_ = State::abandoned;
-  std::error_code error;
-  fs::remove_all(staging_, error);
+  remove_staging();
   remove_created_parents();
   return true;
 }

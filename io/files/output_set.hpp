@@ -20,8 +20,9 @@
 // the system's reason; DIR is then as it was. DIR may not be a mount point
 // (its sibling could not be renamed onto it). A set that is destroyed
 // without commit() removes its sibling and the parents it created;
-// abandon() does so from another thread (an interrupt), and is a no-op
-// once the set is committed.
+// abandon() does so from another thread (an interrupt), also while threads
+// of the set's own are still writing into it, and is a no-op once the set
+// is committed.
 #pragma once
 
 #include <filesystem>
@@ -56,6 +57,7 @@ class OutputSet {
   void create_parents();
   void swap_in();
   void remove_created_parents();
+  void remove_staging();
   std::string unchanged() const;  // the note of a failure after preparing
 
   std::filesystem::path directory_;  // as given, for messages

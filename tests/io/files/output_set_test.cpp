@@ -13,11 +13,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace fs = std::filesystem;
 using alidade::io::OutputError;
@@ -110,6 +112,37 @@ TEST_CASE("output set: a set destroyed without commit leaves DIR as it was") {
     CHECK_FALSE(set.abandon());
   }
   CHECK_FALSE(fs::exists(parent / "new"));  // the parents it created are removed too
+}
+
+TEST_CASE("output set: abandoned while another thread still writes into it, nothing is left") {
+  // An interrupt abandons the set from its own thread while the command's
+  // threads keep writing files into the sibling: each abandon falls in a
+  // stream of files being created, which a single removal of the sibling
+  // (its entries listed, then removed, then the directory) can miss.
+  const fs::path parent = fresh_directory("abandon_while_writing");
+  const fs::path out = parent / "block.out";
+  write_set(out, "old");
+  for (int round = 0; round < 50; ++round) {
+    OutputSet set(out);
+    std::atomic<int> written{0};
+    std::thread writer([&] {
+      // Bounded, so that a sibling that is never removed ends the test as a failure.
+      for (int k = 0; k < 2000; ++k) {
+        try {
+          set.write("f" + std::to_string(k), [](std::ostream& file) { file << "new"; });
+          ++written;
+        } catch (const OutputError&) {
+          return;  // the sibling is gone
+        }
+      }
+    });
+    while (written < 5 + round % 7) std::this_thread::yield();
+    CHECK(set.abandon());
+    writer.join();
+    INFO("round " << round);
+    CHECK(entries(parent) == std::set<std::string>{"block.out"});
+  }
+  CHECK(read(out / "a.txt") == "old");
 }
 
 TEST_CASE("output set: leftovers of dead processes are removed, nothing else") {
