@@ -7,7 +7,9 @@
 #include "models/pipeline/adjustment_result.hpp"
 
 #include <limits>
+#include <string_view>
 #include <unordered_map>
+#include <vector>
 
 namespace alidade::models {
 namespace {
@@ -59,36 +61,57 @@ class CheckPointRays {
   std::unordered_map<int, std::vector<int>> images_;  // check point -> its image observations
 };
 
+// The entry of `points` of each point of the block (null for the others, the tie points).
+std::vector<PointResiduals*> entries_by_point(const Block& block,
+                                              std::vector<PointResiduals>& points) {
+  std::unordered_map<std::string_view, PointResiduals*> by_id;
+  for (PointResiduals& point : points) by_id.emplace(point.point, &point);
+  std::vector<PointResiduals*> entries(block.points.size(), nullptr);
+  for (std::size_t q = 0; q < block.points.size(); ++q)
+    if (block.points[q].kind != PointKind::tie)
+      if (const auto it = by_id.find(block.points[q].id); it != by_id.end())
+        entries[q] = it->second;
+  return entries;
+}
+
+// The entry of the point observation `o` refers to, or null.
+PointResiduals* entry_of(const std::vector<PointResiduals*>& entries, const Block& block,
+                         const ObservationResult& o) {
+  const int q = describe(o.kind).point(block, o.index);
+  return q >= 0 && static_cast<std::size_t>(q) < entries.size() ? entries[q] : nullptr;
+}
+
 }  // namespace
 
 std::vector<PointResiduals> point_residuals(const AdjustmentResult& result) {
   const Block& block = result.block;
   std::vector<PointResiduals> out;
-  std::unordered_map<std::string, std::size_t> at;  // point ID -> entry of `out`
   const CheckPointRays check_rays(block);
   for (int q = 0; q < static_cast<int>(block.points.size()); ++q) {
     const Point& point = block.points[q];
     if (point.kind == PointKind::tie) continue;
-    at.emplace(point.id, out.size());
     out.push_back({point.id, point.kind, Eigen::Vector3d::Constant(kNaN), {}});
     if (point.kind == PointKind::check) check_rays.add(q, out.back());
   }
+  const std::vector<PointResiduals*> entries = entries_by_point(block, out);
   for (const ObservationResult& o : result.observations)
-    if (const auto it = at.find(o.point); it != at.end()) add_adjusted_ray(o, out[it->second]);
+    if (PointResiduals* entry = entry_of(entries, block, o)) add_adjusted_ray(o, *entry);
   set_point_coordinate_residuals(result, out);
   return out;
 }
 
 void set_point_coordinate_residuals(const AdjustmentResult& result,
                                     std::vector<PointResiduals>& points) {
-  std::unordered_map<std::string, PointResiduals*> by_id;
-  for (PointResiduals& point : points) by_id.emplace(point.point, &point);
+  const std::vector<PointResiduals*> entries = entries_by_point(result.block, points);
   for (const ObservationResult& o : result.observations) {
-    const auto it = by_id.find(o.point);
-    if (it == by_id.end() || describe(o.kind).quantity != ObservedQuantity::position) continue;
+    if (describe(o.kind).quantity != ObservedQuantity::position) continue;
+    PointResiduals* entry = entry_of(entries, result.block, o);
+    if (!entry) continue;
     for (std::size_t c = 0; c < o.residual.size(); ++c)
-      it->second->residual_m[o.components[c]] = o.residual[c];
+      entry->residual_m[o.components[c]] = o.residual[c];
   }
+  std::unordered_map<std::string_view, PointResiduals*> by_id;
+  for (PointResiduals& point : points) by_id.emplace(point.point, &point);
   for (const CheckpointResult& checkpoint : result.checkpoints)
     if (const auto it = by_id.find(checkpoint.point); it != by_id.end())
       it->second->residual_m = -checkpoint.difference;

@@ -30,13 +30,6 @@ struct Accumulator {
   double sum = 0;
 };
 
-// The ID of parameter `name` = PREFIX + ID + "." + component, or empty.
-std::string_view id_of(std::string_view name, std::string_view prefix, std::string_view component) {
-  if (!name.starts_with(prefix) || name.size() <= prefix.size() + component.size() + 1) return {};
-  if (!name.ends_with(component) || name[name.size() - component.size() - 1] != '.') return {};
-  return name.substr(prefix.size(), name.size() - prefix.size() - component.size() - 1);
-}
-
 void add(Accumulator& a, double sigma, std::string_view id) {
   ++a.summary.count;
   a.sum += sigma;
@@ -66,6 +59,24 @@ class TiePoints {
   bool last_tie_ = false;
 };
 
+// The accumulator of parameter `name` (quantity q, component c: q * 3 + c)
+// and its photo or point ID; -1 for the other parameters.
+int accumulator_of(std::string_view name, std::string_view& id) {
+  const std::size_t dot = name.rfind('.');
+  if (dot == std::string_view::npos) return -1;
+  const std::string_view component = name.substr(dot + 1);
+  for (std::size_t q = 0; q < kQuantities.size(); ++q) {
+    const std::string_view prefix = kQuantities[q].prefix;
+    if (!name.starts_with(prefix) || dot <= prefix.size()) continue;
+    for (std::size_t c = 0; c < 3; ++c)
+      if (component == kQuantities[q].components[c]) {
+        id = name.substr(prefix.size(), dot - prefix.size());
+        return static_cast<int>(q * 3 + c);
+      }
+  }
+  return -1;
+}
+
 std::vector<SigmaSummary> sigma_summaries(const AdjustmentResult& result) {
   TiePoints tie_points(result.block);
   std::vector<Accumulator> accumulators;
@@ -74,14 +85,13 @@ std::vector<SigmaSummary> sigma_summaries(const AdjustmentResult& result) {
       accumulators.push_back({{quantity.name, component, 0, 0, 0, {}}, 0});
   for (const ParameterResult& p : result.parameters) {
     if (p.state == "fixed" || p.auxiliary || !(p.sigma > 0)) continue;
-    for (std::size_t q = 0; q < kQuantities.size(); ++q)
-      for (std::size_t c = 0; c < 3; ++c) {
-        const std::string_view id =
-            id_of(p.name, kQuantities[q].prefix, kQuantities[q].components[c]);
-        if (id.empty()) continue;
-        if (std::string_view(kQuantities[q].prefix) == "point." && !tie_points.tie(id)) continue;
-        add(accumulators[q * 3 + c], p.sigma, id);
-      }
+    std::string_view id;
+    const int k = accumulator_of(p.name, id);
+    if (k < 0) continue;
+    const bool point =
+        std::string_view(kQuantities[static_cast<std::size_t>(k / 3)].prefix) == "point.";
+    if (point && !tie_points.tie(id)) continue;
+    add(accumulators[static_cast<std::size_t>(k)], p.sigma, id);
   }
   std::vector<SigmaSummary> out;
   for (Accumulator& a : accumulators) {
