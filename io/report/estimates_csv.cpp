@@ -1,11 +1,8 @@
 // The estimates as CSV tables (see estimates_csv.hpp).
 #include "io/report/estimates_csv.hpp"
-
-#include <fmt/compile.h>
-#include <fmt/format.h>
+#include "io/report/csv_line_buffer.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -97,70 +94,51 @@ const char* kind_name(models::PointKind kind) {
   return "tie";
 }
 
-// The lines go through one buffer, written out when it is full.
-class LineBuffer {
- public:
-  explicit LineBuffer(std::ostream& out) : out_(out) {}
-  ~LineBuffer() { flush(); }
-  LineBuffer(const LineBuffer&) = delete;
-  LineBuffer& operator=(const LineBuffer&) = delete;
-  fmt::memory_buffer& text() { return text_; }
-  void end_line() {
-    text_.push_back('\n');
-    if (text_.size() >= kFlushBytes) flush();
-  }
-
- private:
-  static constexpr std::size_t kFlushBytes = 1 << 16;
-  void flush() {
-    out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
-    text_.clear();
-  }
-  std::ostream& out_;
-  fmt::memory_buffer text_;
-};
-
-void append_number(fmt::memory_buffer& text, double value) {
-  fmt::format_to(std::back_inserter(text), FMT_COMPILE(",{:.17g}"), value);
+// ",V" with 17 significant digits (the double itself).
+void append_number(CsvLineBuffer& lines, double value) {
+  lines.character(',');
+  lines.number(value, 17);
 }
 
 }  // namespace
 
 void write_eo_csv(const models::AdjustmentResult& result, std::ostream& out) {
-  out << "photo,X,Y,Z,omega,phi,kappa,sigma_X,sigma_Y,sigma_Z,sigma_omega,sigma_phi,"
-         "sigma_kappa\n";
+  CsvLineBuffer lines(out);
+  lines.text(
+      "photo,X,Y,Z,omega,phi,kappa,sigma_X,sigma_Y,sigma_Z,sigma_omega,sigma_phi,sigma_kappa\n");
   StemIndex index(result.parameters);
-  LineBuffer lines(out);
   std::string stem;
   for (const auto& photo : result.block.photos) {
     stem = "photo." + photo.id + ".";
     const auto p = index.components(stem, {"X", "Y", "Z", "omega", "phi", "kappa"});
     if (p.empty()) continue;
-    lines.text().append(photo.id);
-    for (int c = 0; c < 6; ++c) append_number(lines.text(), p[c]->value * (c < 3 ? 1 : kDegPerRad));
-    for (int c = 0; c < 6; ++c) append_number(lines.text(), p[c]->sigma * (c < 3 ? 1 : kDegPerRad));
+    lines.text(photo.id);
+    for (int c = 0; c < 6; ++c) append_number(lines, p[c]->value * (c < 3 ? 1 : kDegPerRad));
+    for (int c = 0; c < 6; ++c) append_number(lines, p[c]->sigma * (c < 3 ? 1 : kDegPerRad));
     lines.end_line();
   }
 }
 
 void write_points_csv(const models::AdjustmentResult& result, std::ostream& out) {
-  out << "point,kind,X,Y,Z,sigma_X,sigma_Y,sigma_Z,rays\n";
+  CsvLineBuffer lines(out);
+  lines.text("point,kind,X,Y,Z,sigma_X,sigma_Y,sigma_Z,rays\n");
   StemIndex index(result.parameters);
   const auto& block = result.block;
   std::vector<int> rays(block.points.size(), 0);
   for (const auto& image : block.images) ++rays[image.point];
-  LineBuffer lines(out);
   std::string stem;
   for (size_t q = 0; q < block.points.size(); ++q) {
     const auto& point = block.points[q];
     stem = "point." + point.id + ".";
     const auto p = index.components(stem, {"X", "Y", "Z"});
     if (p.empty()) continue;
-    fmt::format_to(std::back_inserter(lines.text()), FMT_COMPILE("{},{}"), point.id,
-                   kind_name(point.kind));
-    for (const auto* component : p) append_number(lines.text(), component->value);
-    for (const auto* component : p) append_number(lines.text(), component->sigma);
-    fmt::format_to(std::back_inserter(lines.text()), FMT_COMPILE(",{}"), rays[q]);
+    lines.text(point.id);
+    lines.character(',');
+    lines.text(kind_name(point.kind));
+    for (const auto* component : p) append_number(lines, component->value);
+    for (const auto* component : p) append_number(lines, component->sigma);
+    lines.character(',');
+    lines.text(std::to_string(rays[q]));
     lines.end_line();
   }
 }

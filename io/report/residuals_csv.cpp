@@ -5,58 +5,16 @@
 // a string built per number.
 #include "io/report/residuals_csv.hpp"
 
+#include "io/report/csv_line_buffer.hpp"
 #include "models/observations/observation_kind.hpp"
 
-#include <charconv>
 #include <string>
 #include <string_view>
 
 namespace alidade::io {
-namespace {
-
-// The line buffer: text and numbers appended, written out once full.
-class LineBuffer {
- public:
-  explicit LineBuffer(std::ostream& out) : out_(out) { text_.reserve(kFlushBytes + 256); }
-  ~LineBuffer() { flush(); }
-  LineBuffer(const LineBuffer&) = delete;
-  LineBuffer& operator=(const LineBuffer&) = delete;
-
-  void text(std::string_view part) { text_.append(part); }
-  void character(char c) { text_.push_back(c); }
-  // `significant` digits, %g's choice between fixed and exponent form.
-  void number(double value, int significant) {
-    char digits[32];
-    const auto end = std::to_chars(digits, digits + sizeof digits, value,
-                                   std::chars_format::general, significant);
-    text_.append(digits, end.ptr);
-  }
-  // A CSV field: quoted (quotes doubled) when it holds a comma, quote or line break.
-  void field(std::string_view part) {
-    if (part.find_first_of(",\"\n") == std::string_view::npos) return text(part);
-    character('"');
-    for (const char c : part) c == '"' ? text("\"\"") : character(c);
-    character('"');
-  }
-  void end_line() {
-    character('\n');
-    if (text_.size() >= kFlushBytes) flush();
-  }
-
- private:
-  static constexpr std::size_t kFlushBytes = 1 << 16;
-  void flush() {
-    out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
-    text_.clear();
-  }
-  std::ostream& out_;
-  std::string text_;
-};
-
-}  // namespace
 
 void write_residuals_csv(const models::AdjustmentResult& result, std::ostream& out) {
-  LineBuffer line(out);
+  CsvLineBuffer line(out);
   line.text("kind,photo,point,component,residual,sigma,redundancy,w,mdb,rejected,weight\n");
   for (const auto& observation : result.observations) {
     const models::ObservationKindInfo& kind = models::describe(observation.kind);
