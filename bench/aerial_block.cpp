@@ -19,12 +19,12 @@
 // uses. Times are wall clock of the solve alone (simulation and problem
 // building are printed apart); cost is v^T P v / 2, as Ceres reports it.
 // Exit status 0 converged, 1 bad spec, 2 not converged.
-#include "bench/aerial_command_line.hpp"
-#include "bench/aerial_problem.hpp"
-#include "lsq/adjustment.hpp"
-#include "lsq/memory_policy.hpp"
-#include "lsq/statistics.hpp"
-#include "lsq/thread_policy.hpp"
+#include "aerial_command_line.hpp"
+#include "aerial_problem.hpp"
+#include "alidade/lsq/adjustment.hpp"
+#include "alidade/lsq/memory_policy.hpp"
+#include "alidade/lsq/statistics.hpp"
+#include "alidade/lsq/thread_policy.hpp"
 
 #include <fmt/core.h>
 

@@ -5,8 +5,8 @@
 // (bench/aerial_problem.hpp), its size printed.
 #pragma once
 
-#include "bench/aerial_problem.hpp"
-#include "models/input_error.hpp"
+#include "aerial_problem.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <fmt/core.h>
 

@@ -12,11 +12,11 @@
 // settings, and the process's peak resident memory.
 #pragma once
 
-#include "io/formats/simulation_spec.hpp"
-#include "lsq/solver.hpp"
-#include "models/photogrammetry/approximations.hpp"
-#include "models/problem_builder.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/io/formats/simulation_spec.hpp"
+#include "alidade/lsq/solver.hpp"
+#include "alidade/models/photogrammetry/approximations.hpp"
+#include "alidade/models/problem_builder.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <sys/resource.h>
 

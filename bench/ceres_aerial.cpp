@@ -29,10 +29,10 @@
 //   scaling comparison of bench/README.md "Aerial blocks" runs it.
 // Prints, like aerial_block: sizes, initial cost, final cost (v^T P v / 2),
 // iterations, time (of Solve) and peak memory.
-#include "bench/aerial_command_line.hpp"
-#include "bench/aerial_problem.hpp"
-#include "bench/ceres_observation_cost.hpp"
-#include "lsq/memory_policy.hpp"
+#include "aerial_command_line.hpp"
+#include "aerial_problem.hpp"
+#include "alidade/lsq/memory_policy.hpp"
+#include "ceres_observation_cost.hpp"
 
 #include <ceres/ceres.h>
 #include <fmt/core.h>

@@ -15,10 +15,10 @@
 //                  [--function-tolerance T] [--free]
 //   --free: no datum (every parameter free), the setting of Ceres' own bundle_adjuster.
 // Prints, like `alidade bal`: initial cost, final cost, iterations, time (of Solve).
-#include "bench/ceres_observation_cost.hpp"
-#include "io/formats/bal_file.hpp"
-#include "lsq/memory_policy.hpp"
-#include "models/input_error.hpp"
+#include "alidade/io/formats/bal_file.hpp"
+#include "alidade/lsq/memory_policy.hpp"
+#include "alidade/models/input_error.hpp"
+#include "ceres_observation_cost.hpp"
 
 #include <ceres/ceres.h>
 #include <fmt/core.h>

@@ -8,7 +8,7 @@
 // matrices, as alidade's assembly does.
 #pragma once
 
-#include "lsq/problem.hpp"
+#include "alidade/lsq/problem.hpp"
 
 #include <ceres/ceres.h>
 

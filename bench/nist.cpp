@@ -9,10 +9,10 @@
 // target.
 //
 // Usage: nist DIR      (DIR holds Misra1a.dat, ..., Bennett5.dat)
-#include "io/formats/nist_dataset.hpp"
-#include "io/formats/nist_runner.hpp"
-#include "models/input_error.hpp"
-#include "models/observations/nist_functions.hpp"
+#include "alidade/io/formats/nist_dataset.hpp"
+#include "alidade/io/formats/nist_runner.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/observations/nist_functions.hpp"
 
 #include <fmt/core.h>
 

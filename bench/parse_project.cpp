@@ -16,10 +16,10 @@
 //
 // Usage: parse_project [--images N] [--runs R] [--forward] [--threads T] [--build]
 //                      [--write DIR | PROJECT.adj]
-#include "io/project/project_parser.hpp"
-#include "models/input_error.hpp"
-#include "models/photogrammetry/approximations.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/photogrammetry/approximations.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <fmt/core.h>
 #include <fmt/format.h>

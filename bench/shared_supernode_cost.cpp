@@ -10,7 +10,7 @@
 // Usage: shared_supernode_cost [--threads N]     (default 2)
 // Prints `barrier on N threads: T us` and one `dgemm n x k: R GFlop/s` line
 // per size, medians of 7 and 5 repetitions.
-#include "lsq/detail/blas.hpp"
+#include "alidade/lsq/detail/blas.hpp"
 
 #include <fmt/core.h>
 #include <omp.h>

@@ -14,9 +14,9 @@
 // time, split into open (check) and interpolation, and the medians.
 //
 // Usage: trajectory_read [--epochs N] [--exposures M] [--runs R] [SBET]
-#include "io/formats/sbet_file.hpp"
-#include "models/trajectory/trajectory_frame.hpp"
-#include "models/trajectory/trajectory_lookup.hpp"
+#include "alidade/io/formats/sbet_file.hpp"
+#include "alidade/models/trajectory/trajectory_frame.hpp"
+#include "alidade/models/trajectory/trajectory_lookup.hpp"
 
 #include <fmt/core.h>
 

@@ -12,7 +12,7 @@
 // converged (the outputs are still written and say why).
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

@@ -1,13 +1,13 @@
 // The `bal` sub-command (see bal_command.hpp).
-#include "cli/bal_command.hpp"
-#include "cli/factorization_option.hpp"
-#include "cli/iteration_remark.hpp"
-#include "cli/run_guarded.hpp"
-#include "cli/thread_count.hpp"
+#include "alidade/cli/bal_command.hpp"
+#include "alidade/cli/factorization_option.hpp"
+#include "alidade/cli/iteration_remark.hpp"
+#include "alidade/cli/run_guarded.hpp"
+#include "alidade/cli/thread_count.hpp"
 
-#include "io/formats/bal_file.hpp"
-#include "io/formats/bal_solver_options.hpp"
-#include "lsq/adjustment.hpp"
+#include "alidade/io/formats/bal_file.hpp"
+#include "alidade/io/formats/bal_solver_options.hpp"
+#include "alidade/lsq/adjustment.hpp"
 
 #include <fmt/core.h>
 

@@ -19,7 +19,7 @@
 // adjustment does not converge or is not solvable.
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

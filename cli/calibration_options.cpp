@@ -1,7 +1,7 @@
 // The command-line carry-over of a calibration (see calibration_options.hpp).
-#include "cli/calibration_options.hpp"
+#include "alidade/cli/calibration_options.hpp"
 
-#include "io/project/calibration_carry_over.hpp"
+#include "alidade/io/project/calibration_carry_over.hpp"
 
 namespace alidade::cli {
 

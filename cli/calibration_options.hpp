@@ -4,7 +4,7 @@
 // the record and its rules: docs/project-format.md, "Carrying a calibration").
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,11 +1,11 @@
 // The `check` sub-command (see check_command.hpp).
-#include "cli/check_command.hpp"
-#include "cli/run_guarded.hpp"
+#include "alidade/cli/check_command.hpp"
+#include "alidade/cli/run_guarded.hpp"
 
-#include "io/project/project_parser.hpp"
-#include "models/checks/plausibility.hpp"
-#include "models/photogrammetry/approximations.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/models/checks/plausibility.hpp"
+#include "alidade/models/photogrammetry/approximations.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <fmt/core.h>
 

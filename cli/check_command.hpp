@@ -6,7 +6,7 @@
 // otherwise. Nothing is written.
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

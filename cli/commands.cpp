@@ -1,17 +1,17 @@
 // Registers every sub-command of the `alidade` executable. A command lives
 // in its own cli/<name>_command.cpp and is added here with one line.
-#include "cli/commands.hpp"
+#include "alidade/cli/commands.hpp"
 
-#include "cli/adjust_command.hpp"
-#include "cli/bal_command.hpp"
-#include "cli/check_command.hpp"
-#include "cli/compare_command.hpp"
-#include "cli/explain_command.hpp"
-#include "cli/export_command.hpp"
-#include "cli/georeference_command.hpp"
-#include "cli/import_command.hpp"
-#include "cli/simulate_command.hpp"
-#include "cli/test_command.hpp"
+#include "alidade/cli/adjust_command.hpp"
+#include "alidade/cli/bal_command.hpp"
+#include "alidade/cli/check_command.hpp"
+#include "alidade/cli/compare_command.hpp"
+#include "alidade/cli/explain_command.hpp"
+#include "alidade/cli/export_command.hpp"
+#include "alidade/cli/georeference_command.hpp"
+#include "alidade/cli/import_command.hpp"
+#include "alidade/cli/simulate_command.hpp"
+#include "alidade/cli/test_command.hpp"
 
 namespace alidade::cli {
 

@@ -1,7 +1,7 @@
 // The list of sub-commands; commands.cpp registers each of them.
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

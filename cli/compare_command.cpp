@@ -1,11 +1,11 @@
 // The `compare` sub-command (see compare_command.hpp).
-#include "cli/compare_command.hpp"
-#include "cli/run_guarded.hpp"
+#include "alidade/cli/compare_command.hpp"
+#include "alidade/cli/run_guarded.hpp"
 
-#include "io/report/parameter_units.hpp"
-#include "io/report/stored_result.hpp"
-#include "lsq/statistics.hpp"
-#include "models/input_error.hpp"
+#include "alidade/io/report/parameter_units.hpp"
+#include "alidade/io/report/stored_result.hpp"
+#include "alidade/lsq/statistics.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <fmt/core.h>
 

@@ -12,7 +12,7 @@
 // significant`. Exit 0 when the test ran, 1 on bad input.
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

@@ -1,15 +1,15 @@
 // The `explain` sub-command (see explain_command.hpp).
-#include "cli/explain_command.hpp"
-#include "cli/run_guarded.hpp"
+#include "alidade/cli/explain_command.hpp"
+#include "alidade/cli/run_guarded.hpp"
 
-#include "io/project/project_parser.hpp"
-#include "io/report/explanation_text.hpp"
-#include "io/report/stored_explanation.hpp"
-#include "models/input_error.hpp"
-#include "models/observations/observation_kind.hpp"
-#include "models/pipeline/adjusted_state.hpp"
-#include "models/pipeline/normal_contributions.hpp"
-#include "models/pipeline/observation_linearisation.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/report/explanation_text.hpp"
+#include "alidade/io/report/stored_explanation.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/pipeline/adjusted_state.hpp"
+#include "alidade/models/pipeline/normal_contributions.hpp"
+#include "alidade/models/pipeline/observation_linearisation.hpp"
 
 #include <fmt/core.h>
 #include <fmt/ranges.h>

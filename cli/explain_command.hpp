@@ -15,7 +15,7 @@
 // result, an unknown observation or parameter).
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

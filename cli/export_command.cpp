@@ -1,12 +1,12 @@
 // The `export` sub-command (see export_command.hpp).
-#include "cli/export_command.hpp"
-#include "cli/pixel_size_option.hpp"
-#include "cli/run_guarded.hpp"
+#include "alidade/cli/export_command.hpp"
+#include "alidade/cli/pixel_size_option.hpp"
+#include "alidade/cli/run_guarded.hpp"
 
-#include "io/formats/colmap_export.hpp"
-#include "io/formats/colmap_text.hpp"
-#include "io/project/project_parser.hpp"
-#include "io/report/stored_result.hpp"
+#include "alidade/io/formats/colmap_export.hpp"
+#include "alidade/io/formats/colmap_text.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/report/stored_result.hpp"
 
 #include <fmt/core.h>
 

@@ -9,7 +9,7 @@
 // 2 an output file could not be written.
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

@@ -1,5 +1,5 @@
 // `--factorization tree|cholmod`; see factorization_option.hpp.
-#include "cli/factorization_option.hpp"
+#include "alidade/cli/factorization_option.hpp"
 
 #include <map>
 #include <string>

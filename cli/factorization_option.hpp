@@ -6,7 +6,7 @@
 // other value, and --help lists both.
 #pragma once
 
-#include "lsq/solver.hpp"
+#include "alidade/lsq/solver.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,15 +1,15 @@
 // The `georeference` sub-command (see georeference_command.hpp).
-#include "cli/georeference_command.hpp"
-#include "cli/calibration_options.hpp"
-#include "cli/output_directory.hpp"
-#include "cli/run_guarded.hpp"
+#include "alidade/cli/georeference_command.hpp"
+#include "alidade/cli/calibration_options.hpp"
+#include "alidade/cli/output_directory.hpp"
+#include "alidade/cli/run_guarded.hpp"
 
-#include "io/project/project_parser.hpp"
-#include "io/report/estimates_csv.hpp"
-#include "io/report/georeference_report.hpp"
-#include "io/report/result_json.hpp"
-#include "io/report/svg_plots.hpp"
-#include "models/pipeline/georeference_block.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/report/estimates_csv.hpp"
+#include "alidade/io/report/georeference_report.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/io/report/svg_plots.hpp"
+#include "alidade/models/pipeline/georeference_block.hpp"
 
 #include <fmt/core.h>
 

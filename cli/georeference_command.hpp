@@ -5,7 +5,7 @@
 // (the ICC paper's Table 1). Exit status 0, or 1 for bad input.
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

@@ -1,12 +1,12 @@
 // The `import` sub-command (see import_command.hpp).
-#include "cli/import_command.hpp"
-#include "cli/pixel_size_option.hpp"
-#include "cli/run_guarded.hpp"
+#include "alidade/cli/import_command.hpp"
+#include "alidade/cli/pixel_size_option.hpp"
+#include "alidade/cli/run_guarded.hpp"
 
-#include "io/files/atomic_file.hpp"
-#include "io/formats/colmap_binary.hpp"
-#include "io/formats/colmap_import.hpp"
-#include "io/project/project_writer.hpp"
+#include "alidade/io/files/atomic_file.hpp"
+#include "alidade/io/formats/colmap_binary.hpp"
+#include "alidade/io/formats/colmap_import.hpp"
+#include "alidade/io/project/project_writer.hpp"
 
 #include <fmt/core.h>
 #include <fmt/ostream.h>

@@ -9,7 +9,7 @@
 // stderr, nothing written).
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

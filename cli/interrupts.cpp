@@ -2,7 +2,7 @@
 // their own before main() (OpenBLAS), so a signal may arrive on any thread:
 // its handler writes the signal number to a pipe, and a thread of ours
 // reads it and does the work that a handler may not.
-#include "cli/interrupts.hpp"
+#include "alidade/cli/interrupts.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -4,7 +4,7 @@
 // bench/run_comparison.sh reads the "rejected" and the fields before it.
 #pragma once
 
-#include "lsq/solver.hpp"
+#include "alidade/lsq/solver.hpp"
 
 namespace alidade::cli {
 

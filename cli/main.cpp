@@ -1,13 +1,13 @@
 // The `alidade` command: sub-commands over the adjustment engine.
 // Exit status: 0 success, 1 bad input or a malformed command line, 2 not
 // solvable / not converged, 3 the outputs could not be written.
-#include "cli/command.hpp"
-#include "cli/commands.hpp"
-#include "cli/interrupts.hpp"
-#include "cli/usage_error.hpp"
-#include "cli/version.hpp"
-#include "lsq/memory_policy.hpp"
-#include "lsq/thread_policy.hpp"
+#include "alidade/cli/command.hpp"
+#include "alidade/cli/commands.hpp"
+#include "alidade/cli/interrupts.hpp"
+#include "alidade/cli/usage_error.hpp"
+#include "alidade/cli/version.hpp"
+#include "alidade/lsq/memory_policy.hpp"
+#include "alidade/lsq/thread_policy.hpp"
 
 #include <iostream>
 #include <string>

@@ -1,5 +1,5 @@
 // A command's output directory (see output_directory.hpp).
-#include "cli/output_directory.hpp"
+#include "alidade/cli/output_directory.hpp"
 
 #include <fmt/core.h>
 

@@ -10,8 +10,8 @@
 // removes the partial set.
 #pragma once
 
-#include "cli/interrupts.hpp"
-#include "io/files/output_set.hpp"
+#include "alidade/cli/interrupts.hpp"
+#include "alidade/io/files/output_set.hpp"
 
 #include <atomic>
 #include <filesystem>

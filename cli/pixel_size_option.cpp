@@ -1,8 +1,8 @@
 // The `--pixel-size` option (see pixel_size_option.hpp).
-#include "cli/pixel_size_option.hpp"
+#include "alidade/cli/pixel_size_option.hpp"
 
-#include "io/project/quantity.hpp"
-#include "models/input_error.hpp"
+#include "alidade/io/project/quantity.hpp"
+#include "alidade/models/input_error.hpp"
 
 namespace alidade::cli {
 

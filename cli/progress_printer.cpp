@@ -1,7 +1,7 @@
 // Progress lines on stderr; see progress_printer.hpp.
-#include "cli/progress_printer.hpp"
+#include "alidade/cli/progress_printer.hpp"
 
-#include "cli/iteration_remark.hpp"
+#include "alidade/cli/iteration_remark.hpp"
 
 #include <fmt/core.h>
 

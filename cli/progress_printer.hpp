@@ -6,8 +6,8 @@
 // a line of its own, "NAME: 1.234 s".
 #pragma once
 
-#include "lsq/solver.hpp"
-#include "models/pipeline/progress.hpp"
+#include "alidade/lsq/solver.hpp"
+#include "alidade/models/pipeline/progress.hpp"
 
 namespace alidade::cli {
 

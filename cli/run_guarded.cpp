@@ -1,8 +1,8 @@
 // The errors of a sub-command's step as its exit status; see run_guarded.hpp.
-#include "cli/run_guarded.hpp"
+#include "alidade/cli/run_guarded.hpp"
 
-#include "io/files/output_error.hpp"
-#include "models/input_error.hpp"
+#include "alidade/io/files/output_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <fmt/core.h>
 

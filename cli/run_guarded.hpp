@@ -10,7 +10,7 @@
 // prints "alidade: message" and exits with kNotSolved.
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 #include <functional>
 #include <optional>

@@ -1,13 +1,13 @@
 // The `simulate` sub-command (see simulate_command.hpp).
-#include "cli/simulate_command.hpp"
-#include "cli/output_directory.hpp"
-#include "cli/run_guarded.hpp"
+#include "alidade/cli/simulate_command.hpp"
+#include "alidade/cli/output_directory.hpp"
+#include "alidade/cli/run_guarded.hpp"
 
-#include "io/formats/flight_files.hpp"
-#include "io/formats/simulation_spec.hpp"
-#include "io/formats/truth_json.hpp"
-#include "io/project/project_writer.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/io/formats/flight_files.hpp"
+#include "alidade/io/formats/simulation_spec.hpp"
+#include "alidade/io/formats/truth_json.hpp"
+#include "alidade/io/project/project_writer.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <fmt/core.h>
 

@@ -7,7 +7,7 @@
 // (`file:line: ...` on stderr, nothing written).
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

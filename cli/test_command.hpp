@@ -12,7 +12,7 @@
 // cofactor not available) with the reason on stderr.
 #pragma once
 
-#include "cli/command.hpp"
+#include "alidade/cli/command.hpp"
 
 namespace alidade::cli {
 

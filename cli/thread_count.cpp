@@ -1,7 +1,7 @@
 // See thread_count.hpp.
-#include "cli/thread_count.hpp"
+#include "alidade/cli/thread_count.hpp"
 
-#include "lsq/thread_policy.hpp"
+#include "alidade/lsq/thread_policy.hpp"
 
 #include <fmt/core.h>
 

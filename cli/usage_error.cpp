@@ -1,6 +1,6 @@
 // A malformed command line (see usage_error.hpp).
-#include "cli/usage_error.hpp"
-#include "cli/command.hpp"
+#include "alidade/cli/usage_error.hpp"
+#include "alidade/cli/command.hpp"
 
 #include <iostream>
 #include <string>

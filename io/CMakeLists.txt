@@ -2,8 +2,7 @@
 file(GLOB_RECURSE io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(alidade_io ${io_sources})
 add_library(alidade::io ALIAS alidade_io)
-target_include_directories(alidade_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                          $<INSTALL_INTERFACE:include/alidade>)
+alidade_include_directory(alidade_io io PUBLIC)
 target_link_libraries(alidade_io PUBLIC alidade::models fmt::fmt nlohmann_json::nlohmann_json)
 # BAL problem files may be bzip2-compressed.
 find_package(BZip2 REQUIRED)

@@ -2,6 +2,5 @@
 file(GLOB_RECURSE lsq_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(alidade_lsq ${lsq_sources})
 add_library(alidade::lsq ALIAS alidade_lsq)
-target_include_directories(alidade_lsq PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                          $<INSTALL_INTERFACE:include/alidade>)
+alidade_include_directory(alidade_lsq lsq PUBLIC)
 target_link_libraries(alidade_lsq PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD LAPACK::LAPACK OpenMP::OpenMP_CXX)

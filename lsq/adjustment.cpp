@@ -1,9 +1,9 @@
 // Gauss-Newton with Levenberg-Marquardt fallback; see solver.hpp for the
 // stopping rules and adjustment.hpp for the structure reuse.
-#include "lsq/adjustment.hpp"
+#include "alidade/lsq/adjustment.hpp"
 
-#include "lsq/detail/linearized_system.hpp"
-#include "lsq/detail/rank_deficiency.hpp"
+#include "alidade/lsq/detail/linearized_system.hpp"
+#include "alidade/lsq/detail/rank_deficiency.hpp"
 
 #include <omp.h>
 

@@ -4,9 +4,9 @@
 // observations are switched off (data snooping), and the covariance.
 #pragma once
 
-#include "lsq/covariance.hpp"
-#include "lsq/problem.hpp"
-#include "lsq/solver.hpp"
+#include "alidade/lsq/covariance.hpp"
+#include "alidade/lsq/problem.hpp"
+#include "alidade/lsq/solver.hpp"
 
 #include <memory>
 

@@ -7,12 +7,12 @@
 // outside that pattern (but on the factor's) are read entry by entry.
 // Each point keeps Q_pr for its reduced blocks side by side in one 3 x n
 // matrix.
-#include "lsq/covariance.hpp"
+#include "alidade/lsq/covariance.hpp"
 
-#include "lsq/adjustment.hpp"
-#include "lsq/detail/block_size_dispatch.hpp"
-#include "lsq/detail/linearized_system.hpp"
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/adjustment.hpp"
+#include "alidade/lsq/detail/block_size_dispatch.hpp"
+#include "alidade/lsq/detail/linearized_system.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <algorithm>
 #include <cstdint>

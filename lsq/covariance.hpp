@@ -16,8 +16,8 @@
 // the point blocks, one solve per marked component.
 #pragma once
 
-#include "lsq/problem.hpp"
-#include "lsq/solver.hpp"
+#include "alidade/lsq/problem.hpp"
+#include "alidade/lsq/solver.hpp"
 
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 // Incomplete gamma/beta and the distributions built on them; see distributions.hpp.
-#include "lsq/distributions.hpp"
+#include "alidade/lsq/distributions.hpp"
 
 #include <cmath>
 #include <limits>

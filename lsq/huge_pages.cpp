@@ -1,5 +1,5 @@
 // Transparent huge pages for large buffers; see huge_pages.hpp.
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <cstdint>
 #include <cstdlib>

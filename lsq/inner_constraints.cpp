@@ -1,7 +1,7 @@
 // The S-transformation to the datum of inner constraints; see inner_constraints.hpp.
-#include "lsq/inner_constraints.hpp"
+#include "alidade/lsq/inner_constraints.hpp"
 
-#include "lsq/detail/linearized_system.hpp"
+#include "alidade/lsq/detail/linearized_system.hpp"
 
 #include <Eigen/LU>
 

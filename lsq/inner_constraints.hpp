@@ -23,9 +23,9 @@
 // Q_W(a, b) is available for the pairs of blocks Covariance holds.
 #pragma once
 
-#include "lsq/covariance.hpp"
-#include "lsq/problem.hpp"
-#include "lsq/solver.hpp"
+#include "alidade/lsq/covariance.hpp"
+#include "alidade/lsq/problem.hpp"
+#include "alidade/lsq/solver.hpp"
 
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 // Allocation policy of the executables; see memory_policy.hpp.
-#include "lsq/memory_policy.hpp"
+#include "alidade/lsq/memory_policy.hpp"
 
 #include <cstdlib>  // defines __GLIBC__ where the C library is glibc
 

@@ -22,7 +22,7 @@
 // does so with fixed-size Eigen matrices, the default works with run-time sizes.
 #pragma once
 
-#include "lsq/detail/normal_terms.hpp"
+#include "alidade/lsq/detail/normal_terms.hpp"
 
 #include <Eigen/Core>
 

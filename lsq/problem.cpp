@@ -1,7 +1,7 @@
 // Flat storage of blocks, groups and observations; see problem.hpp.
-#include "lsq/problem.hpp"
+#include "alidade/lsq/problem.hpp"
 
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <Eigen/Cholesky>
 

@@ -17,7 +17,7 @@
 // each beyond their Jacobians.
 #pragma once
 
-#include "lsq/observation_model.hpp"
+#include "alidade/lsq/observation_model.hpp"
 
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 // Robust weight functions; see robust_weights.hpp.
-#include "lsq/robust_weights.hpp"
+#include "alidade/lsq/robust_weights.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -35,7 +35,7 @@
 // correlations (W -> sqrt(w) W).
 #pragma once
 
-#include "lsq/statistics.hpp"
+#include "alidade/lsq/statistics.hpp"
 
 #include <string>
 

@@ -21,7 +21,7 @@
 // A rank-deficient system stops with the names of the undetermined parameters.
 #pragma once
 
-#include "lsq/problem.hpp"
+#include "alidade/lsq/problem.hpp"
 
 #include <functional>
 #include <string>

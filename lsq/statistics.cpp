@@ -1,7 +1,7 @@
 // Global test, reliability, group statistics and F-tests; see statistics.hpp.
-#include "lsq/statistics.hpp"
+#include "alidade/lsq/statistics.hpp"
 
-#include "lsq/distributions.hpp"
+#include "alidade/lsq/distributions.hpp"
 
 #include <Eigen/Cholesky>
 

@@ -23,9 +23,9 @@
 // complete the sum, sum r_i = redundancy.
 #pragma once
 
-#include "lsq/covariance.hpp"
-#include "lsq/huge_pages.hpp"
-#include "lsq/problem.hpp"
+#include "alidade/lsq/covariance.hpp"
+#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/lsq/problem.hpp"
 
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 // Thread count of an adjustment; see thread_policy.hpp.
-#include "lsq/thread_policy.hpp"
+#include "alidade/lsq/thread_policy.hpp"
 
 #include <omp.h>
 

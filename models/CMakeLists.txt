@@ -2,6 +2,5 @@
 file(GLOB_RECURSE models_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(alidade_models ${models_sources})
 add_library(alidade::models ALIAS alidade_models)
-target_include_directories(alidade_models PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                          $<INSTALL_INTERFACE:include/alidade>)
+alidade_include_directory(alidade_models models PUBLIC)
 target_link_libraries(alidade_models PUBLIC alidade::lsq PkgConfig::GeographicLib PRIVATE OpenMP::OpenMP_CXX)

@@ -11,7 +11,7 @@
 // The lever arm is in camera axes; GPS drifts and control sigmas are in frame axes.
 #pragma once
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <Eigen/Core>
 

@@ -1,7 +1,7 @@
 // Minimal datum, null space and similarity of a free network; see free_network.hpp.
-#include "models/free_network.hpp"
+#include "alidade/models/free_network.hpp"
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>

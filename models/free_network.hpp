@@ -24,8 +24,8 @@
 // chosen_components: W, per parameter component.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <Eigen/Core>
 

@@ -5,7 +5,7 @@
 // inner constraints (models/free_network.hpp).
 #pragma once
 
-#include "lsq/problem.hpp"
+#include "alidade/lsq/problem.hpp"
 
 #include <utility>
 #include <vector>

@@ -1,5 +1,5 @@
 // Photo and point requests of `estimate` and `fix`; see photo_point_requests.hpp.
-#include "models/photo_point_requests.hpp"
+#include "alidade/models/photo_point_requests.hpp"
 
 #include <algorithm>
 #include <cstdint>

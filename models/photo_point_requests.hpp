@@ -20,8 +20,8 @@
 // both fixed and estimated.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <string_view>
 

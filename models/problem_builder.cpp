@@ -1,13 +1,13 @@
 // Block -> lsq::Problem; see problem_builder.hpp.
-#include "models/problem_builder.hpp"
+#include "alidade/models/problem_builder.hpp"
 
-#include "models/free_network.hpp"
-#include "models/observations/calibration_prior.hpp"
-#include "models/observations/control_observation.hpp"
-#include "models/observations/gps_observation.hpp"
-#include "models/observations/image_observation.hpp"
-#include "models/observations/imu_observation.hpp"
-#include "models/photo_point_requests.hpp"
+#include "alidade/models/free_network.hpp"
+#include "alidade/models/observations/calibration_prior.hpp"
+#include "alidade/models/observations/control_observation.hpp"
+#include "alidade/models/observations/gps_observation.hpp"
+#include "alidade/models/observations/image_observation.hpp"
+#include "alidade/models/observations/imu_observation.hpp"
+#include "alidade/models/photo_point_requests.hpp"
 
 #include <Eigen/Cholesky>
 

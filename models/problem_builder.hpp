@@ -32,10 +32,10 @@
 // Point::approx) before building: see models/photogrammetry/approximations.
 #pragma once
 
-#include "lsq/problem.hpp"
-#include "models/block.hpp"
-#include "models/free_network_datum.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/lsq/problem.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/free_network_datum.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <vector>
 

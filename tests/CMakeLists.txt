@@ -41,4 +41,4 @@ add_test(NAME "architecture: an upward include fails the check"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/architecture/upward_include
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/include_graph.cmake)
 set_tests_properties("architecture: an upward include fails the check" PROPERTIES
-                     PASS_REGULAR_EXPRESSION "lsq/upward.hpp includes models/block.hpp \\(lsq may not\\)")
+                     PASS_REGULAR_EXPRESSION "lsq/upward.hpp includes alidade/models/block.hpp \\(lsq may not\\)")

@@ -6,8 +6,8 @@
 // not wait for it), so that the disk writes a large file while the rest is
 // formatted and the closing fsync waits only for the tail: the flush of a
 // 470 MB result.json is then mostly hidden behind its formatting.
-#include "io/files/atomic_file.hpp"
-#include "io/files/output_error.hpp"
+#include "alidade/io/files/atomic_file.hpp"
+#include "alidade/io/files/output_error.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

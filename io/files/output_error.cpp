@@ -1,5 +1,5 @@
 // The system's reason for an errno value (see output_error.hpp).
-#include "io/files/output_error.hpp"
+#include "alidade/io/files/output_error.hpp"
 
 #include <system_error>
 

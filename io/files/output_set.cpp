@@ -1,7 +1,7 @@
 // A command's output directory replaced as one set (see output_set.hpp).
-#include "io/files/output_set.hpp"
-#include "io/files/atomic_file.hpp"
-#include "io/files/output_error.hpp"
+#include "alidade/io/files/output_set.hpp"
+#include "alidade/io/files/atomic_file.hpp"
+#include "alidade/io/files/output_error.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -1,6 +1,6 @@
-#include "io/files/text_file.hpp"
+#include "alidade/io/files/text_file.hpp"
 
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <cstdio>
 #include <memory>

@@ -1,4 +1,4 @@
-#include "io/files/utf8.hpp"
+#include "alidade/io/files/utf8.hpp"
 
 namespace alidade::io {
 

@@ -1,9 +1,9 @@
 // BAL reader and problem builder (see bal_file.hpp).
-#include "io/formats/bal_file.hpp"
-#include "io/formats/bzip2_decompression.hpp"
+#include "alidade/io/formats/bal_file.hpp"
+#include "alidade/io/formats/bzip2_decompression.hpp"
 
-#include "models/input_error.hpp"
-#include "models/observations/bal_camera_observation.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/observations/bal_camera_observation.hpp"
 
 #include <charconv>
 #include <cmath>

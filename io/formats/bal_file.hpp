@@ -11,7 +11,7 @@
 // Errors throw models::InputError naming FILE:LINE and the offending token.
 #pragma once
 
-#include "lsq/problem.hpp"
+#include "alidade/lsq/problem.hpp"
 
 #include <filesystem>
 #include <string>

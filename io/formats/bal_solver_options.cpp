@@ -1,5 +1,5 @@
 // The solver options of `alidade bal` (see bal_solver_options.hpp).
-#include "io/formats/bal_solver_options.hpp"
+#include "alidade/io/formats/bal_solver_options.hpp"
 
 namespace alidade::io {
 

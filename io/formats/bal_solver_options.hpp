@@ -6,7 +6,7 @@
 // At most 50 iterations.
 #pragma once
 
-#include "lsq/solver.hpp"
+#include "alidade/lsq/solver.hpp"
 
 namespace alidade::io {
 

@@ -1,7 +1,7 @@
 // Block-parallel bzip2 decompression (see bzip2_decompression.hpp).
-#include "io/formats/bzip2_decompression.hpp"
+#include "alidade/io/formats/bzip2_decompression.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <bzlib.h>
 

@@ -1,9 +1,9 @@
 // COLMAP's binary model, read (colmap_binary.hpp).
-#include "io/formats/colmap_binary.hpp"
+#include "alidade/io/formats/colmap_binary.hpp"
 
-#include "io/files/text_file.hpp"
-#include "io/formats/colmap_text.hpp"
-#include "models/input_error.hpp"
+#include "alidade/io/files/text_file.hpp"
+#include "alidade/io/formats/colmap_text.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <fmt/core.h>
 

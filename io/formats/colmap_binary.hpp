@@ -18,7 +18,7 @@
 // number, a model id alidade does not convert (named when COLMAP defines it).
 #pragma once
 
-#include "io/formats/colmap_model.hpp"
+#include "alidade/io/formats/colmap_model.hpp"
 
 #include <filesystem>
 #include <string>

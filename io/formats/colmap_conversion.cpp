@@ -1,7 +1,7 @@
 // COLMAP's cameras, poses and pixels in alidade's conventions (colmap_conversion.hpp).
-#include "io/formats/colmap_conversion.hpp"
+#include "alidade/io/formats/colmap_conversion.hpp"
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <fmt/core.h>
 

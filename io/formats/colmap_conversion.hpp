@@ -23,9 +23,9 @@
 // and largest misfit are reported in pixels.
 #pragma once
 
-#include "io/formats/colmap_model.hpp"
-#include "models/block.hpp"
-#include "models/geometry/colmap_distortion.hpp"
+#include "alidade/io/formats/colmap_model.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/colmap_distortion.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

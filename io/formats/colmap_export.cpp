@@ -1,7 +1,7 @@
 // An alidade block as a COLMAP sparse model (colmap_export.hpp).
-#include "io/formats/colmap_export.hpp"
+#include "alidade/io/formats/colmap_export.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <fmt/core.h>
 

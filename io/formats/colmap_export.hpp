@@ -18,9 +18,9 @@
 // Cameras, images and points are numbered 1, 2, ... in block order.
 #pragma once
 
-#include "io/formats/colmap_conversion.hpp"
-#include "io/formats/colmap_model.hpp"
-#include "models/block.hpp"
+#include "alidade/io/formats/colmap_conversion.hpp"
+#include "alidade/io/formats/colmap_model.hpp"
+#include "alidade/models/block.hpp"
 
 #include <optional>
 #include <string>

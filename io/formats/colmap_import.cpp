@@ -1,7 +1,7 @@
 // A COLMAP sparse model as an alidade block (colmap_import.hpp).
-#include "io/formats/colmap_import.hpp"
+#include "alidade/io/formats/colmap_import.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <fmt/core.h>
 

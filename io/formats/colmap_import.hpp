@@ -17,9 +17,9 @@
 // A point measured twice in one image keeps its first measurement (counted).
 #pragma once
 
-#include "io/formats/colmap_conversion.hpp"
-#include "io/formats/colmap_model.hpp"
-#include "models/block.hpp"
+#include "alidade/io/formats/colmap_conversion.hpp"
+#include "alidade/io/formats/colmap_model.hpp"
+#include "alidade/models/block.hpp"
 
 #include <string>
 #include <vector>

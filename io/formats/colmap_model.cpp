@@ -1,5 +1,5 @@
 // COLMAP's camera model names, ids and parameter counts (colmap_model.hpp).
-#include "io/formats/colmap_model.hpp"
+#include "alidade/io/formats/colmap_model.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,9 +1,9 @@
 // COLMAP's text model, read and written (colmap_text.hpp).
-#include "io/formats/colmap_text.hpp"
+#include "alidade/io/formats/colmap_text.hpp"
 
-#include "io/files/atomic_file.hpp"
-#include "io/files/text_file.hpp"
-#include "models/input_error.hpp"
+#include "alidade/io/files/atomic_file.hpp"
+#include "alidade/io/files/text_file.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <fmt/core.h>
 #include <fmt/ostream.h>

@@ -14,7 +14,7 @@
 // a parameter count that does not match the model, a name with blanks.
 #pragma once
 
-#include "io/formats/colmap_model.hpp"
+#include "alidade/io/formats/colmap_model.hpp"
 
 #include <filesystem>
 #include <string>

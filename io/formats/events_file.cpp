@@ -1,8 +1,8 @@
 // Reading exposure events (see events_file.hpp).
-#include "io/formats/events_file.hpp"
+#include "alidade/io/formats/events_file.hpp"
 
-#include "io/files/text_file.hpp"
-#include "io/formats/text_columns.hpp"
+#include "alidade/io/files/text_file.hpp"
+#include "alidade/io/formats/text_columns.hpp"
 
 #include <optional>
 #include <unordered_map>

@@ -15,7 +15,7 @@
 // finite number, a photo listed twice, a missing file.
 #pragma once
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,9 +1,9 @@
 // Writing a simulated block's trajectory and events (see flight_files.hpp).
-#include "io/formats/flight_files.hpp"
+#include "alidade/io/formats/flight_files.hpp"
 
-#include "io/files/atomic_file.hpp"
-#include "io/formats/sbet_file.hpp"
-#include "models/simulation/simulated_trajectory.hpp"
+#include "alidade/io/files/atomic_file.hpp"
+#include "alidade/io/formats/sbet_file.hpp"
+#include "alidade/models/simulation/simulated_trajectory.hpp"
 
 #include <fmt/core.h>
 

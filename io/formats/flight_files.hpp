@@ -6,7 +6,7 @@
 // that reads them holds it.
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 #include <filesystem>
 #include <string>

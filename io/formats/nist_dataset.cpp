@@ -1,8 +1,8 @@
 // NIST StRD file reader: keyword-driven header, then the data block.
-#include "io/formats/nist_dataset.hpp"
+#include "alidade/io/formats/nist_dataset.hpp"
 
-#include "models/input_error.hpp"
-#include "models/observations/nist_functions.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/observations/nist_functions.hpp"
 
 #include <charconv>
 #include <fstream>

@@ -1,11 +1,11 @@
 // NIST StRD runner: build the curve-fit problem, adjust, compute the
 // standard deviations from the cofactors, score with LREs.
-#include "io/formats/nist_runner.hpp"
+#include "alidade/io/formats/nist_runner.hpp"
 
-#include "lsq/covariance.hpp"
-#include "lsq/problem.hpp"
-#include "models/observations/curve_fit_observation.hpp"
-#include "models/observations/nist_functions.hpp"
+#include "alidade/lsq/covariance.hpp"
+#include "alidade/lsq/problem.hpp"
+#include "alidade/models/observations/curve_fit_observation.hpp"
+#include "alidade/models/observations/nist_functions.hpp"
 
 #include <algorithm>
 #include <cassert>

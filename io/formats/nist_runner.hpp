@@ -13,8 +13,8 @@
 // parameters.
 #pragma once
 
-#include "io/formats/nist_dataset.hpp"
-#include "lsq/solver.hpp"
+#include "alidade/io/formats/nist_dataset.hpp"
+#include "alidade/lsq/solver.hpp"
 
 #include <span>
 #include <string>

@@ -1,8 +1,8 @@
 // Memory-mapped SBET reading and writing (see sbet_file.hpp).
-#include "io/formats/sbet_file.hpp"
+#include "alidade/io/formats/sbet_file.hpp"
 
-#include "io/files/atomic_file.hpp"
-#include "models/input_error.hpp"
+#include "alidade/io/files/atomic_file.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <fcntl.h>
 #include <sys/mman.h>

@@ -18,7 +18,7 @@
 // not used.
 #pragma once
 
-#include "models/trajectory/trajectory.hpp"
+#include "alidade/models/trajectory/trajectory.hpp"
 
 #include <cstddef>
 #include <filesystem>

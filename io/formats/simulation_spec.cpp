@@ -1,8 +1,8 @@
 // The spec file of `alidade simulate` (see simulation_spec.hpp).
-#include "io/formats/simulation_spec.hpp"
+#include "alidade/io/formats/simulation_spec.hpp"
 
-#include "io/files/text_file.hpp"
-#include "models/input_error.hpp"
+#include "alidade/io/files/text_file.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <charconv>
 #include <cmath>

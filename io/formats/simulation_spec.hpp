@@ -8,8 +8,8 @@
 // naming file:line and the offending token.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <filesystem>
 #include <optional>

@@ -1,7 +1,7 @@
 // Field splitting and number reading for the text formats (see text_columns.hpp).
-#include "io/formats/text_columns.hpp"
+#include "alidade/io/formats/text_columns.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,8 +1,8 @@
 // Reading text trajectories (see text_trajectory.hpp).
-#include "io/formats/text_trajectory.hpp"
+#include "alidade/io/formats/text_trajectory.hpp"
 
-#include "io/files/text_file.hpp"
-#include "io/formats/text_columns.hpp"
+#include "alidade/io/files/text_file.hpp"
+#include "alidade/io/formats/text_columns.hpp"
 
 #include <array>
 #include <cmath>

@@ -19,7 +19,7 @@
 // times out of order, fewer than two epochs.
 #pragma once
 
-#include "models/trajectory/trajectory.hpp"
+#include "alidade/models/trajectory/trajectory.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,5 +1,5 @@
 // truth.json (see truth_json.hpp).
-#include "io/formats/truth_json.hpp"
+#include "alidade/io/formats/truth_json.hpp"
 
 #include <array>
 #include <string>

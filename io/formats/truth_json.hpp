@@ -10,7 +10,7 @@
 // Drift entries exist for the truth's drift scope (none: no entries).
 #pragma once
 
-#include "models/simulation/simulator.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 // Carrying a calibration over from a stored result (see calibration_carry_over.hpp).
-#include "io/project/calibration_carry_over.hpp"
+#include "alidade/io/project/calibration_carry_over.hpp"
 
-#include "io/report/stored_result.hpp"
+#include "alidade/io/report/stored_result.hpp"
 
 #include <cmath>
 #include <sstream>

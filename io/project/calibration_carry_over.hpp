@@ -13,7 +13,7 @@
 // in Block::calibration.
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 #include <string>
 

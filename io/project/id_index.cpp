@@ -1,6 +1,6 @@
-#include "io/project/id_index.hpp"
+#include "alidade/io/project/id_index.hpp"
 
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <algorithm>
 #include <bit>

@@ -1,5 +1,5 @@
 // The survey of a file's lines before they are read; see line_survey.hpp.
-#include "io/project/line_survey.hpp"
+#include "alidade/io/project/line_survey.hpp"
 
 #include <algorithm>
 #include <cstring>

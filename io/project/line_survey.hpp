@@ -13,7 +13,7 @@
 // read in order as usual. Internal to io.
 #pragma once
 
-#include "io/project/record_parsers.hpp"
+#include "alidade/io/project/record_parsers.hpp"
 
 #include <cstddef>
 #include <span>

@@ -1,4 +1,4 @@
-#include "io/project/parameter_components.hpp"
+#include "alidade/io/project/parameter_components.hpp"
 
 #include <array>
 

@@ -11,7 +11,7 @@
 // (`camera.ID.c`), since its members depend on its calibration model.
 #pragma once
 
-#include "io/project/quantity.hpp"
+#include "alidade/io/project/quantity.hpp"
 
 #include <span>
 #include <string_view>

@@ -5,11 +5,11 @@
 // order). Internal to io.
 #pragma once
 
-#include "io/project/calibration_carry_over.hpp"
-#include "io/project/id_index.hpp"
-#include "io/project/source_position.hpp"
-#include "io/project/trajectory_records.hpp"
-#include "models/block.hpp"
+#include "alidade/io/project/calibration_carry_over.hpp"
+#include "alidade/io/project/id_index.hpp"
+#include "alidade/io/project/source_position.hpp"
+#include "alidade/io/project/trajectory_records.hpp"
+#include "alidade/models/block.hpp"
 
 #include <cstddef>
 #include <deque>

@@ -2,18 +2,18 @@
 // goes to the reader its record name registers (record_parsers.hpp); on
 // several threads, long runs of independent records go to read_run
 // (record_runs.hpp) instead.
-#include "io/project/project_parser.hpp"
+#include "alidade/io/project/project_parser.hpp"
 
-#include "io/files/text_file.hpp"
-#include "io/project/line_survey.hpp"
-#include "io/project/parse_state.hpp"
-#include "io/project/quantity.hpp"
-#include "io/project/record.hpp"
-#include "io/project/record_parsers.hpp"
-#include "io/project/record_runs.hpp"
-#include "io/project/reference_resolver.hpp"
-#include "io/project/tokenizer.hpp"
-#include "io/project/trajectory_attachment.hpp"
+#include "alidade/io/files/text_file.hpp"
+#include "alidade/io/project/line_survey.hpp"
+#include "alidade/io/project/parse_state.hpp"
+#include "alidade/io/project/quantity.hpp"
+#include "alidade/io/project/record.hpp"
+#include "alidade/io/project/record_parsers.hpp"
+#include "alidade/io/project/record_runs.hpp"
+#include "alidade/io/project/reference_resolver.hpp"
+#include "alidade/io/project/tokenizer.hpp"
+#include "alidade/io/project/trajectory_attachment.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -20,7 +20,7 @@
 // token; the first error ends the parse, and nothing is written anywhere.
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 #include <filesystem>
 #include <functional>

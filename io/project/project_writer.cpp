@@ -1,5 +1,5 @@
 // Writes a block as a project file (see project_writer.hpp).
-#include "io/project/project_writer.hpp"
+#include "alidade/io/project/project_writer.hpp"
 
 #include <fmt/format.h>
 

@@ -10,7 +10,7 @@
 // estimated, and the adjust settings. Source locations are not written.
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 #include <ostream>
 

@@ -1,4 +1,4 @@
-#include "io/project/quantity.hpp"
+#include "alidade/io/project/quantity.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -24,7 +24,7 @@
 //    `1,2,3,0,0,90deg` leaves X, Y, Z in the default length unit.
 #pragma once
 
-#include "io/project/source_position.hpp"
+#include "alidade/io/project/source_position.hpp"
 
 #include <array>
 #include <cstddef>

@@ -1,4 +1,4 @@
-#include "io/project/record.hpp"
+#include "alidade/io/project/record.hpp"
 
 #include <algorithm>
 #include <string>

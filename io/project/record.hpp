@@ -8,8 +8,8 @@
 // called after the last `key()` to reject the keys nobody asked for.
 #pragma once
 
-#include "io/project/source_position.hpp"
-#include "io/project/tokenizer.hpp"
+#include "alidade/io/project/source_position.hpp"
+#include "alidade/io/project/tokenizer.hpp"
 
 #include <cstddef>
 #include <span>

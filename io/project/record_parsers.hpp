@@ -6,9 +6,9 @@
 // Every key is described in docs/project-format.md. Internal to io.
 #pragma once
 
-#include "io/project/parse_state.hpp"
-#include "io/project/quantity.hpp"
-#include "io/project/record.hpp"
+#include "alidade/io/project/parse_state.hpp"
+#include "alidade/io/project/quantity.hpp"
+#include "alidade/io/project/record.hpp"
 
 #include <Eigen/Core>
 

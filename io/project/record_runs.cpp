@@ -1,10 +1,10 @@
 // A run of independent records read in chunks on several threads; see
 // record_runs.hpp.
-#include "io/project/record_runs.hpp"
+#include "alidade/io/project/record_runs.hpp"
 
-#include "io/project/record.hpp"
-#include "io/project/tokenizer.hpp"
-#include "lsq/huge_pages.hpp"
+#include "alidade/io/project/record.hpp"
+#include "alidade/io/project/tokenizer.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <algorithm>
 #include <cstring>

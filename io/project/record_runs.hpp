@@ -16,10 +16,10 @@
 // first in file order. Internal to io.
 #pragma once
 
-#include "io/project/line_survey.hpp"
-#include "io/project/parse_state.hpp"
-#include "io/project/quantity.hpp"
-#include "io/project/record_parsers.hpp"
+#include "alidade/io/project/line_survey.hpp"
+#include "alidade/io/project/parse_state.hpp"
+#include "alidade/io/project/quantity.hpp"
+#include "alidade/io/project/record_parsers.hpp"
 
 #include <span>
 #include <string>

@@ -4,8 +4,8 @@
 // holds the record. The parameters are carried over once every file has
 // been read (io/project/calibration_carry_over.hpp), so the record may come
 // before the cameras and mounts it sets.
-#include "io/project/calibration_carry_over.hpp"
-#include "io/project/record_parsers.hpp"
+#include "alidade/io/project/calibration_carry_over.hpp"
+#include "alidade/io/project/record_parsers.hpp"
 
 #include <filesystem>
 

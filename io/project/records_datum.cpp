@@ -10,8 +10,8 @@
 // Names go into Block::fixes as written; the problem builder resolves them
 // (unknown photos or points, contradictions with `estimate`). `datum` may
 // appear once per project.
-#include "io/project/parameter_components.hpp"
-#include "io/project/record_parsers.hpp"
+#include "alidade/io/project/parameter_components.hpp"
+#include "alidade/io/project/record_parsers.hpp"
 
 #include <limits>
 

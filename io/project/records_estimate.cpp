@@ -8,8 +8,8 @@
 // is a vector (one value for all members, or one per member) and the request
 // is stored per member (`mount.m1.lever.x`, ...). A parameter may be named in
 // one estimate request only.
-#include "io/project/parameter_components.hpp"
-#include "io/project/record_parsers.hpp"
+#include "alidade/io/project/parameter_components.hpp"
+#include "alidade/io/project/record_parsers.hpp"
 
 #include <array>
 #include <limits>

@@ -1,8 +1,8 @@
 // Parsers of the observation records image, gps and imu: the hot path of a
 // large project (millions of `image` lines), so nothing here allocates beyond
 // the block's own vectors.
-#include "io/project/record_parsers.hpp"
-#include "lsq/huge_pages.hpp"
+#include "alidade/io/project/record_parsers.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <Eigen/Cholesky>
 

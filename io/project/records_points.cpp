@@ -1,7 +1,7 @@
 // Parsers of point, control and check records. The three share one
 // identifier space (Block::points).
-#include "io/project/record_parsers.hpp"
-#include "lsq/huge_pages.hpp"
+#include "alidade/io/project/record_parsers.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <array>
 #include <optional>

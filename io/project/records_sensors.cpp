@@ -1,5 +1,5 @@
 // Parsers of camera, mount, strip and photo records.
-#include "io/project/record_parsers.hpp"
+#include "alidade/io/project/record_parsers.hpp"
 
 #include <array>
 #include <optional>

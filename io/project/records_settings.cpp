@@ -1,7 +1,7 @@
 // Parsers of the setting records: title, frame, units, sigma, adjust,
 // gps_drift, imu_drift, datum_transfer. All but `units` may appear once per
 // project; `units` changes the defaults from its line to the end of its file.
-#include "io/project/record_parsers.hpp"
+#include "alidade/io/project/record_parsers.hpp"
 
 #include <array>
 #include <charconv>

@@ -2,7 +2,7 @@
 // format=sbet|text [mount=ID sigma.gps= sigma.imu= time_offset= max_gap=]`
 // and `events FILE` (docs/project-format.md). They only note the records;
 // the files are read after the last project file (trajectory_attachment.hpp).
-#include "io/project/record_parsers.hpp"
+#include "alidade/io/project/record_parsers.hpp"
 
 #include <filesystem>
 

@@ -1,6 +1,6 @@
-#include "io/project/reference_resolver.hpp"
+#include "alidade/io/project/reference_resolver.hpp"
 
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <algorithm>
 #include <limits>

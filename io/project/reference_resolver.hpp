@@ -11,7 +11,7 @@
 // Internal to io.
 #pragma once
 
-#include "io/project/parse_state.hpp"
+#include "alidade/io/project/parse_state.hpp"
 
 namespace alidade::io {
 

@@ -1,6 +1,6 @@
-#include "io/project/source_position.hpp"
+#include "alidade/io/project/source_position.hpp"
 
-#include "io/files/utf8.hpp"
+#include "alidade/io/files/utf8.hpp"
 
 #include <cstdio>
 

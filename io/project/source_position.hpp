@@ -4,7 +4,7 @@
 // nothing; the SourceLocation (with its string copy) is made on demand.
 #pragma once
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <string>
 #include <string_view>

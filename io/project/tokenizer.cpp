@@ -1,6 +1,6 @@
-#include "io/project/tokenizer.hpp"
+#include "alidade/io/project/tokenizer.hpp"
 
-#include "io/files/utf8.hpp"
+#include "alidade/io/files/utf8.hpp"
 
 #include <array>
 

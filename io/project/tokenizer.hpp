@@ -13,7 +13,7 @@
 //    errors naming the byte.
 #pragma once
 
-#include "io/project/source_position.hpp"
+#include "alidade/io/project/source_position.hpp"
 
 #include <string_view>
 #include <vector>

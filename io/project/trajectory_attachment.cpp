@@ -1,13 +1,13 @@
 // Exposure events and trajectory observations of a project (see
 // trajectory_attachment.hpp).
-#include "io/project/trajectory_attachment.hpp"
+#include "alidade/io/project/trajectory_attachment.hpp"
 
-#include "io/formats/events_file.hpp"
-#include "io/formats/sbet_file.hpp"
-#include "io/formats/text_trajectory.hpp"
-#include "models/geometry/frames.hpp"
-#include "models/trajectory/trajectory_frame.hpp"
-#include "models/trajectory/trajectory_lookup.hpp"
+#include "alidade/io/formats/events_file.hpp"
+#include "alidade/io/formats/sbet_file.hpp"
+#include "alidade/io/formats/text_trajectory.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/trajectory/trajectory_frame.hpp"
+#include "alidade/models/trajectory/trajectory_lookup.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -22,7 +22,7 @@
 // file's own position (record or line) in the message.
 #pragma once
 
-#include "io/project/parse_state.hpp"
+#include "alidade/io/project/parse_state.hpp"
 
 namespace alidade::io {
 

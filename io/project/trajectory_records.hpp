@@ -4,7 +4,7 @@
 // (trajectory_attachment.hpp). Internal to io.
 #pragma once
 
-#include "io/project/source_position.hpp"
+#include "alidade/io/project/source_position.hpp"
 
 #include <Eigen/Core>
 

@@ -1,4 +1,4 @@
-#include "io/report/angle_format.hpp"
+#include "alidade/io/report/angle_format.hpp"
 
 #include <fmt/format.h>
 

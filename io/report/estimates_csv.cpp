@@ -1,6 +1,6 @@
 // The estimates as CSV tables (see estimates_csv.hpp).
-#include "io/report/estimates_csv.hpp"
-#include "io/report/csv_line_buffer.hpp"
+#include "alidade/io/report/estimates_csv.hpp"
+#include "alidade/io/report/csv_line_buffer.hpp"
 
 #include <algorithm>
 #include <numbers>

@@ -19,7 +19,7 @@
 // reader gets result.json's numbers back.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <ostream>
 

@@ -1,7 +1,7 @@
 // The text of `alidade explain` (see explanation_text.hpp).
-#include "io/report/explanation_text.hpp"
+#include "alidade/io/report/explanation_text.hpp"
 
-#include "io/report/parameter_units.hpp"
+#include "alidade/io/report/parameter_units.hpp"
 
 #include <fmt/core.h>
 

@@ -6,9 +6,9 @@
 // model re-linearised at the adjusted parameters.
 #pragma once
 
-#include "io/report/stored_explanation.hpp"
-#include "models/pipeline/normal_contributions.hpp"
-#include "models/pipeline/observation_linearisation.hpp"
+#include "alidade/io/report/stored_explanation.hpp"
+#include "alidade/models/pipeline/normal_contributions.hpp"
+#include "alidade/models/pipeline/observation_linearisation.hpp"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
 // report.txt of `alidade georeference` (see georeference_report.hpp).
-#include "io/report/georeference_report.hpp"
+#include "alidade/io/report/georeference_report.hpp"
 
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
 #include <fmt/format.h>
 

@@ -5,7 +5,7 @@
 // precision of the orientations, and the auxiliary parameters used.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,5 +1,5 @@
 // The streaming JSON writer (see json_writer.hpp).
-#include "io/report/json_writer.hpp"
+#include "alidade/io/report/json_writer.hpp"
 
 #include <fmt/compile.h>
 #include <fmt/format.h>

@@ -11,7 +11,7 @@
 // Misuse (a value where a key is due, unbalanced ends) throws std::logic_error.
 #pragma once
 
-#include "models/pipeline/observation_rows.hpp"
+#include "alidade/models/pipeline/observation_rows.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,9 +1,9 @@
 // Command-line units of a named parameter; see parameter_units.hpp.
-#include "io/report/parameter_units.hpp"
+#include "alidade/io/report/parameter_units.hpp"
 
-#include "io/project/parameter_components.hpp"
-#include "io/project/quantity.hpp"
-#include "io/report/angle_format.hpp"
+#include "alidade/io/project/parameter_components.hpp"
+#include "alidade/io/project/quantity.hpp"
+#include "alidade/io/report/angle_format.hpp"
 
 namespace alidade::io {
 namespace {

@@ -13,7 +13,7 @@
 //    velocities; other parameters as they are (SI).
 #pragma once
 
-#include "io/project/source_position.hpp"
+#include "alidade/io/project/source_position.hpp"
 
 #include <string_view>
 

@@ -5,7 +5,7 @@
 // (models/observations/observation_kind.hpp).
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <ostream>
 #include <string>

@@ -1,8 +1,8 @@
 // Report sections about the adjustment as a whole: failure banner, summary,
 // iterations, global test, variance components, residual RMS, convergence.
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <fmt/format.h>
 

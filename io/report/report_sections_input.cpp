@@ -2,7 +2,7 @@
 // project did beyond its records (models::Block::notes), e.g. the GPS and
 // IMU observations interpolated from a trajectory and the photos whose own
 // gps or imu records were kept. Nothing is written when there are no notes.
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
 #include <fmt/core.h>
 

@@ -8,9 +8,9 @@
 //     the worst first;
 //   - the largest |v / sigma| with their photo and point;
 //   - rank deficiency: each undetermined parameter with the remedy for its kind.
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <fmt/format.h>
 

@@ -1,8 +1,8 @@
 // Report sections about observations: check-point differences (the seed
 // paper's Table 1), data-snooping rejections and the largest residuals.
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <fmt/format.h>
 

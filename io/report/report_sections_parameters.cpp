@@ -1,9 +1,9 @@
 // Report sections about parameters: auxiliary parameters (with the seed
 // paper's boresight table), camera calibration, hypothesis tests and
 // correlations.
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
-#include "io/report/angle_format.hpp"
+#include "alidade/io/report/angle_format.hpp"
 
 #include <fmt/format.h>
 

@@ -1,7 +1,7 @@
 // Report section: the residuals of every control and check point
 // (models/pipeline/point_residuals.hpp): its ground coordinates in m and the
 // image coordinates of each of its rays in um, v = computed - observed.
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
 #include <fmt/format.h>
 

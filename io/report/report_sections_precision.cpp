@@ -3,10 +3,10 @@
 // attitudes (arc-seconds) and of the tie points (m), the worst named, and the
 // external reliability with the bounds it sets on the points and the
 // auxiliary parameters (in their display units, io/report/parameter_units.hpp).
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
-#include "io/report/angle_format.hpp"
-#include "io/report/parameter_units.hpp"
+#include "alidade/io/report/angle_format.hpp"
+#include "alidade/io/report/parameter_units.hpp"
 
 #include <fmt/format.h>
 

@@ -1,8 +1,8 @@
 // Report section of the robust reweighting (adjust robust=huber|danish):
 // the weight function, the rounds, and every down-weighted observation with
 // its residual components by name, standardised residual and final weight.
-#include "io/report/report_sections.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/io/report/report_sections.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <fmt/format.h>
 

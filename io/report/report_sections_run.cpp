@@ -1,7 +1,7 @@
 // Report sections about the run (models/pipeline/run_record.hpp): the
 // program, its version, the start and the command line at the top; the time
 // of every phase, summed per phase over the solves, at the end.
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
 #include <fmt/format.h>
 

@@ -3,9 +3,9 @@
 // per photo, strip by strip in time order, v = computed - observed in the
 // natural unit of each kind (models/observations/observation_kind.hpp);
 // '*' marks an observation rejected by data snooping, '-' a component not observed.
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <fmt/format.h>
 

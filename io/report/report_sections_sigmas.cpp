@@ -1,9 +1,9 @@
 // Report section: the a priori standard deviations in use per group and
 // their source (models/pipeline/a_priori_sigmas.hpp), in the natural unit of
 // the group's kind (models/observations/observation_kind.hpp).
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <fmt/format.h>
 

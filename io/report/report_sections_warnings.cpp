@@ -4,7 +4,7 @@
 // against the number alpha alone would produce (RejectionCheck). Written
 // near the top of the report, since a warning changes how everything below
 // is to be read.
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
-#include "io/report/report_text.hpp"
+#include "alidade/io/report/report_text.hpp"
 
-#include "io/report/report_sections.hpp"
+#include "alidade/io/report/report_sections.hpp"
 
 namespace alidade::io {
 

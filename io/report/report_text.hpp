@@ -14,7 +14,7 @@
 // arc-seconds, times in s; c, x0, y0 in mm.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <ostream>
 

@@ -3,10 +3,10 @@
 // (redundancy, w, weight) significant digits: the text of printf's %.9g and
 // %.6g (both round correctly to nearest), without a format string parsed or
 // a string built per number.
-#include "io/report/residuals_csv.hpp"
+#include "alidade/io/report/residuals_csv.hpp"
 
-#include "io/report/csv_line_buffer.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/io/report/csv_line_buffer.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <string>
 #include <string_view>

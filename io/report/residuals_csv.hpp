@@ -13,7 +13,7 @@
 // quoted).
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <ostream>
 

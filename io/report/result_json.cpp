@@ -3,12 +3,12 @@
 // value through the JsonWriter. No document tree is built; the entries of
 // the long lists (parameters, observations, down-weighted observations)
 // are one line each.
-#include "io/report/result_json.hpp"
-#include "io/report/result_json_production.hpp"
-#include "io/report/result_json_warnings.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/io/report/result_json_production.hpp"
+#include "alidade/io/report/result_json_warnings.hpp"
 
-#include "io/report/json_writer.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/io/report/json_writer.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <sstream>
 

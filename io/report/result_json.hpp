@@ -17,7 +17,7 @@
 // written as null.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <nlohmann/json.hpp>
 

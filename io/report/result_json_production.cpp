@@ -1,5 +1,5 @@
 // The production keys of result.json; see result_json_production.hpp.
-#include "io/report/result_json_production.hpp"
+#include "alidade/io/report/result_json_production.hpp"
 
 namespace alidade::io {
 

@@ -5,7 +5,7 @@
 // added to the document by add_production_keys.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,5 +1,5 @@
 // The result.json keys of the run's checks (see result_json_warnings.hpp).
-#include "io/report/result_json_warnings.hpp"
+#include "alidade/io/report/result_json_warnings.hpp"
 
 namespace alidade::io {
 

@@ -6,7 +6,7 @@
 //               alpha alone produces (models/pipeline/rejection_check.hpp).
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <nlohmann/json.hpp>
 

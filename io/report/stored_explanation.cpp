@@ -1,7 +1,7 @@
 // What `alidade explain` reads back from a result.json (see stored_explanation.hpp).
-#include "io/report/stored_explanation.hpp"
+#include "alidade/io/report/stored_explanation.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -7,9 +7,9 @@
 // missing or mistyped key throws models::InputError naming the file and the key.
 #pragma once
 
-#include "io/project/calibration_carry_over.hpp"
-#include "io/report/stored_result.hpp"
-#include "models/pipeline/adjusted_state.hpp"
+#include "alidade/io/project/calibration_carry_over.hpp"
+#include "alidade/io/report/stored_result.hpp"
+#include "alidade/models/pipeline/adjusted_state.hpp"
 
 #include <map>
 #include <optional>

@@ -1,7 +1,7 @@
 // result.json read back (see stored_result.hpp).
-#include "io/report/stored_result.hpp"
+#include "alidade/io/report/stored_result.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <nlohmann/json.hpp>
 

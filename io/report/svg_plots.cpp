@@ -1,10 +1,10 @@
-#include "io/report/svg_plots.hpp"
+#include "alidade/io/report/svg_plots.hpp"
 
-#include "io/report/svg_plots_canvas.hpp"
-#include "io/report/svg_plots_layout.hpp"
-#include "io/report/svg_plots_plan.hpp"
-#include "io/report/svg_plots_sensors.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/io/report/svg_plots_canvas.hpp"
+#include "alidade/io/report/svg_plots_layout.hpp"
+#include "alidade/io/report/svg_plots_plan.hpp"
+#include "alidade/io/report/svg_plots_sensors.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <Eigen/Geometry>
 

@@ -23,7 +23,7 @@
 // std::runtime_error when a file cannot be written.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <filesystem>
 

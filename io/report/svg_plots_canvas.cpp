@@ -1,5 +1,5 @@
-#include "io/report/svg_plots_canvas.hpp"
-#include "io/files/atomic_file.hpp"
+#include "alidade/io/report/svg_plots_canvas.hpp"
+#include "alidade/io/files/atomic_file.hpp"
 
 #include <fmt/format.h>
 

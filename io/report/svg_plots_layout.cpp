@@ -1,8 +1,8 @@
 // The block-layout plan; see svg_plots_layout.hpp.
-#include "io/report/svg_plots_layout.hpp"
+#include "alidade/io/report/svg_plots_layout.hpp"
 
-#include "io/report/svg_plots.hpp"
-#include "io/report/svg_plots_plan.hpp"
+#include "alidade/io/report/svg_plots.hpp"
+#include "alidade/io/report/svg_plots_plan.hpp"
 
 #include <Eigen/Geometry>
 

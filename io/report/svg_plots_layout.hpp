@@ -15,7 +15,7 @@
 //    points ("ray"; at most kMaxLayoutRays, evenly subsampled beyond).
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <string>
 

@@ -1,5 +1,5 @@
 // The plots' plan view; see svg_plots_plan.hpp.
-#include "io/report/svg_plots_plan.hpp"
+#include "alidade/io/report/svg_plots_plan.hpp"
 
 #include <Eigen/Geometry>
 

@@ -4,8 +4,8 @@
 // geocentric block), photo centres and point positions from the block.
 #pragma once
 
-#include "io/report/svg_plots_canvas.hpp"
-#include "models/block.hpp"
+#include "alidade/io/report/svg_plots_canvas.hpp"
+#include "alidade/models/block.hpp"
 
 #include <Eigen/Core>
 

@@ -1,7 +1,7 @@
 // The photo residual plots; see svg_plots_sensors.hpp.
-#include "io/report/svg_plots_sensors.hpp"
+#include "alidade/io/report/svg_plots_sensors.hpp"
 
-#include "io/report/svg_plots_plan.hpp"
+#include "alidade/io/report/svg_plots_plan.hpp"
 
 #include <fmt/format.h>
 

@@ -8,8 +8,8 @@
 // Figures 5, 6, 8, 9).
 #pragma once
 
-#include "models/observations/observation_kind.hpp"
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <string>
 

@@ -1,5 +1,5 @@
 // Pattern construction and block lookup; see block_sparse_matrix.hpp.
-#include "lsq/detail/block_sparse_matrix.hpp"
+#include "alidade/lsq/detail/block_sparse_matrix.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -9,7 +9,7 @@
 // triangle), which keeps every block a plain dense update target.
 #pragma once
 
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
 // Dense Cholesky path for small systems: S is expanded to a dense matrix and
 // factored by Eigen's LLT; its inverse is the full S^-1.
-#include "lsq/detail/linear_solver.hpp"
+#include "alidade/lsq/detail/linear_solver.hpp"
 
 #include <Eigen/Cholesky>
 

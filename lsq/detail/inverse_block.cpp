@@ -1,8 +1,8 @@
 // A block of S^-1 by solves restricted to the elimination tree above its
 // indices; see inverse_block.hpp.
-#include "lsq/detail/inverse_block.hpp"
+#include "alidade/lsq/detail/inverse_block.hpp"
 
-#include "lsq/detail/blas.hpp"
+#include "alidade/lsq/detail/blas.hpp"
 
 #include <algorithm>
 

@@ -27,7 +27,7 @@
 // on any thread count.
 #pragma once
 
-#include "lsq/detail/selected_inverse.hpp"
+#include "alidade/lsq/detail/selected_inverse.hpp"
 
 #include <Eigen/Core>
 

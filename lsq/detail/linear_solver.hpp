@@ -9,8 +9,8 @@
 // x = P^T L^-T e_j spans the (near) null space: S x = P^T L D e_j ~ 0.
 #pragma once
 
-#include "lsq/detail/block_sparse_matrix.hpp"
-#include "lsq/solver.hpp"
+#include "alidade/lsq/detail/block_sparse_matrix.hpp"
+#include "alidade/lsq/solver.hpp"
 
 #include <Eigen/Core>
 

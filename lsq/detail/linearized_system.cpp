@@ -1,5 +1,5 @@
 // Path selection and construction of the normal-equation structure.
-#include "lsq/detail/linearized_system.hpp"
+#include "alidade/lsq/detail/linearized_system.hpp"
 
 #include <omp.h>
 

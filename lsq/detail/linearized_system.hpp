@@ -3,9 +3,9 @@
 // adjustment builds once and reuses for every iteration and the covariance.
 #pragma once
 
-#include "lsq/detail/linear_solver.hpp"
-#include "lsq/detail/normal_equations.hpp"
-#include "lsq/solver.hpp"
+#include "alidade/lsq/detail/linear_solver.hpp"
+#include "alidade/lsq/detail/normal_equations.hpp"
+#include "alidade/lsq/solver.hpp"
 
 #include <memory>
 

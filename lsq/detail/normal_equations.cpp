@@ -1,8 +1,8 @@
 // Normal-equation assembly with the Schur complement; see normal_equations.hpp.
-#include "lsq/detail/normal_equations.hpp"
+#include "alidade/lsq/detail/normal_equations.hpp"
 
-#include "lsq/detail/block_size_dispatch.hpp"
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/detail/block_size_dispatch.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <omp.h>
 #include <Eigen/Cholesky>

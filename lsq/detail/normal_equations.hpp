@@ -28,10 +28,10 @@
 // them too.
 #pragma once
 
-#include "lsq/detail/block_sparse_matrix.hpp"
-#include "lsq/detail/normal_terms.hpp"
-#include "lsq/huge_pages.hpp"
-#include "lsq/problem.hpp"
+#include "alidade/lsq/detail/block_sparse_matrix.hpp"
+#include "alidade/lsq/detail/normal_terms.hpp"
+#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/lsq/problem.hpp"
 
 #include <Eigen/Core>
 

@@ -1,7 +1,7 @@
 // Normal-equation terms of one observation with run-time sizes; see normal_terms.hpp.
-#include "lsq/detail/normal_terms.hpp"
+#include "alidade/lsq/detail/normal_terms.hpp"
 
-#include "lsq/observation_model.hpp"
+#include "alidade/lsq/observation_model.hpp"
 
 #include <vector>
 

@@ -1,5 +1,5 @@
 // Null space by pivot candidates and subspace iteration; see rank_deficiency.hpp.
-#include "lsq/detail/rank_deficiency.hpp"
+#include "alidade/lsq/detail/rank_deficiency.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>

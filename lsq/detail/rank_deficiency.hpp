@@ -11,8 +11,8 @@
 // Directions with rho below the tolerance are the undetermined ones.
 #pragma once
 
-#include "lsq/detail/block_sparse_matrix.hpp"
-#include "lsq/detail/linear_solver.hpp"
+#include "alidade/lsq/detail/block_sparse_matrix.hpp"
+#include "alidade/lsq/detail/linear_solver.hpp"
 
 #include <Eigen/Core>
 

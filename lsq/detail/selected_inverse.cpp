@@ -1,7 +1,7 @@
 // Supernodal Takahashi sparse inverse subset; see selected_inverse.hpp.
-#include "lsq/detail/selected_inverse.hpp"
+#include "alidade/lsq/detail/selected_inverse.hpp"
 
-#include "lsq/detail/blas.hpp"
+#include "alidade/lsq/detail/blas.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -13,7 +13,7 @@
 // and the cost is about twice that of the numeric factorisation.
 #pragma once
 
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <vector>
 

@@ -1,5 +1,5 @@
 // Solve and assess; see assessed_adjustment.hpp.
-#include "lsq/procedures/assessed_adjustment.hpp"
+#include "alidade/lsq/procedures/assessed_adjustment.hpp"
 
 #include <chrono>
 #include <stdexcept>

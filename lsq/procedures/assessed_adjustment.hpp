@@ -17,11 +17,11 @@
 // the reliability (with the group statistics).
 #pragma once
 
-#include "lsq/adjustment.hpp"
-#include "lsq/covariance.hpp"
-#include "lsq/problem.hpp"
-#include "lsq/solver.hpp"
-#include "lsq/statistics.hpp"
+#include "alidade/lsq/adjustment.hpp"
+#include "alidade/lsq/covariance.hpp"
+#include "alidade/lsq/problem.hpp"
+#include "alidade/lsq/solver.hpp"
+#include "alidade/lsq/statistics.hpp"
 
 #include <functional>
 #include <optional>

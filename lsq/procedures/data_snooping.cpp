@@ -1,5 +1,5 @@
 // Data snooping; see data_snooping.hpp.
-#include "lsq/procedures/data_snooping.hpp"
+#include "alidade/lsq/procedures/data_snooping.hpp"
 
 #include <cmath>
 #include <optional>

@@ -11,9 +11,9 @@
 // inactive, and are tested as predictions in every later assessment.
 #pragma once
 
-#include "lsq/procedures/assessed_adjustment.hpp"
-#include "lsq/procedures/rejection.hpp"
-#include "lsq/procedures/solve_history.hpp"
+#include "alidade/lsq/procedures/assessed_adjustment.hpp"
+#include "alidade/lsq/procedures/rejection.hpp"
+#include "alidade/lsq/procedures/solve_history.hpp"
 
 #include <vector>
 

@@ -3,7 +3,7 @@
 // rejection, and the caller's rules on what may be rejected.
 #pragma once
 
-#include "lsq/problem.hpp"
+#include "alidade/lsq/problem.hpp"
 
 #include <functional>
 

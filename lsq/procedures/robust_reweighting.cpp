@@ -1,5 +1,5 @@
 // Iteratively reweighted least squares; see robust_reweighting.hpp.
-#include "lsq/procedures/robust_reweighting.hpp"
+#include "alidade/lsq/procedures/robust_reweighting.hpp"
 
 #include <algorithm>
 #include <cmath>

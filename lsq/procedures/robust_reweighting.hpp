@@ -18,10 +18,10 @@
 // weight 1, so that later tests work on an ordinary least-squares solution.
 #pragma once
 
-#include "lsq/procedures/assessed_adjustment.hpp"
-#include "lsq/procedures/rejection.hpp"
-#include "lsq/procedures/solve_history.hpp"
-#include "lsq/robust_weights.hpp"
+#include "alidade/lsq/procedures/assessed_adjustment.hpp"
+#include "alidade/lsq/procedures/rejection.hpp"
+#include "alidade/lsq/procedures/solve_history.hpp"
+#include "alidade/lsq/robust_weights.hpp"
 
 #include <vector>
 

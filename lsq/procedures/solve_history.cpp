@@ -1,5 +1,5 @@
 // Several solves as one; see solve_history.hpp.
-#include "lsq/procedures/solve_history.hpp"
+#include "alidade/lsq/procedures/solve_history.hpp"
 
 #include <utility>
 #include <vector>

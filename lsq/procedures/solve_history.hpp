@@ -8,7 +8,7 @@
 // redundancy, ...) is the latest solve's.
 #pragma once
 
-#include "lsq/solver.hpp"
+#include "alidade/lsq/solver.hpp"
 
 namespace alidade::lsq {
 

@@ -1,5 +1,5 @@
 // Foerstner's variance components; see variance_components.hpp.
-#include "lsq/procedures/variance_components.hpp"
+#include "alidade/lsq/procedures/variance_components.hpp"
 
 #include <algorithm>
 #include <cmath>

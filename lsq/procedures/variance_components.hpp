@@ -24,8 +24,8 @@
 // redundancy keep their factor too (and are not listed).
 #pragma once
 
-#include "lsq/procedures/assessed_adjustment.hpp"
-#include "lsq/procedures/solve_history.hpp"
+#include "alidade/lsq/procedures/assessed_adjustment.hpp"
+#include "alidade/lsq/procedures/solve_history.hpp"
 
 #include <vector>
 

@@ -4,7 +4,7 @@
 // principal distance of the format's centre. A value outside is a unit
 // mistake: c=120000 meant in um read as mm is 120 m; c=0.12 meant in m read
 // as mm is 0.12 mm.
-#include "models/checks/plausibility.hpp"
+#include "alidade/models/checks/plausibility.hpp"
 
 #include <cmath>
 #include <string>

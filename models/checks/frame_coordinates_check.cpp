@@ -11,8 +11,8 @@
 // Outside, the coordinates belong to another frame (UTM values in a
 // geocentric project, ECEF values in a UTM one) or another unit; the message
 // names the record and the likely frame.
-#include "models/checks/plausibility.hpp"
-#include "models/geometry/frames.hpp"
+#include "alidade/models/checks/plausibility.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -5,7 +5,7 @@
 // sigmas are far below those of the other groups (gps=0.05mm where 0.05 m
 // was meant holds the projection centres fixed) or no other observation
 // determines what it observes (the minimum control of a datum).
-#include "models/checks/result_checks.hpp"
+#include "alidade/models/checks/result_checks.hpp"
 
 #include <cmath>
 #include <cstdio>

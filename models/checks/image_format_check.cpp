@@ -6,7 +6,7 @@
 // format: pixels (or um) given where the image unit is mm, or image
 // coordinates of another camera. The first such record is reported with the
 // number of records like it.
-#include "models/checks/plausibility.hpp"
+#include "alidade/models/checks/plausibility.hpp"
 
 #include <cstdio>
 #include <string>

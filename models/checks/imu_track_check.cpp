@@ -11,8 +11,8 @@
 // when s(1) exceeds 5 degrees and another f brings it below a third of it.
 // It needs four track segments and two directions of flight 60 degrees or
 // more apart (one direction cannot tell a unit from a boresight).
-#include "models/checks/plausibility.hpp"
-#include "models/geometry/frames.hpp"
+#include "alidade/models/checks/plausibility.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 // suspect is returned as a warning. docs/troubleshooting.md lists them all.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/checks/warning.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/checks/warning.hpp"
 
 namespace alidade::models {
 

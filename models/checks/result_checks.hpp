@@ -14,7 +14,7 @@
 //                          its factor (variance_factor_check.cpp).
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 namespace alidade::models {
 

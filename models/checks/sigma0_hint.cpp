@@ -5,7 +5,7 @@
 // its sigma ratio sqrt(factor) within a factor 1.5 of 10, 100 or 1000 (or their inverses) points at
 // a unit: a sigma given in mm where m was meant is 1000 times too large, image sigmas in um read as
 // mm likewise.
-#include "models/checks/result_checks.hpp"
+#include "alidade/models/checks/result_checks.hpp"
 
 #include <cmath>
 #include <cstdio>

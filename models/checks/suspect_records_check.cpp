@@ -10,7 +10,7 @@
 //   control_fixed:         a control point with sigma 0 in every given
 //                          coordinate: held fixed, it gets no residual and no
 //                          test (sigma 0 taken for "the default"?).
-#include "models/checks/plausibility.hpp"
+#include "alidade/models/checks/plausibility.hpp"
 
 #include <string>
 #include <vector>

@@ -2,7 +2,7 @@
 // factor to mean anything keep their a priori factor (see result_checks.hpp,
 // lsq/procedures/variance_components.hpp): the relative sigma of an
 // estimated factor is sqrt(2 / r).
-#include "models/checks/result_checks.hpp"
+#include "alidade/models/checks/result_checks.hpp"
 
 #include <cmath>
 #include <cstdio>

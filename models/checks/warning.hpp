@@ -6,7 +6,7 @@
 // stderr, result.json ("warnings") and report.txt (docs/troubleshooting.md).
 #pragma once
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <string>
 #include <vector>

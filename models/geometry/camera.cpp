@@ -1,5 +1,5 @@
 // Brown and Ebner self-calibration corrections and the image vector (see camera.hpp).
-#include "models/geometry/camera.hpp"
+#include "alidade/models/geometry/camera.hpp"
 
 namespace alidade::models {
 

@@ -1,7 +1,7 @@
 // COLMAP's lens distortion and the Brown fits (colmap_distortion.hpp).
-#include "models/geometry/colmap_distortion.hpp"
+#include "alidade/models/geometry/colmap_distortion.hpp"
 
-#include "models/geometry/camera.hpp"
+#include "alidade/models/geometry/camera.hpp"
 
 #include <Eigen/QR>
 

@@ -1,7 +1,7 @@
 // WGS84 frames through GeographicLib (see frames.hpp).
-#include "models/geometry/frames.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <GeographicLib/Ellipsoid.hpp>
 #include <GeographicLib/Geocentric.hpp>

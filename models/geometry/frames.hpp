@@ -32,7 +32,7 @@
 // ((R + h)/R)^2, 1e-3 off at that height.
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 #include <Eigen/Core>
 

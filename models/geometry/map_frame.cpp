@@ -1,7 +1,7 @@
 // The rigorous map frame (see map_frame.hpp).
-#include "models/geometry/map_frame.hpp"
+#include "alidade/models/geometry/map_frame.hpp"
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <Eigen/LU>
 

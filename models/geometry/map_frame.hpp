@@ -25,7 +25,7 @@
 // into grid axes), is R_local_from_grid R_grid relative to the local frame.
 #pragma once
 
-#include "models/geometry/frames.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
 #include <Eigen/Core>
 

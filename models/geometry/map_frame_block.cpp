@@ -1,7 +1,7 @@
 // A UTM block in the Cartesian map frame and back (see map_frame_block.hpp).
-#include "models/geometry/map_frame_block.hpp"
+#include "alidade/models/geometry/map_frame_block.hpp"
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <Eigen/LU>
 

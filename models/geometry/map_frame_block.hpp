@@ -21,8 +21,8 @@
 // grid-relative attitudes; cameras and mounts are frame-free and copied.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/geometry/map_frame.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/map_frame.hpp"
 
 namespace alidade::models {
 

@@ -1,5 +1,5 @@
 // Rotation matrices, their derivatives and angle extraction (see rotation.hpp).
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Per-thread direct-mapped cache of rotations; see rotation_cache.hpp.
-#include "models/geometry/rotation_cache.hpp"
+#include "alidade/models/geometry/rotation_cache.hpp"
 
 #include <array>
 #include <cstdint>

@@ -11,7 +11,7 @@
 // and the cache never changes a result.
 #pragma once
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 namespace alidade::models {
 

@@ -1,5 +1,5 @@
 // BAL camera observation model (see bal_camera_observation.hpp).
-#include "models/observations/bal_camera_observation.hpp"
+#include "alidade/models/observations/bal_camera_observation.hpp"
 
 #include <Eigen/Geometry>
 

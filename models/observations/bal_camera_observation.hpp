@@ -27,7 +27,7 @@
 // (P_z > 0) is not rejected.
 #pragma once
 
-#include "lsq/observation_model.hpp"
+#include "alidade/lsq/observation_model.hpp"
 
 #include <Eigen/Core>
 

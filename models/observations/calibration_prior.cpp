@@ -1,7 +1,7 @@
 // The calibration prior (see calibration_prior.hpp).
-#include "models/observations/calibration_prior.hpp"
+#include "alidade/models/observations/calibration_prior.hpp"
 
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <algorithm>
 #include <cassert>

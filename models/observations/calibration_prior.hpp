@@ -18,8 +18,8 @@
 // holds by `fix NAME` (a carried name, or a prefix of it followed by a dot).
 #pragma once
 
-#include "lsq/observation_model.hpp"
-#include "models/block.hpp"
+#include "alidade/lsq/observation_model.hpp"
+#include "alidade/models/block.hpp"
 
 #include <string_view>
 #include <vector>

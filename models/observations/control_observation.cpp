@@ -1,8 +1,8 @@
 // Ground control observation model (see control_observation.hpp).
-#include "models/observations/control_observation.hpp"
+#include "alidade/models/observations/control_observation.hpp"
 
-#include "models/block.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <cassert>
 

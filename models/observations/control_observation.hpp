@@ -10,7 +10,7 @@
 // the order X, Y, Z.
 #pragma once
 
-#include "lsq/observation_model.hpp"
+#include "alidade/lsq/observation_model.hpp"
 
 #include <array>
 

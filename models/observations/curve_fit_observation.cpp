@@ -1,5 +1,5 @@
 // Curve-fit observation: residual = f(x; b) - y with the analytic gradient.
-#include "models/observations/curve_fit_observation.hpp"
+#include "alidade/models/observations/curve_fit_observation.hpp"
 
 #include <cmath>
 #include <span>

@@ -8,8 +8,8 @@
 // evaluate() returns false where f or its gradient is not finite.
 #pragma once
 
-#include "lsq/observation_model.hpp"
-#include "models/observations/regression_function.hpp"
+#include "alidade/lsq/observation_model.hpp"
+#include "alidade/models/observations/regression_function.hpp"
 
 #include <memory>
 #include <string>

@@ -1,10 +1,10 @@
 // GPS antenna observation model (see gps_observation.hpp).
-#include "models/observations/gps_observation.hpp"
+#include "alidade/models/observations/gps_observation.hpp"
 
-#include "models/block.hpp"
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -38,8 +38,8 @@
 // buffers.
 #pragma once
 
-#include "lsq/observation_model.hpp"
-#include "models/block.hpp"
+#include "alidade/lsq/observation_model.hpp"
+#include "alidade/models/block.hpp"
 
 #include <array>
 #include <memory>

@@ -1,10 +1,10 @@
 // Collinearity observation model (see image_observation.hpp).
-#include "models/observations/image_observation.hpp"
+#include "alidade/models/observations/image_observation.hpp"
 
-#include "models/block.hpp"
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation_cache.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation_cache.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 namespace alidade::models {
 

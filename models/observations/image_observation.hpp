@@ -29,9 +29,9 @@
 // evaluate() returns false when u_z >= 0 (the point is not in front of the camera).
 #pragma once
 
-#include "lsq/observation_model.hpp"
-#include "models/block.hpp"
-#include "models/geometry/camera.hpp"
+#include "alidade/lsq/observation_model.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/camera.hpp"
 
 namespace alidade::models {
 

@@ -1,10 +1,10 @@
 // IMU attitude observation model (see imu_observation.hpp).
-#include "models/observations/imu_observation.hpp"
+#include "alidade/models/observations/imu_observation.hpp"
 
-#include "models/block.hpp"
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <cassert>
 #include <cmath>

@@ -28,8 +28,8 @@
 // holds them in the order roll, pitch, heading.
 #pragma once
 
-#include "lsq/observation_model.hpp"
-#include "models/block.hpp"
+#include "alidade/lsq/observation_model.hpp"
+#include "alidade/models/block.hpp"
 
 #include <array>
 

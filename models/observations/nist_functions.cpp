@@ -1,7 +1,7 @@
 // NIST StRD model functions and their analytic gradients. Each formula
 // returns f(x; b) and, when g is not null, writes df/db_j to g[j]; the
 // derivative of every line is written next to it.
-#include "models/observations/nist_functions.hpp"
+#include "alidade/models/observations/nist_functions.hpp"
 
 #include <array>
 #include <cassert>

@@ -12,7 +12,7 @@
 // Parameters are b1..bp at indices 0..p-1; predictors x1..xk at 0..k-1.
 #pragma once
 
-#include "models/observations/regression_function.hpp"
+#include "alidade/models/observations/regression_function.hpp"
 
 #include <memory>
 #include <span>

@@ -1,5 +1,5 @@
 // The registry of observation kinds (see observation_kind.hpp).
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <array>
 #include <cstddef>

@@ -1,10 +1,10 @@
 // Approximations for every photo and point (see approximations.hpp).
-#include "models/photogrammetry/approximations.hpp"
+#include "alidade/models/photogrammetry/approximations.hpp"
 
-#include "models/photogrammetry/collinearity.hpp"
-#include "models/photogrammetry/forward_intersection.hpp"
-#include "models/photogrammetry/gps_imu_orientation.hpp"
-#include "models/photogrammetry/space_resection.hpp"
+#include "alidade/models/photogrammetry/collinearity.hpp"
+#include "alidade/models/photogrammetry/forward_intersection.hpp"
+#include "alidade/models/photogrammetry/gps_imu_orientation.hpp"
+#include "alidade/models/photogrammetry/space_resection.hpp"
 
 #include <optional>
 #include <string>

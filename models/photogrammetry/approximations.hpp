@@ -27,7 +27,7 @@
 // before points, whose failure usually follows from theirs.
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 namespace alidade::models {
 

@@ -1,10 +1,10 @@
 // Image observations evaluated one at a time (see collinearity.hpp).
-#include "models/photogrammetry/collinearity.hpp"
+#include "alidade/models/photogrammetry/collinearity.hpp"
 
-#include "models/geometry/camera.hpp"
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/observations/image_observation.hpp"
+#include "alidade/models/geometry/camera.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/observations/image_observation.hpp"
 
 namespace alidade::models {
 

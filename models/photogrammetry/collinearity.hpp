@@ -16,8 +16,8 @@
 //       P is not in front of the camera.
 #pragma once
 
-#include "lsq/observation_model.hpp"
-#include "models/block.hpp"
+#include "alidade/lsq/observation_model.hpp"
+#include "alidade/models/block.hpp"
 
 #include <Eigen/Core>
 

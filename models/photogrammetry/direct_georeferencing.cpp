@@ -1,9 +1,9 @@
 // Direct georeferencing and check-point comparison (see direct_georeferencing.hpp).
-#include "models/photogrammetry/direct_georeferencing.hpp"
+#include "alidade/models/photogrammetry/direct_georeferencing.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/photogrammetry/forward_intersection.hpp"
-#include "models/photogrammetry/gps_imu_orientation.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/photogrammetry/forward_intersection.hpp"
+#include "alidade/models/photogrammetry/gps_imu_orientation.hpp"
 
 #include <cmath>
 #include <limits>

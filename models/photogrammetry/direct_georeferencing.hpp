@@ -26,8 +26,8 @@
 // `failure` says why; it is reported, never dropped.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/photogrammetry/collinearity.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/photogrammetry/collinearity.hpp"
 
 #include <Eigen/Core>
 

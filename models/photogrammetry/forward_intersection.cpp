@@ -1,7 +1,7 @@
 // Forward intersection of one point (see forward_intersection.hpp).
-#include "models/photogrammetry/forward_intersection.hpp"
+#include "alidade/models/photogrammetry/forward_intersection.hpp"
 
-#include "models/photogrammetry/image_problem.hpp"
+#include "alidade/models/photogrammetry/image_problem.hpp"
 
 #include <Eigen/Dense>
 

@@ -23,7 +23,7 @@
 // without convergence in kIntersectionMaxIterations.
 #pragma once
 
-#include "models/photogrammetry/collinearity.hpp"
+#include "alidade/models/photogrammetry/collinearity.hpp"
 
 #include <Eigen/Core>
 

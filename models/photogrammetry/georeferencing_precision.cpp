@@ -1,5 +1,5 @@
 // The a priori precision of direct georeferencing (see georeferencing_precision.hpp).
-#include "models/photogrammetry/georeferencing_precision.hpp"
+#include "alidade/models/photogrammetry/georeferencing_precision.hpp"
 
 #include <Eigen/LU>
 

@@ -22,8 +22,8 @@
 // propagation holds in every frame the adjustment supports.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <Eigen/Core>
 

@@ -1,10 +1,10 @@
 // Exterior orientation from GPS and IMU (see gps_imu_orientation.hpp).
-#include "models/photogrammetry/gps_imu_orientation.hpp"
+#include "alidade/models/photogrammetry/gps_imu_orientation.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/observations/gps_observation.hpp"
-#include "models/observations/imu_observation.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/observations/gps_observation.hpp"
+#include "alidade/models/observations/imu_observation.hpp"
 
 #include <Eigen/Dense>
 

@@ -33,8 +33,8 @@
 // photo is not oriented here; its unobserved coordinates are never read.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/photogrammetry/collinearity.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/photogrammetry/collinearity.hpp"
 
 #include <optional>
 #include <vector>

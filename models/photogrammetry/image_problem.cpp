@@ -1,7 +1,7 @@
 // Small adjustments of image observations (see image_problem.hpp).
-#include "models/photogrammetry/image_problem.hpp"
+#include "alidade/models/photogrammetry/image_problem.hpp"
 
-#include "lsq/adjustment.hpp"
+#include "alidade/lsq/adjustment.hpp"
 
 #include <memory>
 #include <string>

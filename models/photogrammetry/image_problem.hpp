@@ -22,9 +22,9 @@
 // residual vector): such a stop without convergence counts as converged.
 #pragma once
 
-#include "lsq/problem.hpp"
-#include "lsq/solver.hpp"
-#include "models/photogrammetry/collinearity.hpp"
+#include "alidade/lsq/problem.hpp"
+#include "alidade/lsq/solver.hpp"
+#include "alidade/models/photogrammetry/collinearity.hpp"
 
 #include <Eigen/Core>
 

@@ -1,9 +1,9 @@
 // Space resection of one photo (see space_resection.hpp).
-#include "models/photogrammetry/space_resection.hpp"
+#include "alidade/models/photogrammetry/space_resection.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/photogrammetry/image_problem.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/photogrammetry/image_problem.hpp"
 
 #include <Eigen/Dense>
 

@@ -22,7 +22,7 @@
 // start, or without convergence in kResectionMaxIterations.
 #pragma once
 
-#include "models/photogrammetry/collinearity.hpp"
+#include "alidade/models/photogrammetry/collinearity.hpp"
 
 #include <Eigen/Core>
 

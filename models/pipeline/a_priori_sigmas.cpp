@@ -1,8 +1,8 @@
 // A priori sigmas per group and their source; see a_priori_sigmas.hpp.
-#include "models/pipeline/a_priori_sigmas.hpp"
+#include "alidade/models/pipeline/a_priori_sigmas.hpp"
 
-#include "models/observations/observation_kind.hpp"
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -14,7 +14,7 @@
 // correlations".
 #pragma once
 
-#include "models/problem_builder.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <cstdint>
 #include <string>

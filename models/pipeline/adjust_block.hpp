@@ -63,10 +63,10 @@
 // other failure propagates as an exception.
 #pragma once
 
-#include "lsq/solver.hpp"
-#include "models/block.hpp"
-#include "models/pipeline/adjustment_result.hpp"
-#include "models/pipeline/progress.hpp"
+#include "alidade/lsq/solver.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/progress.hpp"
 
 #include <functional>
 #include <string>

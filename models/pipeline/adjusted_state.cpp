@@ -1,9 +1,9 @@
 // Re-building an adjusted problem at its final state (see adjusted_state.hpp).
-#include "models/pipeline/adjusted_state.hpp"
+#include "alidade/models/pipeline/adjusted_state.hpp"
 
-#include "models/input_error.hpp"
-#include "models/photogrammetry/approximations.hpp"
-#include "models/pipeline/result_assembly.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/photogrammetry/approximations.hpp"
+#include "alidade/models/pipeline/result_assembly.hpp"
 
 #include <utility>
 

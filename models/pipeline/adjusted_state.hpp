@@ -13,8 +13,8 @@
 // (InputError).
 #pragma once
 
-#include "models/block.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <map>
 #include <set>

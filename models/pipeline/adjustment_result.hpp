@@ -5,17 +5,17 @@
 // report section), so no report recomputes anything.
 #pragma once
 
-#include "lsq/solver.hpp"
-#include "lsq/statistics.hpp"
-#include "models/block.hpp"
-#include "models/checks/warning.hpp"
-#include "models/pipeline/a_priori_sigmas.hpp"
-#include "models/pipeline/observation_rows.hpp"
-#include "models/pipeline/point_residuals.hpp"
-#include "models/pipeline/precision_summary.hpp"
-#include "models/pipeline/rejection_check.hpp"
-#include "models/pipeline/run_record.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/lsq/solver.hpp"
+#include "alidade/lsq/statistics.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/checks/warning.hpp"
+#include "alidade/models/pipeline/a_priori_sigmas.hpp"
+#include "alidade/models/pipeline/observation_rows.hpp"
+#include "alidade/models/pipeline/point_residuals.hpp"
+#include "alidade/models/pipeline/precision_summary.hpp"
+#include "alidade/models/pipeline/rejection_check.hpp"
+#include "alidade/models/pipeline/run_record.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <Eigen/Core>
 

@@ -1,8 +1,8 @@
 // The datum in the result, and a free network's parameters; see free_network_result.hpp.
-#include "models/pipeline/free_network_result.hpp"
+#include "alidade/models/pipeline/free_network_result.hpp"
 
-#include "lsq/inner_constraints.hpp"
-#include "models/free_network.hpp"
+#include "alidade/lsq/inner_constraints.hpp"
+#include "alidade/models/free_network.hpp"
 
 #include <algorithm>
 #include <cmath>

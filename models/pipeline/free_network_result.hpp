@@ -17,10 +17,10 @@
 //       says how to give the block a datum.
 #pragma once
 
-#include "lsq/solver.hpp"
-#include "models/block.hpp"
-#include "models/pipeline/adjustment_result.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/lsq/solver.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <Eigen/Core>
 

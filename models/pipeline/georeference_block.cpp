@@ -1,12 +1,12 @@
 // Direct georeferencing as a run (see georeference_block.hpp).
-#include "models/pipeline/georeference_block.hpp"
+#include "alidade/models/pipeline/georeference_block.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/map_frame_block.hpp"
-#include "models/photogrammetry/direct_georeferencing.hpp"
-#include "models/photogrammetry/georeferencing_precision.hpp"
-#include "models/pipeline/map_frame_result.hpp"
-#include "models/pipeline/result_assembly.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/map_frame_block.hpp"
+#include "alidade/models/photogrammetry/direct_georeferencing.hpp"
+#include "alidade/models/photogrammetry/georeferencing_precision.hpp"
+#include "alidade/models/pipeline/map_frame_result.hpp"
+#include "alidade/models/pipeline/result_assembly.hpp"
 
 #include <algorithm>
 #include <cmath>

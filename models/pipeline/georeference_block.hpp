@@ -20,8 +20,8 @@
 // tests stay empty: nothing is adjusted.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 namespace alidade::models {
 

@@ -1,9 +1,9 @@
 // The last state of an adjustment that was not solved (see last_state.hpp).
-#include "models/pipeline/last_state.hpp"
+#include "alidade/models/pipeline/last_state.hpp"
 
-#include "models/observations/calibration_prior.hpp"
-#include "models/observations/observation_kind.hpp"
-#include "models/pipeline/result_assembly.hpp"
+#include "alidade/models/observations/calibration_prior.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/pipeline/result_assembly.hpp"
 
 #include <cmath>
 #include <limits>

@@ -8,8 +8,8 @@
 // correlations, tests, check points) is NaN or left empty.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <Eigen/Core>
 

@@ -1,8 +1,8 @@
 // A map-frame adjustment result in UTM terms (see map_frame_result.hpp).
-#include "models/pipeline/map_frame_result.hpp"
+#include "alidade/models/pipeline/map_frame_result.hpp"
 
-#include "models/geometry/map_frame_block.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/geometry/map_frame_block.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <algorithm>
 #include <array>

@@ -17,9 +17,9 @@
 // Redundancy numbers, w and tau are those of the Cartesian components.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/geometry/map_frame.hpp"
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/map_frame.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 namespace alidade::models {
 

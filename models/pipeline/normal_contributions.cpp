@@ -1,7 +1,7 @@
 // Contributions to one normal-equation diagonal element (see normal_contributions.hpp).
-#include "models/pipeline/normal_contributions.hpp"
+#include "alidade/models/pipeline/normal_contributions.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <Eigen/Core>
 

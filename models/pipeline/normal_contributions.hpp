@@ -13,7 +13,7 @@
 // parameters can only lower the information of the adjustment, 1 / Q_jj).
 #pragma once
 
-#include "models/pipeline/adjusted_state.hpp"
+#include "alidade/models/pipeline/adjusted_state.hpp"
 
 #include <string>
 #include <vector>

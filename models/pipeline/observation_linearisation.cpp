@@ -1,9 +1,9 @@
 // One observation re-linearised at the adjusted state (see observation_linearisation.hpp).
-#include "models/pipeline/observation_linearisation.hpp"
+#include "alidade/models/pipeline/observation_linearisation.hpp"
 
-#include "lsq/adjustment.hpp"
-#include "models/input_error.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/lsq/adjustment.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <stdexcept>
 #include <utility>

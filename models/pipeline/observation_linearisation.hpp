@@ -18,7 +18,7 @@
 // and one factorisation of the normal equations each.
 #pragma once
 
-#include "models/pipeline/adjusted_state.hpp"
+#include "alidade/models/pipeline/adjusted_state.hpp"
 
 #include <Eigen/Core>
 

@@ -1,10 +1,10 @@
 // Residuals of control and check points; see point_residuals.hpp.
-#include "models/pipeline/point_residuals.hpp"
+#include "alidade/models/pipeline/point_residuals.hpp"
 
-#include "models/observations/observation_kind.hpp"
-#include "models/photogrammetry/collinearity.hpp"
-#include "models/photogrammetry/forward_intersection.hpp"
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/photogrammetry/collinearity.hpp"
+#include "alidade/models/photogrammetry/forward_intersection.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <limits>
 #include <string_view>

@@ -11,7 +11,7 @@
 //    all NaN when it could not be intersected.
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 #include <Eigen/Core>
 

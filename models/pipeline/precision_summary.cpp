@@ -1,8 +1,8 @@
 // The precision summary; see precision_summary.hpp.
-#include "models/pipeline/precision_summary.hpp"
+#include "alidade/models/pipeline/precision_summary.hpp"
 
-#include "models/observations/observation_kind.hpp"
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <algorithm>
 #include <array>

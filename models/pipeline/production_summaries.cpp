@@ -1,5 +1,5 @@
 // The production summaries; see production_summaries.hpp.
-#include "models/pipeline/production_summaries.hpp"
+#include "alidade/models/pipeline/production_summaries.hpp"
 
 namespace alidade::models {
 

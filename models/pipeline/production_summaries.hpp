@@ -3,8 +3,8 @@
 // its parameters, observations and check points.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 namespace alidade::models {
 

@@ -1,5 +1,5 @@
 // Timed phases; see progress.hpp.
-#include "models/pipeline/progress.hpp"
+#include "alidade/models/pipeline/progress.hpp"
 
 namespace alidade::models {
 

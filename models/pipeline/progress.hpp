@@ -5,7 +5,7 @@
 // down with the options of the computation.
 #pragma once
 
-#include "models/pipeline/run_record.hpp"
+#include "alidade/models/pipeline/run_record.hpp"
 
 #include <chrono>
 #include <functional>

@@ -1,8 +1,8 @@
 // The guard on rejections (see rejection_guard.hpp).
-#include "models/pipeline/rejection_guard.hpp"
+#include "alidade/models/pipeline/rejection_guard.hpp"
 
-#include "lsq/distributions.hpp"
-#include "models/observations/observation_kind.hpp"
+#include "alidade/lsq/distributions.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -17,8 +17,8 @@
 // RejectionCheck is stored in the result for the report.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 namespace alidade::models {
 

@@ -1,11 +1,11 @@
 // Filling an AdjustmentResult from an adjusted block (see result_assembly.hpp).
-#include "models/pipeline/result_assembly.hpp"
+#include "alidade/models/pipeline/result_assembly.hpp"
 
-#include "lsq/huge_pages.hpp"
-#include "lsq/statistics.hpp"
-#include "models/observations/calibration_prior.hpp"
-#include "models/observations/observation_kind.hpp"
-#include "models/photogrammetry/direct_georeferencing.hpp"
+#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/lsq/statistics.hpp"
+#include "alidade/models/observations/calibration_prior.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/photogrammetry/direct_georeferencing.hpp"
 
 #include <algorithm>
 #include <cmath>

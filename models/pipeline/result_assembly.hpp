@@ -4,11 +4,11 @@
 // (models/pipeline/adjust_block.hpp) calls them once the last solve is done.
 #pragma once
 
-#include "lsq/covariance.hpp"
-#include "lsq/statistics.hpp"
-#include "models/block.hpp"
-#include "models/pipeline/adjustment_result.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/lsq/covariance.hpp"
+#include "alidade/lsq/statistics.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 // The run record's clock; see run_record.hpp.
-#include "models/pipeline/run_record.hpp"
+#include "alidade/models/pipeline/run_record.hpp"
 
 #include <ctime>
 

@@ -3,7 +3,7 @@
 // (the simulator's cost stays proportional to the observations).
 #pragma once
 
-#include "models/simulation/flight_plan.hpp"
+#include "alidade/models/simulation/flight_plan.hpp"
 
 #include <Eigen/Core>
 

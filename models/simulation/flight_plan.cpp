@@ -1,7 +1,7 @@
 // Strips, terrain and candidate points of a simulated block (see flight_plan.hpp).
-#include "models/simulation/flight_plan.hpp"
+#include "alidade/models/simulation/flight_plan.hpp"
 
-#include "models/simulation/random_streams.hpp"
+#include "alidade/models/simulation/random_streams.hpp"
 
 #include <algorithm>
 #include <cmath>

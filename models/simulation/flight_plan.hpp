@@ -4,9 +4,9 @@
 // points, and how far from its nadir a photo can see the ground.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/geometry/frames.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <Eigen/Core>
 

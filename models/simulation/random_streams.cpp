@@ -1,5 +1,5 @@
 // Random streams and hashed image noise (see random_streams.hpp).
-#include "models/simulation/random_streams.hpp"
+#include "alidade/models/simulation/random_streams.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
 // Exp, Log and J_r^-1 of rotation vectors (see rotation_vectors.hpp).
-#include "models/simulation/rotation_vectors.hpp"
+#include "alidade/models/simulation/rotation_vectors.hpp"
 
 #include <Eigen/Geometry>
 

@@ -1,5 +1,5 @@
 // The simulator's truth in the block's frame (see simulated_frames.hpp).
-#include "models/simulation/simulated_frames.hpp"
+#include "alidade/models/simulation/simulated_frames.hpp"
 
 #include <Eigen/SVD>
 

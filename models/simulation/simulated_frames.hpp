@@ -5,8 +5,8 @@
 // models/geometry/frames.hpp), and the rotation of the photo attitude axes.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/geometry/frames.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
 #include <Eigen/Core>
 

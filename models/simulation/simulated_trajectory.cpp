@@ -1,11 +1,11 @@
 // Sampling a C^1 motion through a simulated block's exposures (see
 // simulated_trajectory.hpp).
-#include "models/simulation/simulated_trajectory.hpp"
+#include "alidade/models/simulation/simulated_trajectory.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/simulation/rotation_vectors.hpp"
-#include "models/trajectory/trajectory_frame.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/simulation/rotation_vectors.hpp"
+#include "alidade/models/trajectory/trajectory_frame.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -27,8 +27,8 @@
 // Needs every photo with a full gps and imu record and v=; one mount.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/trajectory/trajectory.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/trajectory/trajectory.hpp"
 
 #include <vector>
 

@@ -1,15 +1,15 @@
 // Synthetic blocks with their truth; see simulator.hpp.
-#include "models/simulation/simulator.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/observations/gps_observation.hpp"
-#include "models/observations/image_observation.hpp"
-#include "models/observations/imu_observation.hpp"
-#include "models/simulation/candidate_grid.hpp"
-#include "models/simulation/flight_plan.hpp"
-#include "models/simulation/random_streams.hpp"
-#include "models/simulation/simulated_frames.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/observations/gps_observation.hpp"
+#include "alidade/models/observations/image_observation.hpp"
+#include "alidade/models/observations/imu_observation.hpp"
+#include "alidade/models/simulation/candidate_grid.hpp"
+#include "alidade/models/simulation/flight_plan.hpp"
+#include "alidade/models/simulation/random_streams.hpp"
+#include "alidade/models/simulation/simulated_frames.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -44,7 +44,7 @@
 // choice (Block::estimates, gps_drift, imu_drift).
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 // SimulationSpec::validate (see simulator.hpp): what makes a spec impossible to simulate.
-#include "models/simulation/simulator.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -11,7 +11,7 @@
 // the file. `describe(i)` names epoch i in messages ("record 12", "line 40").
 #pragma once
 
-#include "models/geometry/frames.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
 #include <Eigen/Core>
 

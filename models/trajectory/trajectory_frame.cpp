@@ -1,7 +1,7 @@
 // Frame coordinates and velocities of trajectory states (see trajectory_frame.hpp).
-#include "models/trajectory/trajectory_frame.hpp"
+#include "alidade/models/trajectory/trajectory_frame.hpp"
 
-#include "models/geometry/frames.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
 namespace alidade::models {
 

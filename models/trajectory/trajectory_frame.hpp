@@ -8,7 +8,7 @@
 // smooth on that scale: the error is below 1e-9 relative).
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"
 
 #include <Eigen/Core>
 

@@ -1,8 +1,8 @@
 // Hermite position and geodesic attitude interpolation between two
 // trajectory epochs (see trajectory_interpolation.hpp).
-#include "models/trajectory/trajectory_interpolation.hpp"
+#include "alidade/models/trajectory/trajectory_interpolation.hpp"
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <Eigen/Geometry>
 

@@ -18,7 +18,7 @@
 // at 200 Hz (h = 5 ms) and 10 m/s^2 manoeuvres it is below 1e-6 m.
 #pragma once
 
-#include "models/trajectory/trajectory.hpp"
+#include "alidade/models/trajectory/trajectory.hpp"
 
 #include <Eigen/Core>
 

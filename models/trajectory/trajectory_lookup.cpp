@@ -1,5 +1,5 @@
 // Binary search of the epochs around an exposure (see trajectory_lookup.hpp).
-#include "models/trajectory/trajectory_lookup.hpp"
+#include "alidade/models/trajectory/trajectory_lookup.hpp"
 
 #include <cstdio>
 

@@ -5,8 +5,8 @@
 // names the photo.
 #pragma once
 
-#include "models/trajectory/trajectory.hpp"
-#include "models/trajectory/trajectory_interpolation.hpp"
+#include "alidade/models/trajectory/trajectory.hpp"
+#include "alidade/models/trajectory/trajectory_interpolation.hpp"
 
 #include <cstddef>
 #include <string>

@@ -5,9 +5,9 @@
 # nothing outside lsq includes lsq/detail/. Run as
 #   cmake -DSOURCE_DIR=<repository> -P include_graph.cmake
 # and fails with one line per offending #include.
-set(forbidden_lsq "models/|io/|cli/")
-set(forbidden_models "io/|cli/")
-set(forbidden_io "cli/")
+set(forbidden_lsq "alidade/models/|alidade/io/|alidade/cli/")
+set(forbidden_models "alidade/io/|alidade/cli/")
+set(forbidden_io "alidade/cli/")
 set(violations "")
 foreach(layer lsq models io cli)
   file(GLOB_RECURSE sources "${SOURCE_DIR}/${layer}/*.hpp" "${SOURCE_DIR}/${layer}/*.cpp")
@@ -22,7 +22,7 @@ foreach(layer lsq models io cli)
       if(target MATCHES "cholmod" AND NOT relative MATCHES "^lsq/detail/cholmod/")
         list(APPEND violations "${relative} includes ${target} (only lsq/detail/cholmod/ may)")
       endif()
-      if(target MATCHES "^lsq/detail/" AND NOT layer STREQUAL "lsq")
+      if(target MATCHES "^alidade/lsq/detail/" AND NOT layer STREQUAL "lsq")
         list(APPEND violations "${relative} includes ${target} (lsq/detail/ is internal to lsq)")
       endif()
     endforeach()

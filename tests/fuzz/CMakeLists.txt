@@ -18,7 +18,9 @@ list(APPEND project_parser_sources ${alidade_root}/io/files/text_file.cpp
 list(APPEND project_parser_sources ${alidade_root}/lsq/huge_pages.cpp)
 
 add_executable(project_parser_fuzz project_parser_fuzz.cpp ${project_parser_sources})
-target_include_directories(project_parser_fuzz PRIVATE ${alidade_root})
+foreach(folder lsq models io)
+  alidade_include_directory(project_parser_fuzz ${folder} PRIVATE)
+endforeach()
 target_link_libraries(project_parser_fuzz PRIVATE Eigen3::Eigen)
 target_compile_options(project_parser_fuzz PRIVATE ${fuzz_flags})
 target_link_options(project_parser_fuzz PRIVATE ${fuzz_flags})

@@ -6,8 +6,8 @@
 // clean parse or a models::InputError: a crash, a sanitizer report, another
 // exception, or an InputError whose message does not start with a file name
 // the parser was given.
-#include "io/project/project_parser.hpp"
-#include "models/input_error.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,6 @@
 // lsq::Adjustment: the errors it documents and the Levenberg-Marquardt
 // fallback of its iteration, on problems whose solution is known exactly.
-#include "lsq/adjustment.hpp"
+#include "alidade/lsq/adjustment.hpp"
 #include "lsq/cube_model.hpp"
 #include "lsq/pinhole_bundle.hpp"
 

@@ -1,8 +1,8 @@
 // The selected-inverse cofactors (Takahashi on the reduced system plus point
 // back-substitution) equal a dense inverse of the full normal matrix, on
 // every path and with either sparse factorisation.
-#include "lsq/covariance.hpp"
-#include "lsq/adjustment.hpp"
+#include "alidade/lsq/covariance.hpp"
+#include "alidade/lsq/adjustment.hpp"
 #include "lsq/pinhole_bundle.hpp"
 
 #include <Eigen/Cholesky>

@@ -5,8 +5,8 @@
 // unknown a (started at `start`) with one observation of sigma 1 per value.
 #pragma once
 
-#include "lsq/observation_model.hpp"
-#include "lsq/problem.hpp"
+#include "alidade/lsq/observation_model.hpp"
+#include "alidade/lsq/problem.hpp"
 
 #include <initializer_list>
 #include <memory>

@@ -3,7 +3,7 @@
 // relative-cost rule ending the iteration on a damped step, on a one-unknown
 // problem whose minimum is known in closed form: observations a^3 = 8 and
 // a^3 = 9 (sigma 1), minimised at a^3 = 8.5 with v^T P v = 2 * 0.5^2 = 0.5.
-#include "lsq/adjustment.hpp"
+#include "alidade/lsq/adjustment.hpp"
 #include "lsq/cube_model.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,7 +1,7 @@
 // Quantiles against tabulated values (Abramowitz & Stegun; standard
 // statistical tables, given to 4-5 significant digits, hence the tolerances).
-#include "lsq/distributions.hpp"
-#include "lsq/statistics.hpp"
+#include "alidade/lsq/distributions.hpp"
+#include "alidade/lsq/statistics.hpp"
 
 #include <catch2/catch.hpp>
 

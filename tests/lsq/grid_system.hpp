@@ -4,7 +4,7 @@
 // block coupled with all of them.
 #pragma once
 
-#include "lsq/detail/block_sparse_matrix.hpp"
+#include "alidade/lsq/detail/block_sparse_matrix.hpp"
 
 #include <vector>
 

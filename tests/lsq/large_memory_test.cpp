@@ -2,8 +2,8 @@
 // executables' allocation policy keep_freed_memory (memory_policy.hpp).
 // CTest runs each test case in its own process, so the policy set by one
 // case does not reach the others.
-#include "lsq/huge_pages.hpp"
-#include "lsq/memory_policy.hpp"
+#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/lsq/memory_policy.hpp"
 
 #include <sys/resource.h>
 

@@ -4,8 +4,8 @@
 // dense Jacobian over 20 GB, so a peak resident size far below that shows
 // that neither is formed. CTest runs each test case in its own process, so
 // the peak is this test's own.
+#include "alidade/lsq/solver.hpp"
 #include "lsq/pinhole_bundle.hpp"
-#include "lsq/solver.hpp"
 
 #include <sys/resource.h>
 

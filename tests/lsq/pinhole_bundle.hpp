@@ -7,7 +7,7 @@
 // is (u, v) = f (P_x, P_y) / P_z; residual = computed - observed, image units.
 #pragma once
 
-#include "lsq/problem.hpp"
+#include "alidade/lsq/problem.hpp"
 
 #include <Eigen/Geometry>
 

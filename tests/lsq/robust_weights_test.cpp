@@ -2,7 +2,7 @@
 // out by hand, continuity at the threshold, monotonicity of the weight and
 // the shape of the influence t w(t), the floor, and the standardised
 // residual of an observation from its w-test values.
-#include "lsq/robust_weights.hpp"
+#include "alidade/lsq/robust_weights.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -5,9 +5,9 @@
 // CHOLMOD's), the Schur path with chord steps (the previous factor reused
 // after a step below one sigma); a datum-free bundle is rejected with the
 // undetermined parameters named, by every path and factorisation.
-#include "lsq/adjustment.hpp"
+#include "alidade/lsq/adjustment.hpp"
+#include "alidade/lsq/solver.hpp"
 #include "lsq/pinhole_bundle.hpp"
-#include "lsq/solver.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
 // Reliability from the sparse cofactor blocks equals a dense reference
 // computation Q_vv = Q_ll - A Q_xx A^T with Q_xx a dense inverse, and the
 // redundancy numbers add up to the redundancy.
-#include "lsq/statistics.hpp"
-#include "lsq/adjustment.hpp"
+#include "alidade/lsq/statistics.hpp"
+#include "alidade/lsq/adjustment.hpp"
 #include "lsq/pinhole_bundle.hpp"
 
 #include <Eigen/Cholesky>

@@ -6,7 +6,7 @@
 // (rounding); each test chooses h_i and states the resulting tolerance.
 #pragma once
 
-#include "lsq/observation_model.hpp"
+#include "alidade/lsq/observation_model.hpp"
 
 #include <Eigen/Core>
 

@@ -21,13 +21,13 @@
 // for its scale mu, so there the prediction is re-evaluated at itself).
 #pragma once
 
-#include "models/block.hpp"
-#include "models/geometry/camera.hpp"
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/observations/gps_observation.hpp"
-#include "models/observations/imu_observation.hpp"
-#include "models/photogrammetry/collinearity.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/camera.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/observations/gps_observation.hpp"
+#include "alidade/models/observations/imu_observation.hpp"
+#include "alidade/models/photogrammetry/collinearity.hpp"
 
 #include <Eigen/Core>
 

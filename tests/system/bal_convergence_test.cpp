@@ -9,9 +9,9 @@
 // problem-49, Ceres 2.1 (SPARSE_SCHUR, Levenberg-Marquardt, function
 // tolerance 1e-8, bench/ceres_bal.cpp) on the same problem and datum,
 // from bench/README.md. Skips with a warning where the data are absent.
-#include "io/formats/bal_file.hpp"
-#include "io/formats/bal_solver_options.hpp"
-#include "lsq/adjustment.hpp"
+#include "alidade/io/formats/bal_file.hpp"
+#include "alidade/io/formats/bal_solver_options.hpp"
+#include "alidade/lsq/adjustment.hpp"
 
 #include <catch2/catch.hpp>
 

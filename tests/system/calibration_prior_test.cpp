@@ -14,11 +14,11 @@
 // that the two blocks share exactly the camera and the mount, in
 // `frame utm model=plane` so that the joint block's larger extent changes no
 // map frame.
+#include "alidade/io/project/calibration_carry_over.hpp"
+#include "alidade/io/report/report_text.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 #include "io/formats/scratch_directory.hpp"
-#include "io/project/calibration_carry_over.hpp"
-#include "io/report/report_text.hpp"
-#include "io/report/result_json.hpp"
-#include "models/pipeline/adjust_block.hpp"
 #include "system/calibration_spec.hpp"
 #include "system/stored_calibration.hpp"
 

@@ -4,8 +4,8 @@
 // truth is written in.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <numbers>
 #include <optional>

@@ -12,8 +12,8 @@
 // and a few tenths of a degree, as approximations are.
 #pragma once
 
-#include "models/block.hpp"
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <Eigen/Geometry>
 

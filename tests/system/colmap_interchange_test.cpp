@@ -11,15 +11,15 @@
 //     reproduces the mean reprojection error COLMAP stored in points3D (within 2 %), with the datum
 //     from three weak control points, and with `datum free points=all` as imported (skipped with
 //     "needs datum free" while the project parser does not know the record).
-#include "io/formats/colmap_binary.hpp"
-#include "io/formats/colmap_export.hpp"
-#include "io/formats/colmap_import.hpp"
-#include "io/formats/colmap_text.hpp"
-#include "io/project/project_parser.hpp"
-#include "io/project/project_writer.hpp"
-#include "models/input_error.hpp"
-#include "models/pipeline/adjust_block.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/io/formats/colmap_binary.hpp"
+#include "alidade/io/formats/colmap_export.hpp"
+#include "alidade/io/formats/colmap_import.hpp"
+#include "alidade/io/formats/colmap_text.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/project/project_writer.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <catch2/catch.hpp>
 

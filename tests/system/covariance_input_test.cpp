@@ -5,9 +5,9 @@
 // reference built with Eigen from the observation models' Jacobians and the
 // given matrices C computes it, and the w-tests of correlated components are
 // those of the dense Q_vv = Q_ll - A Q_xx A^T.
-#include "io/project/project_parser.hpp"
-#include "io/project/project_writer.hpp"
-#include "lsq/statistics.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/project/project_writer.hpp"
+#include "alidade/lsq/statistics.hpp"
 #include "system/simulated_adjustment.hpp"
 
 #include <Eigen/Cholesky>

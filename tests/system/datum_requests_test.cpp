@@ -3,7 +3,7 @@
 // (models/free_network.hpp): the components take the requested states and
 // given values, and contradictions are InputErrors naming the record's
 // file:line and the parameter.
-#include "models/problem_builder.hpp"
+#include "alidade/models/problem_builder.hpp"
 #include "system/close_range_block.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,10 +1,10 @@
 // eo.csv and points.csv (io/report/estimates_csv.hpp) read with a plain CSV
 // reader hold the values of result.json's `parameters`, for an adjustment
 // and for a direct georeferencing.
-#include "io/report/estimates_csv.hpp"
-#include "io/report/result_json.hpp"
-#include "models/pipeline/adjust_block.hpp"
-#include "models/pipeline/georeference_block.hpp"
+#include "alidade/io/report/estimates_csv.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
+#include "alidade/models/pipeline/georeference_block.hpp"
 #include "system/simulated_adjustment.hpp"
 
 #include <catch2/catch.hpp>

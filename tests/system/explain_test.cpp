@@ -5,14 +5,14 @@
 // lsq problem, the external reliability against a full re-adjustment with
 // the bias planted, and a parameter's normal-diagonal contributions against
 // the observation kinds that can determine it and against its sigma.
-#include "io/project/project_parser.hpp"
-#include "io/report/explanation_text.hpp"
-#include "io/report/result_json.hpp"
-#include "io/report/stored_explanation.hpp"
-#include "models/pipeline/adjust_block.hpp"
-#include "models/pipeline/adjusted_state.hpp"
-#include "models/pipeline/normal_contributions.hpp"
-#include "models/pipeline/observation_linearisation.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/report/explanation_text.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/io/report/stored_explanation.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
+#include "alidade/models/pipeline/adjusted_state.hpp"
+#include "alidade/models/pipeline/normal_contributions.hpp"
+#include "alidade/models/pipeline/observation_linearisation.hpp"
 
 #include <nlohmann/json.hpp>
 

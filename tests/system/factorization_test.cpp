@@ -35,12 +35,12 @@
 #include "system/calibration_spec.hpp"
 #include "system/simulated_adjustment.hpp"
 
-#include "io/formats/bal_file.hpp"
-#include "io/project/project_parser.hpp"
-#include "io/report/result_json.hpp"
-#include "lsq/adjustment.hpp"
-#include "lsq/covariance.hpp"
-#include "models/pipeline/adjust_block.hpp"
+#include "alidade/io/formats/bal_file.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/lsq/adjustment.hpp"
+#include "alidade/lsq/covariance.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 
 #include <nlohmann/json.hpp>
 

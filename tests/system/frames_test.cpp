@@ -6,7 +6,7 @@
 // ground points agree once brought into one frame.
 #include "system/simulated_adjustment.hpp"
 
-#include "models/geometry/frames.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -4,11 +4,11 @@
 // reference is the same block adjusted with one photo and one coordinate
 // fixed (the datum-invariant sigma0 and calibration, as in
 // free_network_test.cpp).
-#include "io/project/project_parser.hpp"
-#include "io/project/project_writer.hpp"
-#include "io/report/report_text.hpp"
-#include "io/report/result_json.hpp"
-#include "models/pipeline/adjust_block.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/project/project_writer.hpp"
+#include "alidade/io/report/report_text.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 #include "system/close_range_block.hpp"
 
 #include <catch2/catch.hpp>

@@ -11,9 +11,9 @@
 //    one fixed photo and one coordinate equals alidade's fixed-datum
 //    covariance, and its trace over the chosen points is the smallest of
 //    several datums.
-#include "models/free_network.hpp"
-#include "models/pipeline/adjust_block.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/free_network.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
+#include "alidade/models/problem_builder.hpp"
 #include "system/close_range_block.hpp"
 
 #include <Eigen/Eigenvalues>

@@ -4,13 +4,13 @@
 // calibration's true camera and mount; direct georeferencing of those
 // blocks checked at their check points (given = truth) against the
 // precision the run predicts.
+#include "alidade/io/project/calibration_carry_over.hpp"
+#include "alidade/io/report/georeference_report.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/models/photogrammetry/direct_georeferencing.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
+#include "alidade/models/pipeline/georeference_block.hpp"
 #include "io/formats/scratch_directory.hpp"
-#include "io/project/calibration_carry_over.hpp"
-#include "io/report/georeference_report.hpp"
-#include "io/report/result_json.hpp"
-#include "models/photogrammetry/direct_georeferencing.hpp"
-#include "models/pipeline/adjust_block.hpp"
-#include "models/pipeline/georeference_block.hpp"
 #include "system/calibration_spec.hpp"
 #include "system/stored_calibration.hpp"
 

@@ -12,9 +12,9 @@
 // Adjusted in frame utm (rigorous) it must give the geocentric answer; the
 // plane model (frame utm model=plane) must not: it absorbs the point scale
 // and the earth curvature into the principal distance and the lever arm.
-#include "models/geometry/rotation.hpp"
-#include "models/pipeline/adjust_block.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 #include "system/calibration_spec.hpp"
 
 #include <catch2/catch.hpp>

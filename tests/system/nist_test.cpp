@@ -5,9 +5,9 @@
 // standard deviations test the chain residuals -> sigma0 -> cofactors),
 // except where double precision cannot represent that many, see below.
 // Skips with a warning where the shared data are absent.
-#include "io/formats/nist_dataset.hpp"
-#include "io/formats/nist_runner.hpp"
-#include "models/observations/nist_functions.hpp"
+#include "alidade/io/formats/nist_dataset.hpp"
+#include "alidade/io/formats/nist_runner.hpp"
+#include "alidade/models/observations/nist_functions.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -3,7 +3,7 @@
 // planted in its image, GPS and IMU observations.
 #pragma once
 
-#include "models/pipeline/adjust_block.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 #include "system/simulated_adjustment.hpp"
 
 #include <catch2/catch.hpp>

@@ -5,9 +5,9 @@
 // apart, and the GPS and IMU plots draw a line and a sigma band per strip
 // and component. Counted against the project itself (its strip, photo and
 // point records), structurally (elements and labels).
-#include "io/project/project_parser.hpp"
-#include "io/report/svg_plots.hpp"
-#include "models/pipeline/adjust_block.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/report/svg_plots.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 #include "text_file_search.hpp"
 
 #include <catch2/catch.hpp>

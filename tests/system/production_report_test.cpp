@@ -5,10 +5,10 @@
 // its sigma record, the parameters' sigmas, the check-point differences, the
 // observations' residuals), the JSON value is checked against that too, so a
 // wrong summary cannot pass by being wrong in both outputs.
-#include "io/project/project_parser.hpp"
-#include "io/report/report_text.hpp"
-#include "io/report/result_json.hpp"
-#include "models/pipeline/adjust_block.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/report/report_text.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

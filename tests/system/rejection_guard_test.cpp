@@ -4,7 +4,7 @@
 // (counted here from the result's observations, not from the guard); the
 // same block with the IMU's roll and pitch swapped loses its IMU group to
 // data snooping, and the guard names that group.
-#include "models/pipeline/adjust_block.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 #include "system/planted_blunders.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 // predicted sigmas of auxiliary parameters against Monte Carlo scatter, the
 // expectation of sigma0^2, data snooping of planted blunders, variance
 // component estimation of a mis-scaled group and per-strip drift tests.
-#include "models/pipeline/adjust_block.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 #include "system/simulated_adjustment.hpp"
 
 #include <catch2/catch.hpp>

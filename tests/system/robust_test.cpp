@@ -6,10 +6,10 @@
 // list every down-weighted observation; with snooping=on the located
 // blunders are rejected and the final adjustment is unweighted; danish:C
 // computes the weights with that c.
-#include "io/report/report_text.hpp"
-#include "io/report/result_json.hpp"
-#include "lsq/robust_weights.hpp"
-#include "models/pipeline/adjust_block.hpp"
+#include "alidade/io/report/report_text.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/lsq/robust_weights.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 #include "system/planted_blunders.hpp"
 
 #include <catch2/catch.hpp>

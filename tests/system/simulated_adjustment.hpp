@@ -3,10 +3,10 @@
 // sigma = sigma0 sqrt(Q_ii) (a posteriori).
 #pragma once
 
-#include "lsq/adjustment.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/problem_builder.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/lsq/adjustment.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/problem_builder.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <cmath>
 #include <cstdint>

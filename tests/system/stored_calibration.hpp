@@ -5,9 +5,9 @@
 // that calibration into other blocks.
 #pragma once
 
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 #include "io/formats/scratch_directory.hpp"
-#include "io/report/result_json.hpp"
-#include "models/pipeline/adjust_block.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -6,10 +6,10 @@
 // of 30 deg and with strips flown at headings 0 and 180 deg (the heading
 // crosses 0/360 deg with the crab). And the synchronisation offset is
 // recovered from the trajectory's velocities on strips flown at 35 and 95 m/s.
-#include "io/formats/flight_files.hpp"
+#include "alidade/io/formats/flight_files.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/project/project_writer.hpp"
 #include "io/formats/scratch_directory.hpp"
-#include "io/project/project_parser.hpp"
-#include "io/project/project_writer.hpp"
 #include "system/simulated_adjustment.hpp"
 
 #include <catch2/catch.hpp>

@@ -3,8 +3,8 @@
 // reference inverse, the size of the joint F-test of all strips' heading
 // drifts under no drift, and variance factors that neither collapse nor are
 // estimated from too little redundancy.
-#include "lsq/adjustment.hpp"
-#include "models/pipeline/adjust_block.hpp"
+#include "alidade/lsq/adjustment.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
 #include "system/simulated_adjustment.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 // Fill-reducing block orderings; see block_ordering.hpp.
-#include "lsq/detail/cholmod/block_ordering.hpp"
+#include "alidade/lsq/detail/cholmod/block_ordering.hpp"
 
 #include <numeric>
 

@@ -12,7 +12,7 @@
 // The solver analyses both and keeps the one with fewer factorisation flops.
 #pragma once
 
-#include "lsq/detail/block_sparse_matrix.hpp"
+#include "alidade/lsq/detail/block_sparse_matrix.hpp"
 
 #include <cholmod.h>
 

@@ -3,7 +3,7 @@
 // lives and keeps its pattern.
 #pragma once
 
-#include "lsq/detail/block_sparse_matrix.hpp"
+#include "alidade/lsq/detail/block_sparse_matrix.hpp"
 
 #include <cholmod.h>
 

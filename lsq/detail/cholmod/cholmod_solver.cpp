@@ -12,14 +12,14 @@
 // (CHOLMOD's solve in either case) and the selected inverse read the factor
 // the same way. CHOLMOD allocates through large_malloc (huge_pages.hpp): the
 // factor of a large block is hundreds of megabytes.
-#include "lsq/detail/cholmod/block_ordering.hpp"
-#include "lsq/detail/cholmod/cholmod_header.hpp"
-#include "lsq/detail/cholmod/supernodal_numeric.hpp"
-#include "lsq/detail/inverse_block.hpp"
-#include "lsq/detail/linear_solver.hpp"
-#include "lsq/detail/selected_inverse.hpp"
-#include "lsq/huge_pages.hpp"
-#include "lsq/thread_policy.hpp"
+#include "alidade/lsq/detail/cholmod/block_ordering.hpp"
+#include "alidade/lsq/detail/cholmod/cholmod_header.hpp"
+#include "alidade/lsq/detail/cholmod/supernodal_numeric.hpp"
+#include "alidade/lsq/detail/inverse_block.hpp"
+#include "alidade/lsq/detail/linear_solver.hpp"
+#include "alidade/lsq/detail/selected_inverse.hpp"
+#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/lsq/thread_policy.hpp"
 
 #include <cholmod.h>
 

@@ -1,7 +1,7 @@
 // Tree-parallel left-looking supernodal Cholesky; see supernodal_numeric.hpp.
-#include "lsq/detail/cholmod/supernodal_numeric.hpp"
+#include "alidade/lsq/detail/cholmod/supernodal_numeric.hpp"
 
-#include "lsq/detail/blas.hpp"
+#include "alidade/lsq/detail/blas.hpp"
 
 #include <omp.h>
 

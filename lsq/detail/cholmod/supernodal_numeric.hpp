@@ -24,8 +24,8 @@
 // depends on the thread count in rounding only, never on timing.
 #pragma once
 
-#include "lsq/detail/block_sparse_matrix.hpp"
-#include "lsq/huge_pages.hpp"
+#include "alidade/lsq/detail/block_sparse_matrix.hpp"
+#include "alidade/lsq/huge_pages.hpp"
 
 #include <cholmod.h>
 

@@ -5,8 +5,8 @@
 // with Sxx = sum (x - xbar)^2 and Sxy = sum (x - xbar)(y - ybar), for
 // observations of equal weight (sigma 1). Prints the estimates and exits 0
 // when both agree, 1 otherwise.
-#include "lsq/adjustment.hpp"
-#include "lsq/covariance.hpp"
+#include <alidade/lsq/adjustment.hpp>
+#include <alidade/lsq/covariance.hpp>
 
 #include <cmath>
 #include <cstdio>

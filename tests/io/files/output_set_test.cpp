@@ -4,9 +4,9 @@
 // else, errors naming the file under DIR with the system's reason. What a
 // reader sees while a real run is killed is tested from outside the program
 // (tests/cli/output_set_test.py).
-#include "io/files/output_set.hpp"
-#include "io/files/atomic_file.hpp"
-#include "io/files/output_error.hpp"
+#include "alidade/io/files/output_set.hpp"
+#include "alidade/io/files/atomic_file.hpp"
+#include "alidade/io/files/output_error.hpp"
 
 #include <catch2/catch.hpp>
 

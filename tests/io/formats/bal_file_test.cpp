@@ -2,10 +2,10 @@
 // naming FILE:LINE, the problem built from it, and (when the shared data are
 // present) the three BAL files, plain and bzip2, against the Ceres
 // reference's initial cost.
-#include "io/formats/bal_file.hpp"
+#include "alidade/io/formats/bal_file.hpp"
 
-#include "lsq/solver.hpp"
-#include "models/input_error.hpp"
+#include "alidade/lsq/solver.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

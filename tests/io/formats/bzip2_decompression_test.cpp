@@ -2,9 +2,9 @@
 // by `bzip2` come back byte for byte on 1, 2 and 3 threads, with many
 // blocks, concatenated streams, one block and none; truncated and corrupted
 // data are errors on every thread count.
-#include "io/formats/bzip2_decompression.hpp"
+#include "alidade/io/formats/bzip2_decompression.hpp"
+#include "alidade/models/input_error.hpp"
 #include "io/formats/scratch_directory.hpp"
-#include "models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -4,10 +4,10 @@
 // (models/observations/image_observation.hpp) with the converted camera and
 // pose puts it; exactly for the pinhole models (also with fx != fy), within
 // the distortion fit's reported misfit for the radial and OPENCV models.
-#include "io/formats/colmap_conversion.hpp"
-#include "io/formats/colmap_export.hpp"
+#include "alidade/io/formats/colmap_conversion.hpp"
+#include "alidade/io/formats/colmap_export.hpp"
 
-#include "models/observations/image_observation.hpp"
+#include "alidade/models/observations/image_observation.hpp"
 
 #include <catch2/catch.hpp>
 

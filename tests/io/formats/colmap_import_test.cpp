@@ -3,12 +3,12 @@
 // errors naming the file and the record), and a noise-free simulated block
 // exported with ERROR zero (its observations are exact projections, so
 // COLMAP's reprojection through the exported camera and poses must vanish).
-#include "io/formats/colmap_import.hpp"
-#include "io/formats/colmap_export.hpp"
-#include "io/formats/colmap_text.hpp"
+#include "alidade/io/formats/colmap_import.hpp"
+#include "alidade/io/formats/colmap_export.hpp"
+#include "alidade/io/formats/colmap_text.hpp"
 
-#include "models/input_error.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
 #include <catch2/catch.hpp>
 

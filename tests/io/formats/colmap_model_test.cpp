@@ -3,10 +3,10 @@
 // (the layouts of COLMAP's documentation), read and checked value by value;
 // malformed files name the file and the line or record. The readers are
 // checked against COLMAP itself in tests/system/colmap_interchange_test.cpp.
-#include "io/formats/colmap_binary.hpp"
-#include "io/formats/colmap_text.hpp"
+#include "alidade/io/formats/colmap_binary.hpp"
+#include "alidade/io/formats/colmap_text.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // The exposure events reader (io/formats/events_file.hpp): a file written by
 // hand, the UTC leap-second conversion, and malformed files naming their line.
-#include "io/formats/events_file.hpp"
+#include "alidade/io/formats/events_file.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,12 +2,12 @@
 // spec keys that ask for them: the events file gives back every exposure
 // time exactly, the SBET file spans the exposures at the asked rate with the
 // wander angle written, and bad rates name the spec line.
-#include "io/formats/flight_files.hpp"
+#include "alidade/io/formats/flight_files.hpp"
 
-#include "io/formats/events_file.hpp"
-#include "io/formats/sbet_file.hpp"
+#include "alidade/io/formats/events_file.hpp"
+#include "alidade/io/formats/sbet_file.hpp"
+#include "alidade/io/formats/simulation_spec.hpp"
 #include "io/formats/scratch_directory.hpp"
-#include "io/formats/simulation_spec.hpp"
 
 #include <catch2/catch.hpp>
 

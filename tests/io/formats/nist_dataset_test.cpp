@@ -1,8 +1,8 @@
 // Tests of io/formats/nist_dataset: the reader on a real NIST file (values parsed
 // exactly as printed) and errors that name FILE:LINE on bad input.
-#include "io/formats/nist_dataset.hpp"
+#include "alidade/io/formats/nist_dataset.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // Tests of io/formats/nist_runner's scoring: the log relative error and its minimum.
-#include "io/formats/nist_runner.hpp"
+#include "alidade/io/formats/nist_runner.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -3,10 +3,10 @@
 // true heading worked out by hand; the writer against the reader; and
 // malformed files (truncated, NaN, times out of order, degrees for radians,
 // missing) naming the file and the record.
-#include "io/formats/sbet_file.hpp"
+#include "alidade/io/formats/sbet_file.hpp"
 
+#include "alidade/models/input_error.hpp"
 #include "io/formats/scratch_directory.hpp"
-#include "models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // The text trajectory reader (io/formats/text_trajectory.hpp): a file
 // written by hand read value by value in SI units, optional columns, and
 // malformed files naming their line.
-#include "io/formats/text_trajectory.hpp"
+#include "alidade/io/formats/text_trajectory.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -3,10 +3,10 @@
 // Block::free_network, `estimate photo.ID sigma.photo.ID=...` read per
 // component in SI units, all written back by the project writer; malformed
 // records are InputErrors naming file:line and the token.
-#include "io/project/project_parser.hpp"
-#include "io/project/project_writer.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/project/project_writer.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,10 +2,10 @@
 // "frame", docs/map-frames.md): `frame utm ZONE [model=rigorous|plane]` is
 // read into Frame::utm_model, written back by the project writer, and a
 // wrong value or a model= on another frame is an InputError at its token.
-#include "io/project/project_parser.hpp"
-#include "io/project/project_writer.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/project/project_writer.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,10 +2,10 @@
 // a plain share, 0 < S <= 1, the default 0.2 when absent; a value out of
 // range fails at file:line naming the token; the project writer writes a
 // share other than the default back, and the project reads back to it.
-#include "io/project/project_parser.hpp"
-#include "io/project/project_writer.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/project/project_writer.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

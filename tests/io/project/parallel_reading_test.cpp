@@ -7,11 +7,11 @@
 // exact file:line as on one thread, the first error in file order winning.
 // One thread is the reference: it reads line by line, the code path the rest
 // of the parser tests pin down.
-#include "io/project/line_survey.hpp"
-#include "io/project/project_parser.hpp"
-#include "io/project/record_runs.hpp"
-#include "models/input_error.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/io/project/line_survey.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/project/record_runs.hpp"
+#include "alidade/models/input_error.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <catch2/catch.hpp>
 

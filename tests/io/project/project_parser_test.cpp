@@ -3,9 +3,9 @@
 // and units scope, and the malformed corpus (tests/io/project/malformed): each
 // project fails with an InputError that names the right file:line and the
 // offending token, and no input crashes the parser.
-#include "io/project/project_parser.hpp"
+#include "alidade/io/project/project_parser.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

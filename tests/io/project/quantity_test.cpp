@@ -1,7 +1,7 @@
 // Tests of io/project/quantity: numbers, units, D:M:S, vectors, `-`.
-#include "io/project/quantity.hpp"
+#include "alidade/io/project/quantity.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // Tests of io/project/tokenizer: blanks, comments, quotes, key=value, bad bytes.
-#include "io/project/tokenizer.hpp"
+#include "alidade/io/project/tokenizer.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

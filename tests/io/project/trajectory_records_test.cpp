@@ -4,10 +4,10 @@
 // Geocentric), IMU and velocity from the trajectory at their exposure time;
 // own gps records win and the block notes it; events set the times; and the
 // errors name the photo, its time and the span, or the file and line.
-#include "io/project/project_parser.hpp"
+#include "alidade/io/project/project_parser.hpp"
 
+#include "alidade/models/input_error.hpp"
 #include "io/formats/scratch_directory.hpp"
-#include "models/input_error.hpp"
 
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>

@@ -1,5 +1,5 @@
 // Tests of io/report/angle_format: D M S text as in the ICC paper's Table 2.
-#include "io/report/angle_format.hpp"
+#include "alidade/io/report/angle_format.hpp"
 
 #include "io/report/hand_built_result.hpp"
 

@@ -7,7 +7,7 @@
 // stopped without convergence.
 #pragma once
 
-#include "models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/adjustment_result.hpp"
 
 #include <numbers>
 

@@ -2,9 +2,9 @@
 // on the command line of `alidade test`, and their display units. The
 // expected SI values are the unit definitions written out (1" = pi / 648000
 // rad), not the parser's tables.
-#include "io/report/parameter_units.hpp"
+#include "alidade/io/report/parameter_units.hpp"
 
-#include "models/input_error.hpp"
+#include "alidade/models/input_error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // Tests of io/report/report_text: every section of report.txt from a hand-built result.
-#include "io/report/report_text.hpp"
+#include "alidade/io/report/report_text.hpp"
 
 #include "io/report/hand_built_result.hpp"
 

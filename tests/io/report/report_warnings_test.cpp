@@ -5,7 +5,7 @@
 // residuals normalised by their a priori sigma (worked out by hand from the
 // hand-built values), per photo, and the remedy for each undetermined
 // parameter.
-#include "io/report/report_text.hpp"
+#include "alidade/io/report/report_text.hpp"
 
 #include "io/report/hand_built_result.hpp"
 

@@ -6,13 +6,13 @@
 // that reads back to the double), on a hand-built result with non-finite
 // values, a robust and variance-component section and strings that need
 // escaping, on a non-converged one, and on an adjusted simulated block.
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/io/report/result_json_production.hpp"
+#include "alidade/io/report/result_json_warnings.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 #include "io/report/hand_built_result.hpp"
-#include "io/report/result_json.hpp"
-#include "io/report/result_json_production.hpp"
-#include "io/report/result_json_warnings.hpp"
-#include "models/observations/observation_kind.hpp"
-#include "models/pipeline/adjust_block.hpp"
-#include "models/simulation/simulator.hpp"
 
 #include <catch2/catch.hpp>
 

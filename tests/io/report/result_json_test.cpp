@@ -7,13 +7,13 @@
 // outputs hold only the observed components; with robust reweighting every
 // residual line carries the weight of its observation, and the robust
 // section names the residual components of every down-weighted one.
-#include "io/report/result_json.hpp"
-#include "io/project/project_parser.hpp"
-#include "io/project/project_writer.hpp"
-#include "io/report/report_text.hpp"
-#include "io/report/residuals_csv.hpp"
-#include "models/pipeline/adjust_block.hpp"
-#include "models/simulation/simulator.hpp"
+#include "alidade/io/report/result_json.hpp"
+#include "alidade/io/project/project_parser.hpp"
+#include "alidade/io/project/project_writer.hpp"
+#include "alidade/io/report/report_text.hpp"
+#include "alidade/io/report/residuals_csv.hpp"
+#include "alidade/models/pipeline/adjust_block.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 #include "system/planted_blunders.hpp"
 
 #include <catch2/catch.hpp>

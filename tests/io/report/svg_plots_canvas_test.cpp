@@ -1,5 +1,5 @@
 // Tests of io/report/svg_plots_canvas: ticks, tick labels, panels, escaping, atomic writes.
-#include "io/report/svg_plots_canvas.hpp"
+#include "alidade/io/report/svg_plots_canvas.hpp"
 
 #include <catch2/catch.hpp>
 

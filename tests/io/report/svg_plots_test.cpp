@@ -1,5 +1,5 @@
 // Tests of io/report/svg_plots: well-formed SVG, one element per item, titles.
-#include "io/report/svg_plots.hpp"
+#include "alidade/io/report/svg_plots.hpp"
 #include "text_file_search.hpp"
 
 #include "io/report/hand_built_result.hpp"

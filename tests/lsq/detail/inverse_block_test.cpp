@@ -4,8 +4,8 @@
 // either numeric factorisation and of the dense solver, for indices spread
 // over the tree (leaves, separators, the global block ordered last) and
 // for a single index, on 1 to 3 threads.
-#include "lsq/detail/inverse_block.hpp"
-#include "lsq/detail/linear_solver.hpp"
+#include "alidade/lsq/detail/inverse_block.hpp"
+#include "alidade/lsq/detail/linear_solver.hpp"
 #include "lsq/grid_system.hpp"
 
 #include <catch2/catch.hpp>

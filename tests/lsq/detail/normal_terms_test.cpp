@@ -2,8 +2,8 @@
 // the run-time-size terms of the same observation: with and without an
 // eliminated point, with reduced blocks in either order and with a fixed
 // component.
-#include "lsq/detail/normal_terms.hpp"
-#include "lsq/detail/block_sparse_matrix.hpp"
+#include "alidade/lsq/detail/normal_terms.hpp"
+#include "alidade/lsq/detail/block_sparse_matrix.hpp"
 #include "lsq/pinhole_bundle.hpp"
 
 #include <catch2/catch.hpp>

@@ -4,7 +4,7 @@
 // factorisation (tree-parallel and CHOLMOD's), on 1 to 3 threads, on a grid
 // system whose tree levels hold many supernodes for the threads to share and
 // on a strip (a chain: one supernode per level of the elimination tree).
-#include "lsq/detail/linear_solver.hpp"
+#include "alidade/lsq/detail/linear_solver.hpp"
 #include "lsq/grid_system.hpp"
 
 #include <catch2/catch.hpp>

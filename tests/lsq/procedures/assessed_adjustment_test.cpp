@@ -2,9 +2,9 @@
 // pinhole bundle: a converged solve is assessed (its redundancy numbers sum
 // to the redundancy, its group holds every component), one that does
 // not converge is not, and the history of several solves joins them.
-#include "lsq/procedures/assessed_adjustment.hpp"
+#include "alidade/lsq/procedures/assessed_adjustment.hpp"
+#include "alidade/lsq/procedures/solve_history.hpp"
 #include "lsq/pinhole_bundle.hpp"
-#include "lsq/procedures/solve_history.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -3,7 +3,7 @@
 // is rejected first, with its gross error estimated within its sigma; the
 // loop stops with no |w| above the critical value; what may_reject forbids
 // is never rejected; the rejection limit stops the loop and says so.
-#include "lsq/procedures/data_snooping.hpp"
+#include "alidade/lsq/procedures/data_snooping.hpp"
 #include "lsq/procedures/rebuilt_bundle.hpp"
 
 #include <catch2/catch.hpp>

@@ -4,7 +4,7 @@
 // size) or other groups. And the distance of two solutions in sigmas.
 #pragma once
 
-#include "lsq/covariance.hpp"
+#include "alidade/lsq/covariance.hpp"
 #include "lsq/pinhole_bundle.hpp"
 
 #include <algorithm>

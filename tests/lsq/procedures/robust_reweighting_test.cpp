@@ -4,7 +4,7 @@
 // 1, the estimates at those of the bundle without the erroneous observation;
 // the settled flag against the weight function, the round limit, and the
 // rejection of suspects and the return to the a priori weights.
-#include "lsq/procedures/robust_reweighting.hpp"
+#include "alidade/lsq/procedures/robust_reweighting.hpp"
 #include "lsq/procedures/rebuilt_bundle.hpp"
 
 #include <catch2/catch.hpp>

@@ -3,7 +3,7 @@
 // the estimated factors recover the true variance ratios 1 and 9 within
 // their sampling error, the settled flag against the estimates of the
 // latest solve, and the round limit.
-#include "lsq/procedures/variance_components.hpp"
+#include "alidade/lsq/procedures/variance_components.hpp"
 #include "lsq/procedures/rebuilt_bundle.hpp"
 
 #include <catch2/catch.hpp>

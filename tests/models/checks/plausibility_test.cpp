@@ -3,8 +3,8 @@
 // warns) with the record's file:line and the likely cause once the block is
 // given the user's mistake. The thresholds are those stated in the check
 // files' headers; the test values lie well on either side of them.
-#include "models/checks/plausibility.hpp"
-#include "models/geometry/frames.hpp"
+#include "alidade/models/checks/plausibility.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // number of rejections alpha alone exceeds with probability at most 0.1 %,
 // against the binomial distribution summed term by term in long double
 // (independent of the regularised incomplete beta function the code uses).
-#include "models/pipeline/rejection_guard.hpp"
+#include "alidade/models/pipeline/rejection_guard.hpp"
 
 #include <catch2/catch.hpp>
 

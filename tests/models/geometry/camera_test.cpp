@@ -1,5 +1,5 @@
 // Tests of models/geometry/camera: Brown and Ebner corrections and the image vector.
-#include "models/geometry/camera.hpp"
+#include "alidade/models/geometry/camera.hpp"
 
 #include <catch2/catch.hpp>
 

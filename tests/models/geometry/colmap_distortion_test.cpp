@@ -4,7 +4,7 @@
 // u (1 - k r2), and Brown evaluated at the measured point is d(m) = m k r2,
 // so Brown's k1 must equal COLMAP's k1 to O(k^2)), and the two fits
 // inverting each other.
-#include "models/geometry/colmap_distortion.hpp"
+#include "alidade/models/geometry/colmap_distortion.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // Tests of models/geometry/frames: round trips, hand values, Jacobians.
-#include "models/geometry/frames.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <GeographicLib/LocalCartesian.hpp>
 

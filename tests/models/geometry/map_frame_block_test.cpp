@@ -1,9 +1,9 @@
 // Tests of models/geometry/map_frame_block: a UTM block into its Cartesian
 // map frame and back, the grid-relative attitude convention, the sigma
 // transformation and the InputError for a partial GPS observation.
-#include "models/geometry/map_frame_block.hpp"
+#include "alidade/models/geometry/map_frame_block.hpp"
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,9 +2,9 @@
 // against GeographicLib's command-line tools GeoConvert and CartConvert
 // (Debian package geographiclib-tools; skipped with a warning where absent),
 // round trips, grid axes and the Jacobian against central differences.
-#include "models/geometry/map_frame.hpp"
+#include "alidade/models/geometry/map_frame.hpp"
 
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <catch2/catch.hpp>
 

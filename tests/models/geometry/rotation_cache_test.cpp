@@ -2,7 +2,7 @@
 // what rotation_opk_and_derivatives returns: for angles seen before, for
 // angles changed in place (a parameter update), and for two photos whose
 // blocks share a slot.
-#include "models/geometry/rotation_cache.hpp"
+#include "alidade/models/geometry/rotation_cache.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // Tests of models/geometry/rotation: round trips, hand values, derivatives.
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <Eigen/LU>
 

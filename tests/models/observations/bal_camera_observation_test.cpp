@@ -2,7 +2,7 @@
 // the projection of the point, one value worked out by hand, the analytic
 // Jacobians against central differences, and the small-angle branch of the
 // angle-axis rotation.
-#include "models/observations/bal_camera_observation.hpp"
+#include "alidade/models/observations/bal_camera_observation.hpp"
 
 #include "models/jacobian_check.hpp"
 

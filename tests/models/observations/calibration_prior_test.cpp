@@ -1,11 +1,11 @@
 // Tests of models/observations/calibration_prior: the residual x - x_cal of
 // the carried components, its Jacobian, the components the prior keeps, the
 // kind's block-dependent names and units, and the prior in the built problem.
-#include "models/observations/calibration_prior.hpp"
+#include "alidade/models/observations/calibration_prior.hpp"
 
+#include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/problem_builder.hpp"
 #include "models/jacobian_check.hpp"
-#include "models/observations/observation_kind.hpp"
-#include "models/problem_builder.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // Tests of models/observations/control_observation: 3D, planimetric and height-only control.
-#include "models/observations/control_observation.hpp"
+#include "alidade/models/observations/control_observation.hpp"
 
 #include "models/jacobian_check.hpp"
 

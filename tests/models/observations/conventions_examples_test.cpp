@@ -5,12 +5,12 @@
 // matrices from their trigonometric entries, the local-level matrix from its columns, the
 // Brown correction, the radii of curvature), the test checks the printed values against it
 // too; the UTM convergence and scale are printed from GeographicLib's GeoConvert.
-#include "models/geometry/camera.hpp"
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/observations/gps_observation.hpp"
-#include "models/observations/image_observation.hpp"
-#include "models/observations/imu_observation.hpp"
+#include "alidade/models/geometry/camera.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/observations/gps_observation.hpp"
+#include "alidade/models/observations/image_observation.hpp"
+#include "alidade/models/observations/imu_observation.hpp"
 #include "models/observations/worked_example.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,9 +1,9 @@
 // Tests of models/observations/curve_fit_observation: sizes, zero residual on the curve,
 // one residual by hand, the Jacobian as the function's gradient, and
 // non-finite values reported as an undefined state.
-#include "models/observations/curve_fit_observation.hpp"
+#include "alidade/models/observations/curve_fit_observation.hpp"
 
-#include "models/observations/nist_functions.hpp"
+#include "alidade/models/observations/nist_functions.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // Tests of models/observations/gps_observation: antenna position in geocentric, utm and local
 // frames.
-#include "models/observations/gps_observation.hpp"
+#include "alidade/models/observations/gps_observation.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 #include "models/jacobian_check.hpp"
 
 #include <GeographicLib/LocalCartesian.hpp>

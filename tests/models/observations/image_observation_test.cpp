@@ -1,8 +1,8 @@
 // Tests of models/observations/image_observation: collinearity in geocentric, utm and local frames.
-#include "models/observations/image_observation.hpp"
+#include "alidade/models/observations/image_observation.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 #include "models/jacobian_check.hpp"
 
 #include <catch2/catch.hpp>

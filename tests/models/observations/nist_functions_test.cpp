@@ -1,7 +1,7 @@
 // Tests of models/observations/nist_functions: lookup, one value per function against an
 // independent evaluation, and every analytic gradient against central
 // differences, all at the certified parameter values.
-#include "models/observations/nist_functions.hpp"
+#include "alidade/models/observations/nist_functions.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,11 +2,11 @@
 // against the documented full sets and units (docs/project-format.md), and
 // their photo, point, component and group lookups against a block built by
 // hand and the lsq problem the problem builder makes of it.
-#include "models/observations/observation_kind.hpp"
+#include "alidade/models/observations/observation_kind.hpp"
 
-#include "models/block.hpp"
-#include "models/pipeline/result_assembly.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/block.hpp"
+#include "alidade/models/pipeline/result_assembly.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // neighbours (models/observations/gps_observation.hpp), which the GPS/IMU
 // orientation and the problem builder both take, on a hand-built strip whose
 // velocities follow by hand.
-#include "models/observations/gps_observation.hpp"
+#include "alidade/models/observations/gps_observation.hpp"
 
 #include <catch2/catch.hpp>
 

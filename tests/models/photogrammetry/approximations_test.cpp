@@ -1,9 +1,9 @@
 // Tests of models/photogrammetry/approximations (with models/photogrammetry/gps_imu_orientation,
 // models/photogrammetry/space_resection and models/photogrammetry/forward_intersection) on
 // hand-built blocks with known truth in the frames local, utm and geocentric (synthetic_block.hpp).
-#include "models/photogrammetry/approximations.hpp"
+#include "alidade/models/photogrammetry/approximations.hpp"
 
-#include "models/problem_builder.hpp"
+#include "alidade/models/problem_builder.hpp"
 #include "models/synthetic_block.hpp"
 
 #include <catch2/catch.hpp>

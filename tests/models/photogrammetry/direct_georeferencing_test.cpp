@@ -1,6 +1,6 @@
 // Tests of models/photogrammetry/direct_georeferencing on hand-built blocks with known truth in
 // the frames local, utm and geocentric (synthetic_block.hpp).
-#include "models/photogrammetry/direct_georeferencing.hpp"
+#include "alidade/models/photogrammetry/direct_georeferencing.hpp"
 
 #include "models/synthetic_block.hpp"
 

@@ -1,7 +1,7 @@
 // Forward intersection of one point (models/photogrammetry/forward_intersection)
 // on the hand-built blocks of synthetic_block.hpp, from the true orientations
 // and error-free image points.
-#include "models/photogrammetry/forward_intersection.hpp"
+#include "alidade/models/photogrammetry/forward_intersection.hpp"
 
 #include "models/synthetic_block.hpp"
 

@@ -1,7 +1,7 @@
 // Space resection of one photo (models/photogrammetry/space_resection) on the
 // hand-built blocks of synthetic_block.hpp, whose error-free image points
 // come from the true orientations.
-#include "models/photogrammetry/space_resection.hpp"
+#include "alidade/models/photogrammetry/space_resection.hpp"
 
 #include "models/synthetic_block.hpp"
 

@@ -1,7 +1,7 @@
 // ObservationRows holds up to three rows inline and more on the heap; both
 // behave as the std::vector they replace: values kept through growth, copies
 // independent, a moved-from list empty.
-#include "models/pipeline/observation_rows.hpp"
+#include "alidade/models/pipeline/observation_rows.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // Tests of models/pipeline/progress: each phase tells its start and its end
 // to the callback, in order, with its round, and is recorded with a wall time
 // that covers the work it ran (measured here by an independent clock).
-#include "models/pipeline/progress.hpp"
+#include "alidade/models/pipeline/progress.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -4,13 +4,13 @@
 // photo's own GPS and IMU records and velocity; between epochs the stated
 // velocity is the derivative of the positions and the attitude changes
 // smoothly; in every frame.
-#include "models/simulation/simulated_trajectory.hpp"
+#include "alidade/models/simulation/simulated_trajectory.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/simulation/simulator.hpp"
-#include "models/trajectory/trajectory_frame.hpp"
-#include "models/trajectory/trajectory_lookup.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/simulation/simulator.hpp"
+#include "alidade/models/trajectory/trajectory_frame.hpp"
+#include "alidade/models/trajectory/trajectory_lookup.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,11 +2,11 @@
 // flight geometry, and that the simulated observations are the observation
 // models' predictions at the truth (zero residuals without noise, residuals
 // of the stated sigma with it), in every frame.
-#include "models/simulation/simulator.hpp"
+#include "alidade/models/simulation/simulator.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
-#include "models/problem_builder.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
+#include "alidade/models/problem_builder.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,9 +2,9 @@
 // against GeographicLib's command-line tools, run here when installed
 // (geographiclib-tools: CartConvert, GeoConvert), and the frame velocity
 // against the difference of two such positions.
-#include "models/trajectory/trajectory_frame.hpp"
+#include "alidade/models/trajectory/trajectory_frame.hpp"
 
-#include "models/geometry/frames.hpp"
+#include "alidade/models/geometry/frames.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,11 +2,11 @@
 // Hermite position against an analytic cubic motion, the linear fallback,
 // the attitude along the geodesic (a heading crossing 0/360 deg), the
 // velocity, and the lookup's span and gap statuses.
-#include "models/trajectory/trajectory_interpolation.hpp"
-#include "models/trajectory/trajectory_lookup.hpp"
+#include "alidade/models/trajectory/trajectory_interpolation.hpp"
+#include "alidade/models/trajectory/trajectory_lookup.hpp"
 
-#include "models/geometry/frames.hpp"
-#include "models/geometry/rotation.hpp"
+#include "alidade/models/geometry/frames.hpp"
+#include "alidade/models/geometry/rotation.hpp"
 
 #include <catch2/catch.hpp>
 

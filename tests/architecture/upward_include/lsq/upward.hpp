@@ -2,4 +2,4 @@
 // which include_graph.cmake must reject.
 #pragma once
 
-#include "models/block.hpp"
+#include "alidade/models/block.hpp"

@@ -4,9 +4,9 @@
 // two-dimensional neighbourhood of a large block, minimum degree on a
 // strip) and solves the system to rounding under either, with either
 // numeric factorisation (tree-parallel and CHOLMOD's).
-#include "lsq/detail/cholmod/block_ordering.hpp"
-#include "lsq/detail/cholmod/cholmod_header.hpp"
-#include "lsq/detail/linear_solver.hpp"
+#include "alidade/lsq/detail/cholmod/block_ordering.hpp"
+#include "alidade/lsq/detail/cholmod/cholmod_header.hpp"
+#include "alidade/lsq/detail/linear_solver.hpp"
 #include "lsq/grid_system.hpp"
 
 #include <catch2/catch.hpp>

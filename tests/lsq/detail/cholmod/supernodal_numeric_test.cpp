@@ -5,8 +5,8 @@
 // itself bit for bit; and it reports a matrix that is not positive definite
 // wherever the failing pivot lies (any panel of the root included), then
 // factors a good one again; its triangular solves give CHOLMOD's solution.
-#include "lsq/detail/cholmod/supernodal_numeric.hpp"
-#include "lsq/detail/cholmod/cholmod_header.hpp"
+#include "alidade/lsq/detail/cholmod/supernodal_numeric.hpp"
+#include "alidade/lsq/detail/cholmod/cholmod_header.hpp"
 #include "lsq/grid_system.hpp"
 
 #include <catch2/catch.hpp>
