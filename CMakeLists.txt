@@ -1,6 +1,6 @@
 # alidade: sparse Gauss-Markov adjustment for photogrammetry and geodesy.
 # One folder = one target = one namespace; dependencies point down:
-#   lsq (engine) <- models (observation models, block) <- io (files, reports) <- cli
+#   base (process policies) <- lsq (engine) <- models (observation models, block) <- io (files, reports) <- cli
 cmake_minimum_required(VERSION 3.25)
 project(alidade VERSION 0.1.0 LANGUAGES CXX)
 
@@ -31,6 +31,7 @@ find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+add_subdirectory(base)
 add_subdirectory(lsq)
 add_subdirectory(models)
 add_subdirectory(io)

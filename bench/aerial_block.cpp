@@ -21,10 +21,10 @@
 // Exit status 0 converged, 1 bad spec, 2 not converged.
 #include "aerial_command_line.hpp"
 #include "aerial_problem.hpp"
+#include "alidade/base/memory_policy.hpp"
+#include "alidade/base/thread_policy.hpp"
 #include "alidade/lsq/adjustment.hpp"
-#include "alidade/lsq/memory_policy.hpp"
 #include "alidade/lsq/statistics.hpp"
-#include "alidade/lsq/thread_policy.hpp"
 
 #include <fmt/core.h>
 
@@ -32,8 +32,8 @@
 
 int main(int argc, char** argv) {
   using namespace alidade;
-  lsq::keep_freed_memory();  // as the alidade command does
-  lsq::set_blas_threads(1);  // likewise
+  base::keep_freed_memory();  // as the alidade command does
+  base::set_blas_threads(1);  // likewise
   const auto command_line = bench::parse_aerial_command_line(
       argc, argv, {"--reliability"}, {"--factorization", "--start-lambda"},
       "[--reliability] [--factorization tree|cholmod] "
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   fmt::print("simulate: {:.3f} s\nbuild: {:.3f} s\npeak memory before solve: {:.0f} MiB\n",
              aerial->simulate_seconds, aerial->build_seconds, bench::peak_memory_mib());
 
-  const int threads = lsq::use_threads(command_line->threads);
+  const int threads = base::use_threads(command_line->threads);
   lsq::SolverOptions options = bench::adjust_solver_options(aerial->adjust, threads);
   options.factorization =
       factorization_name == "cholmod" ? lsq::Factorization::cholmod : lsq::Factorization::tree;

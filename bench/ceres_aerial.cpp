@@ -31,7 +31,7 @@
 // iterations, time (of Solve) and peak memory.
 #include "aerial_command_line.hpp"
 #include "aerial_problem.hpp"
-#include "alidade/lsq/memory_policy.hpp"
+#include "alidade/base/memory_policy.hpp"
 #include "ceres_observation_cost.hpp"
 
 #include <ceres/ceres.h>
@@ -76,7 +76,7 @@ class PriorCost final : public ceres::CostFunction {
 
 int main(int argc, char** argv) {
   using namespace alidade;
-  lsq::keep_freed_memory();  // the allocation policy of aerial_block, for both solvers
+  base::keep_freed_memory();  // the allocation policy of aerial_block, for both solvers
   const auto command_line =
       bench::parse_aerial_command_line(argc, argv, {"--iterative"}, {}, "[--iterative]");
   if (!command_line) return 1;

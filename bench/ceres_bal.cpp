@@ -15,8 +15,8 @@
 //                  [--function-tolerance T] [--free]
 //   --free: no datum (every parameter free), the setting of Ceres' own bundle_adjuster.
 // Prints, like `alidade bal`: initial cost, final cost, iterations, time (of Solve).
+#include "alidade/base/memory_policy.hpp"
 #include "alidade/io/formats/bal_file.hpp"
-#include "alidade/lsq/memory_policy.hpp"
 #include "alidade/models/input_error.hpp"
 #include "ceres_observation_cost.hpp"
 
@@ -39,7 +39,7 @@ using alidade::bench::ObservationCost;
 }  // namespace
 
 int main(int argc, char** argv) {
-  alidade::lsq::keep_freed_memory();  // the allocation policy of `alidade bal`, for both solvers
+  alidade::base::keep_freed_memory();  // the allocation policy of `alidade bal`, for both solvers
   std::string file;
   int threads = 1, iterations = 50;
   double function_tolerance = 1e-6;

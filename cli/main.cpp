@@ -1,21 +1,21 @@
 // The `alidade` command: sub-commands over the adjustment engine.
 // Exit status: 0 success, 1 bad input or a malformed command line, 2 not
 // solvable / not converged, 3 the outputs could not be written.
+#include "alidade/base/memory_policy.hpp"
+#include "alidade/base/thread_policy.hpp"
 #include "alidade/cli/command.hpp"
 #include "alidade/cli/commands.hpp"
 #include "alidade/cli/interrupts.hpp"
 #include "alidade/cli/usage_error.hpp"
 #include "alidade/cli/version.hpp"
-#include "alidade/lsq/memory_policy.hpp"
-#include "alidade/lsq/thread_policy.hpp"
 
 #include <iostream>
 #include <string>
 
 int main(int argc, char** argv) {
   alidade::cli::handle_interrupts();
-  alidade::lsq::keep_freed_memory();
-  alidade::lsq::set_blas_threads(1);
+  alidade::base::keep_freed_memory();
+  alidade::base::set_blas_threads(1);
   CLI::App app{"alidade: sparse least-squares adjustment for photogrammetry and geodesy",
                "alidade"};
   app.set_version_flag("--version", std::string("alidade ") + alidade::cli::kVersion);

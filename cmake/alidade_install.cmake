@@ -1,16 +1,18 @@
 # Installing alidade (README.md, "Installing"): the `alidade` program, its
 # man page (generated from --help at build time) and bash completion, the
-# libraries alidade::lsq, alidade::models and alidade::io with their public
-# headers under include/alidade, and the CMake package, so that another
-# project can
+# libraries alidade::base, alidade::lsq, alidade::models and alidade::io
+# with their public headers under include/alidade/<folder> (a folder's
+# detail/ is internal and not installed), and the CMake package, so that
+# another project can
 #   find_package(alidade 0.1 REQUIRED)
 #   target_link_libraries(consumer PRIVATE alidade::lsq)
+# and include the headers as the tree does: #include <alidade/lsq/problem.hpp>.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(ALIDADE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/alidade)
 
-foreach(library lsq models io)
+foreach(library base lsq models io)
   set_target_properties(alidade_${library} PROPERTIES EXPORT_NAME ${library})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${library}/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/alidade/${library}
@@ -18,7 +20,7 @@ foreach(library lsq models io)
 endforeach()
 
 install(TARGETS alidade RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS alidade_lsq alidade_models alidade_io EXPORT alidade-targets
+install(TARGETS alidade_base alidade_lsq alidade_models alidade_io EXPORT alidade-targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT alidade-targets NAMESPACE alidade:: DESTINATION ${ALIDADE_INSTALL_CMAKEDIR})

@@ -3,4 +3,4 @@ file(GLOB_RECURSE lsq_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(alidade_lsq ${lsq_sources})
 add_library(alidade::lsq ALIAS alidade_lsq)
 alidade_include_directory(alidade_lsq lsq PUBLIC)
-target_link_libraries(alidade_lsq PUBLIC Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD LAPACK::LAPACK OpenMP::OpenMP_CXX)
+target_link_libraries(alidade_lsq PUBLIC alidade::base Eigen3::Eigen PRIVATE SuiteSparse::CHOLMOD LAPACK::LAPACK OpenMP::OpenMP_CXX)

@@ -9,10 +9,10 @@
 // matrix.
 #include "alidade/lsq/covariance.hpp"
 
+#include "alidade/base/huge_pages.hpp"
 #include "alidade/lsq/adjustment.hpp"
 #include "alidade/lsq/detail/block_size_dispatch.hpp"
 #include "alidade/lsq/detail/linearized_system.hpp"
-#include "alidade/lsq/huge_pages.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -35,7 +35,7 @@ using ConstBlock = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
 struct PointCofactorTable {
   std::vector<std::int64_t> slot_begin, value_begin;
   std::vector<int> slot_reduced, slot_column;
-  LargeVector<double> values;
+  base::LargeVector<double> values;
 
   int columns(int p) const { return static_cast<int>((value_begin[p + 1] - value_begin[p]) / 3); }
   Eigen::Map<Eigen::Matrix<double, 3, Eigen::Dynamic>> Q_pr(int p) {
@@ -66,7 +66,7 @@ struct Covariance::Impl {
   // marks: block b at rows joint_start[b] .. + size (-1: not marked).
   std::vector<int> joint_start;
   Eigen::MatrixXd Q_joint;
-  LargeVector<Eigen::Matrix3d> Q_pp;
+  base::LargeVector<Eigen::Matrix3d> Q_pp;
   PointCofactorTable points;
 
   int size(int r) const { return Q_reduced->block_size(r); }

@@ -1,7 +1,7 @@
 // Flat storage of blocks, groups and observations; see problem.hpp.
 #include "alidade/lsq/problem.hpp"
 
-#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/base/huge_pages.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -38,8 +38,8 @@ namespace {
 // Room for `more` elements beyond the current size, in advised memory.
 template <class T>
 void reserve_more(std::vector<T>& buffer, std::int64_t more) {
-  reserve_advised(buffer,
-                  buffer.size() + static_cast<std::size_t>(std::max<std::int64_t>(more, 0)));
+  base::reserve_advised(buffer,
+                        buffer.size() + static_cast<std::size_t>(std::max<std::int64_t>(more, 0)));
 }
 
 }  // namespace

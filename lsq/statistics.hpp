@@ -23,8 +23,8 @@
 // complete the sum, sum r_i = redundancy.
 #pragma once
 
+#include "alidade/base/huge_pages.hpp"
 #include "alidade/lsq/covariance.hpp"
-#include "alidade/lsq/huge_pages.hpp"
 #include "alidade/lsq/problem.hpp"
 
 #include <Eigen/Core>
@@ -54,17 +54,17 @@ GlobalTest global_test(double vtpv, double redundancy, double alpha);
 
 struct Reliability {
   // Components of observation i are first[i] .. first[i] + m_i - 1.
-  LargeVector<std::int64_t> first;
-  LargeVector<double> residual;    // v, observation units (computed - observed)
-  LargeVector<double> sigma_v;     // sqrt((Q_vv)_ii), observation units, a priori sigma0
-  LargeVector<double> redundancy;  // r_i (0 for rejected observations)
-  LargeVector<double> w;
-  LargeVector<double> tau;
-  LargeVector<double> gross_error;      // observation units
-  LargeVector<double> mdb;              // observation units
-  LargeVector<double> external;         // unitless (in sigmas of the unknowns)
-  LargeVector<double> block_test;       // per observation: T = e^T R^-1 e
-  LargeVector<double> weighted_square;  // per observation: e^T e, its share of v^T P v
+  base::LargeVector<std::int64_t> first;
+  base::LargeVector<double> residual;    // v, observation units (computed - observed)
+  base::LargeVector<double> sigma_v;     // sqrt((Q_vv)_ii), observation units, a priori sigma0
+  base::LargeVector<double> redundancy;  // r_i (0 for rejected observations)
+  base::LargeVector<double> w;
+  base::LargeVector<double> tau;
+  base::LargeVector<double> gross_error;      // observation units
+  base::LargeVector<double> mdb;              // observation units
+  base::LargeVector<double> external;         // unitless (in sigmas of the unknowns)
+  base::LargeVector<double> block_test;       // per observation: T = e^T R^-1 e
+  base::LargeVector<double> weighted_square;  // per observation: e^T e, its share of v^T P v
   // Weighted parameter components (priors): redundancy numbers, for the total.
   std::vector<double> prior_redundancy;
   double total_redundancy() const;

@@ -22,6 +22,7 @@ function(alidade_test_suite name folder)
 endfunction()
 
 # The ordering tests analyse candidate orderings with CHOLMOD directly.
+alidade_test_suite(alidade_base_tests base alidade::base)
 alidade_test_suite(alidade_lsq_tests lsq alidade::lsq SuiteSparse::CHOLMOD)
 alidade_test_suite(alidade_models_tests models alidade::models)
 alidade_test_suite(alidade_io_tests io alidade::io)

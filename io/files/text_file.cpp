@@ -1,6 +1,6 @@
 #include "alidade/io/files/text_file.hpp"
 
-#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/base/huge_pages.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -19,7 +19,7 @@ std::optional<std::string> read_text_file(const std::filesystem::path& path) {
   std::size_t length = 0;
   while (true) {
     text.reserve(capacity);
-    lsq::advise_huge_pages(text.data(), text.capacity());
+    base::advise_huge_pages(text.data(), text.capacity());
     text.resize(capacity);
     length += std::fread(text.data() + length, 1, capacity - length, file.get());
     if (length < capacity) break;

@@ -1,6 +1,6 @@
 #include "alidade/io/project/id_index.hpp"
 
-#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/base/huge_pages.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -21,7 +21,7 @@ void IdIndex::reserve(std::size_t count) {
 void IdIndex::rehash(std::size_t capacity) {
   std::vector<Slot> old = std::move(slots_);
   slots_.clear();
-  lsq::reserve_advised(slots_, capacity);
+  base::reserve_advised(slots_, capacity);
   slots_.resize(capacity);
   const std::size_t mask = capacity - 1;
   for (const Slot& slot : old) {

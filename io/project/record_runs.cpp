@@ -2,9 +2,9 @@
 // record_runs.hpp.
 #include "alidade/io/project/record_runs.hpp"
 
+#include "alidade/base/huge_pages.hpp"
 #include "alidade/io/project/record.hpp"
 #include "alidade/io/project/tokenizer.hpp"
-#include "alidade/lsq/huge_pages.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -71,7 +71,7 @@ void read_later_chunk(Chunk& chunk, const std::string& file, const Units& units,
   try {
     const LineSurvey survey = survey_lines(chunk.text, reservations, {}, 0);
     reserve_records(survey, reservations, chunk.state);
-    lsq::reserve_advised(chunk.state.forward_images, chunk.state.block.images.capacity());
+    base::reserve_advised(chunk.state.forward_images, chunk.state.block.images.capacity());
     read_lines(chunk, file, units, readers, chunk.state);
   } catch (...) {
     chunk.error = std::current_exception();
@@ -99,8 +99,8 @@ void append_images(Chunk& chunk, int point_base, ParseState& state) {
     state.block.images.push_back(std::move(image));
   }
   for (const ParseState::ForwardImage& forward : chunk.state.forward_images) {
-    lsq::push_back_advised(state.forward_images,
-                           {image_base + forward.image, forward.photo, forward.point});
+    base::push_back_advised(state.forward_images,
+                            {image_base + forward.image, forward.photo, forward.point});
   }
 }
 
@@ -151,7 +151,7 @@ void read_run(std::string_view text, const LineRun& run, const std::string& file
   if (chunks[0].error) std::rethrow_exception(chunks[0].error);
   std::size_t forward = state.forward_images.size();
   for (std::size_t c = 1; c < chunks.size(); ++c) forward += chunks[c].state.forward_images.size();
-  lsq::reserve_advised(state.forward_images, forward);
+  base::reserve_advised(state.forward_images, forward);
   for (std::size_t c = 1; c < chunks.size(); ++c) append_chunk(chunks[c], file, state);
 }
 

@@ -1,8 +1,8 @@
 // Parsers of the observation records image, gps and imu: the hot path of a
 // large project (millions of `image` lines), so nothing here allocates beyond
 // the block's own vectors.
+#include "alidade/base/huge_pages.hpp"
 #include "alidade/io/project/record_parsers.hpp"
-#include "alidade/lsq/huge_pages.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -62,7 +62,7 @@ void read_image(Record& record, const Units& units, ParseState& state) {
   image.photo = state.photo_index(photo);
   image.point = state.points.find(point);
   if (image.photo < 0 || image.point < 0) {
-    lsq::push_back_advised(state.forward_images, {state.block.images.size() - 1, photo, point});
+    base::push_back_advised(state.forward_images, {state.block.images.size() - 1, photo, point});
   }
 }
 
@@ -117,7 +117,7 @@ void read_imu(Record& record, const Units& units, ParseState& state) {
 }
 
 void reserve_images(ParseState& state, std::size_t count) {
-  lsq::reserve_advised(state.block.images, state.block.images.size() + count);
+  base::reserve_advised(state.block.images, state.block.images.size() + count);
 }
 
 }  // namespace

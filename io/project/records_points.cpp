@@ -1,7 +1,7 @@
 // Parsers of point, control and check records. The three share one
 // identifier space (Block::points).
+#include "alidade/base/huge_pages.hpp"
 #include "alidade/io/project/record_parsers.hpp"
-#include "alidade/lsq/huge_pages.hpp"
 
 #include <array>
 #include <optional>
@@ -88,7 +88,7 @@ void read_check(Record& record, const Units& units, ParseState& state) {
 
 // Room in the block's points and in the point identifier index.
 void reserve_points(ParseState& state, std::size_t count) {
-  lsq::reserve_advised(state.block.points, state.block.points.size() + count);
+  base::reserve_advised(state.block.points, state.block.points.size() + count);
   state.points.reserve(count);
 }
 

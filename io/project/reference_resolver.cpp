@@ -1,6 +1,6 @@
 #include "alidade/io/project/reference_resolver.hpp"
 
-#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/base/huge_pages.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -114,7 +114,7 @@ void resolve_images(ParseState& state) {
   for (const auto& image : images) ++start[static_cast<std::size_t>(image.photo) + 1];
   for (std::size_t p = 0; p < photo_count; ++p) start[p + 1] += start[p];
   std::vector<std::size_t> by_photo;
-  lsq::reserve_advised(by_photo, images.size());
+  base::reserve_advised(by_photo, images.size());
   by_photo.resize(images.size());
   std::vector<std::size_t> next(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < images.size(); ++i) {

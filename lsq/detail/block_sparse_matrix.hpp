@@ -9,7 +9,7 @@
 // triangle), which keeps every block a plain dense update target.
 #pragma once
 
-#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/base/huge_pages.hpp"
 
 #include <Eigen/Core>
 
@@ -48,8 +48,8 @@ class BlockSparseMatrix {
 
   const std::vector<int>& column_pointers() const { return column_pointer_; }
   const std::vector<int>& row_indices() const { return row_index_; }
-  LargeVector<double>& values() { return values_; }
-  const LargeVector<double>& values() const { return values_; }
+  base::LargeVector<double>& values() { return values_; }
+  const base::LargeVector<double>& values() const { return values_; }
   void set_zero();
 
   // y = S x for the symmetric matrix (upper triangle as stored).
@@ -69,7 +69,7 @@ class BlockSparseMatrix {
   std::vector<int> column_rows_;
   std::vector<int> column_pointer_;
   std::vector<int> row_index_;
-  LargeVector<double> values_;
+  base::LargeVector<double> values_;
 };
 
 }  // namespace alidade::lsq

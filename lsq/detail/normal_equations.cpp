@@ -1,8 +1,8 @@
 // Normal-equation assembly with the Schur complement; see normal_equations.hpp.
 #include "alidade/lsq/detail/normal_equations.hpp"
 
+#include "alidade/base/huge_pages.hpp"
 #include "alidade/lsq/detail/block_size_dispatch.hpp"
-#include "alidade/lsq/huge_pages.hpp"
 
 #include <omp.h>
 #include <Eigen/Cholesky>
@@ -85,7 +85,7 @@ void NormalEquations::classify_blocks(const Problem& problem, bool eliminate_poi
 // Observations per point (CSR) and the direct ones.
 void NormalEquations::group_observations_by_point(const Problem& problem) {
   const auto n_obs = problem.observation_count();
-  LargeVector<int> obs_point(n_obs, -1);
+  base::LargeVector<int> obs_point(n_obs, -1);
   point_obs_begin_.assign(points_.size() + 1, 0);
   for (ObservationId i = 0; i < n_obs; ++i) {
     for (BlockId b : problem.observation_blocks(i))
@@ -97,7 +97,7 @@ void NormalEquations::group_observations_by_point(const Problem& problem) {
   }
   for (size_t p = 0; p < points_.size(); ++p) point_obs_begin_[p + 1] += point_obs_begin_[p];
   point_obs_.resize(point_obs_begin_.back());
-  LargeVector<std::int64_t> fill(point_obs_begin_.begin(), point_obs_begin_.end() - 1);
+  base::LargeVector<std::int64_t> fill(point_obs_begin_.begin(), point_obs_begin_.end() - 1);
   for (ObservationId i = 0; i < n_obs; ++i)
     if (obs_point[i] >= 0) point_obs_[fill[obs_point[i]]++] = i;
 }

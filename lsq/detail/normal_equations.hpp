@@ -28,9 +28,9 @@
 // them too.
 #pragma once
 
+#include "alidade/base/huge_pages.hpp"
 #include "alidade/lsq/detail/block_sparse_matrix.hpp"
 #include "alidade/lsq/detail/normal_terms.hpp"
-#include "alidade/lsq/huge_pages.hpp"
 #include "alidade/lsq/problem.hpp"
 
 #include <Eigen/Core>
@@ -132,27 +132,28 @@ class NormalEquations {
 
   int threads_;
   std::vector<BlockId> reduced_blocks_;
-  LargeVector<int> reduced_index_;
-  LargeVector<BlockId> points_;
-  LargeVector<int> point_index_;               // block -> point index or -1
-  LargeVector<std::int64_t> point_obs_begin_;  // CSR: observations of each point
-  LargeVector<ObservationId> point_obs_;
-  std::vector<ObservationId> direct_obs_;      // observations touching no eliminated block
-  std::vector<std::uint8_t> fixed_;            // per parameter component: 1 when fixed
-  std::vector<std::uint8_t> block_has_fixed_;  // per block
-  LargeVector<std::int64_t> slot_begin_;       // CSR per point into slots_
-  LargeVector<Slot> slots_;
-  LargeVector<std::int64_t> pair_begin_;  // CSR per point: S offsets of its slot pairs (a <= c),
-  LargeVector<int> pair_offset_;          //   in the order c (c + 1) / 2 + a
-  LargeVector<int> obs_slot_;             // per observation block (flat like the problem's): slot
-  LargeVector<std::int64_t> E_begin_;     // CSR per point into E_values_
-  LargeVector<double> E_values_;          // from the last assemble()
-  LargeVector<PointCache> point_cache_;   // from the last assemble()
+  base::LargeVector<int> reduced_index_;
+  base::LargeVector<BlockId> points_;
+  base::LargeVector<int> point_index_;               // block -> point index or -1
+  base::LargeVector<std::int64_t> point_obs_begin_;  // CSR: observations of each point
+  base::LargeVector<ObservationId> point_obs_;
+  std::vector<ObservationId> direct_obs_;       // observations touching no eliminated block
+  std::vector<std::uint8_t> fixed_;             // per parameter component: 1 when fixed
+  std::vector<std::uint8_t> block_has_fixed_;   // per block
+  base::LargeVector<std::int64_t> slot_begin_;  // CSR per point into slots_
+  base::LargeVector<Slot> slots_;
+  base::LargeVector<std::int64_t>
+      pair_begin_;                      // CSR per point: S offsets of its slot pairs (a <= c),
+  base::LargeVector<int> pair_offset_;  //   in the order c (c + 1) / 2 + a
+  base::LargeVector<int> obs_slot_;     // per observation block (flat like the problem's): slot
+  base::LargeVector<std::int64_t> E_begin_;    // CSR per point into E_values_
+  base::LargeVector<double> E_values_;         // from the last assemble()
+  base::LargeVector<PointCache> point_cache_;  // from the last assemble()
   BlockSparseMatrix S_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd diagonal_;
   std::vector<int> undetermined_points_;
-  std::vector<LargeVector<double>> S_buffers_, rhs_buffers_, diag_buffers_;  // threads 1..
+  std::vector<base::LargeVector<double>> S_buffers_, rhs_buffers_, diag_buffers_;  // threads 1..
 };
 
 }  // namespace alidade::lsq

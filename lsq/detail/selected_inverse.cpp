@@ -12,7 +12,7 @@ namespace {
 // Z(R, R) (lower triangle and diagonal, column-major with leading dimension
 // r) from the supernodes already computed. `local` maps a row to its index
 // within the rows of the supernode last scattered into it (`scattered`).
-void gather(const SupernodalFactor& f, const LargeVector<double>& z, const int* R, int r,
+void gather(const SupernodalFactor& f, const base::LargeVector<double>& z, const int* R, int r,
             std::vector<int>& local, int& scattered, double* Z_RR) {
   for (int a = 0; a < r; ++a) {
     const int column = R[a];
@@ -41,7 +41,7 @@ struct Scratch {
 // BLAS on the supernode's dense blocks):
 //   Z_JJ = (L_JJ L_JJ^T)^-1 (dpotri),  U = L_RJ L_JJ^-1 (dtrsm),
 //   Z_RJ = -Z_RR U (dsymm),  Z_JJ -= U^T Z_RJ (dgemm).
-void invert_supernode(const SupernodalFactor& f, int s, LargeVector<double>& z, Scratch& m) {
+void invert_supernode(const SupernodalFactor& f, int s, base::LargeVector<double>& z, Scratch& m) {
   int w = f.first_column[s + 1] - f.first_column[s];
   int rows = f.row_pointer[s + 1] - f.row_pointer[s], r = rows - w;
   const double* L = f.values + f.value_pointer[s];
@@ -86,7 +86,7 @@ long factor_position(const SupernodalFactor& f, int i, int j) {
   return f.value_pointer[s] + static_cast<long>(j - first) * rows + row;
 }
 
-LargeVector<double> takahashi_inverse(const SupernodalFactor& f) {
+base::LargeVector<double> takahashi_inverse(const SupernodalFactor& f) {
   const int ns = f.supernodes();
   // Level of each supernode in the supernodal elimination tree (roots 0):
   // the parent holds the first row below the supernode's columns. A
@@ -113,7 +113,7 @@ LargeVector<double> takahashi_inverse(const SupernodalFactor& f) {
 
   // Every entry is written (the strict upper triangles of the diagonal
   // blocks as zeros), so z starts uninitialised.
-  LargeVector<double> z(f.value_pointer.back());
+  base::LargeVector<double> z(f.value_pointer.back());
   // Threads pay off only when the supernodes carry enough work.
   constexpr long kParallelEntries = 200000;
 #pragma omp parallel if (f.value_pointer.back() > kParallelEntries)

@@ -13,7 +13,7 @@
 // and the cost is about twice that of the numeric factorisation.
 #pragma once
 
-#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/base/huge_pages.hpp"
 
 #include <vector>
 
@@ -38,7 +38,7 @@ struct SupernodalFactor {
 
 // Z on the pattern of the factor, laid out like its values (entries above
 // the diagonal of a supernode's own columns are left zero).
-LargeVector<double> takahashi_inverse(const SupernodalFactor& factor);
+base::LargeVector<double> takahashi_inverse(const SupernodalFactor& factor);
 
 // Position of entry (i, j), i >= j, in the factor's value layout, or -1
 // when it is not on the pattern.

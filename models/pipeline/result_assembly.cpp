@@ -1,7 +1,7 @@
 // Filling an AdjustmentResult from an adjusted block (see result_assembly.hpp).
 #include "alidade/models/pipeline/result_assembly.hpp"
 
-#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/base/huge_pages.hpp"
 #include "alidade/lsq/statistics.hpp"
 #include "alidade/models/observations/calibration_prior.hpp"
 #include "alidade/models/observations/observation_kind.hpp"

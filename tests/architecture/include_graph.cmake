@@ -5,11 +5,12 @@
 # nothing outside lsq includes lsq/detail/. Run as
 #   cmake -DSOURCE_DIR=<repository> -P include_graph.cmake
 # and fails with one line per offending #include.
+set(forbidden_base "alidade/lsq/|alidade/models/|alidade/io/|alidade/cli/")
 set(forbidden_lsq "alidade/models/|alidade/io/|alidade/cli/")
 set(forbidden_models "alidade/io/|alidade/cli/")
 set(forbidden_io "alidade/cli/")
 set(violations "")
-foreach(layer lsq models io cli)
+foreach(layer base lsq models io cli)
   file(GLOB_RECURSE sources "${SOURCE_DIR}/${layer}/*.hpp" "${SOURCE_DIR}/${layer}/*.cpp")
   foreach(source ${sources})
     file(STRINGS "${source}" includes REGEX "^#include [\"<]")

@@ -27,7 +27,8 @@ run(${CMAKE_COMMAND} --build ${BUILD_DIR} --target alidade alidade_man_page)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 
 foreach(file bin/alidade share/man/man1/alidade.1 share/bash-completion/completions/alidade
-        include/alidade/lsq/adjustment.hpp include/alidade/lsq/detail/normal_terms.hpp
+        include/alidade/base/huge_pages.hpp include/alidade/lsq/adjustment.hpp
+        include/alidade/lsq/detail/normal_terms.hpp
         include/alidade/models/block.hpp include/alidade/io/project/project_parser.hpp
         lib/cmake/alidade/alidade-config.cmake lib/cmake/alidade/alidade-config-version.cmake
         lib/cmake/alidade/alidade-targets.cmake)

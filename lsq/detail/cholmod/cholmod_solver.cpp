@@ -10,16 +10,16 @@
 // Factorization::cholmod, CHOLMOD's cholmod_factorize and cholmod_solve.
 // Both write CHOLMOD's supernodal layout, so the pivots, the null vectors
 // (CHOLMOD's solve in either case) and the selected inverse read the factor
-// the same way. CHOLMOD allocates through large_malloc (huge_pages.hpp): the
+// the same way. CHOLMOD allocates through base::large_malloc (base/huge_pages.hpp): the
 // factor of a large block is hundreds of megabytes.
+#include "alidade/base/huge_pages.hpp"
+#include "alidade/base/thread_policy.hpp"
 #include "alidade/lsq/detail/cholmod/block_ordering.hpp"
 #include "alidade/lsq/detail/cholmod/cholmod_header.hpp"
 #include "alidade/lsq/detail/cholmod/supernodal_numeric.hpp"
 #include "alidade/lsq/detail/inverse_block.hpp"
 #include "alidade/lsq/detail/linear_solver.hpp"
 #include "alidade/lsq/detail/selected_inverse.hpp"
-#include "alidade/lsq/huge_pages.hpp"
-#include "alidade/lsq/thread_policy.hpp"
 
 #include <cholmod.h>
 
@@ -38,10 +38,10 @@ namespace {
 void use_large_allocator_in_cholmod() {
   static std::once_flag once;
   std::call_once(once, [] {
-    SuiteSparse_config.malloc_func = large_malloc;
-    SuiteSparse_config.calloc_func = large_calloc;
+    SuiteSparse_config.malloc_func = base::large_malloc;
+    SuiteSparse_config.calloc_func = base::large_calloc;
     SuiteSparse_config.realloc_func = std::realloc;
-    SuiteSparse_config.free_func = large_free;
+    SuiteSparse_config.free_func = base::large_free;
   });
 }
 
@@ -70,7 +70,7 @@ class CholmodInverse final : public SelectedInverse {
   }
   SupernodalFactor factor_;
   std::vector<int> inverse_permutation_;
-  LargeVector<double> z_;
+  base::LargeVector<double> z_;
 };
 
 // BLAS threads for CHOLMOD's numeric calls, one thread again afterwards:
@@ -83,7 +83,7 @@ class BlasThreads {
   ~BlasThreads() { set(1); }
   BlasThreads(const BlasThreads&) = delete;
   BlasThreads& operator=(const BlasThreads&) = delete;
-  static void set(int threads) { set_blas_threads(threads); }
+  static void set(int threads) { base::set_blas_threads(threads); }
 };
 
 class CholmodSolver final : public LinearSolver {

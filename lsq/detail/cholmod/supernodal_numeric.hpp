@@ -24,8 +24,8 @@
 // depends on the thread count in rounding only, never on timing.
 #pragma once
 
+#include "alidade/base/huge_pages.hpp"
 #include "alidade/lsq/detail/block_sparse_matrix.hpp"
-#include "alidade/lsq/huge_pages.hpp"
 
 #include <cholmod.h>
 
@@ -75,10 +75,10 @@ class SupernodalNumeric {
     std::vector<int> update_shares;  // shared: threads + 1 offsets into the updates
   };
   struct Workspace {
-    LargeVector<double> update;   // one descendant's update block
-    LargeVector<double> partial;  // a thread's sum of shared updates (threads 1..)
-    std::vector<int> position;    // row -> position in the current supernode
-    std::vector<int> relative;    // descendant row -> position in the current supernode
+    base::LargeVector<double> update;   // one descendant's update block
+    base::LargeVector<double> partial;  // a thread's sum of shared updates (threads 1..)
+    std::vector<int> position;          // row -> position in the current supernode
+    std::vector<int> relative;          // descendant row -> position in the current supernode
   };
 
   int columns(int s) const { return first_column_[s + 1] - first_column_[s]; }

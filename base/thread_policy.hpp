@@ -28,9 +28,9 @@
 // cores, bench/README.md). A later call with n > 1 starts the pool again.
 #pragma once
 
-namespace alidade::lsq {
+namespace alidade::base {
 
 int use_threads(int requested);
 void set_blas_threads(int threads);
 
-}  // namespace alidade::lsq
+}  // namespace alidade::base

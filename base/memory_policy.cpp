@@ -1,5 +1,5 @@
 // Allocation policy of the executables; see memory_policy.hpp.
-#include "alidade/lsq/memory_policy.hpp"
+#include "alidade/base/memory_policy.hpp"
 
 #include <cstdlib>  // defines __GLIBC__ where the C library is glibc
 
@@ -7,7 +7,7 @@
 #include <malloc.h>
 #endif
 
-namespace alidade::lsq {
+namespace alidade::base {
 
 bool keep_freed_memory() {
 #if defined(__GLIBC__)
@@ -19,4 +19,4 @@ bool keep_freed_memory() {
 #endif
 }
 
-}  // namespace alidade::lsq
+}  // namespace alidade::base

@@ -1,5 +1,5 @@
 // Thread count of an adjustment; see thread_policy.hpp.
-#include "alidade/lsq/thread_policy.hpp"
+#include "alidade/base/thread_policy.hpp"
 
 #include <omp.h>
 
@@ -9,7 +9,7 @@
 extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
 extern "C" int blas_thread_shutdown_(void) __attribute__((weak));
 
-namespace alidade::lsq {
+namespace alidade::base {
 
 int use_threads(int requested) {
   const int processors = std::max(1, omp_get_num_procs());
@@ -23,4 +23,4 @@ void set_blas_threads(int threads) {
   if (threads == 1 && blas_thread_shutdown_ != nullptr) blas_thread_shutdown_();
 }
 
-}  // namespace alidade::lsq
+}  // namespace alidade::base

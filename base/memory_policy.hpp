@@ -17,9 +17,9 @@
 // a library user decides for their own process.
 #pragma once
 
-namespace alidade::lsq {
+namespace alidade::base {
 
 // Returns false where the C library has no such policy (not glibc).
 bool keep_freed_memory();
 
-}  // namespace alidade::lsq
+}  // namespace alidade::base

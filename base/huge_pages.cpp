@@ -1,5 +1,5 @@
 // Transparent huge pages for large buffers; see huge_pages.hpp.
-#include "alidade/lsq/huge_pages.hpp"
+#include "alidade/base/huge_pages.hpp"
 
 #include <cstdint>
 #include <cstdlib>
@@ -9,7 +9,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace alidade::lsq {
+namespace alidade::base {
 namespace {
 constexpr std::size_t kHugePageBytes = std::size_t{1} << 21;
 }
@@ -48,4 +48,4 @@ void advise_huge_pages(const void* data, std::size_t bytes) {
 #endif
 }
 
-}  // namespace alidade::lsq
+}  // namespace alidade::base

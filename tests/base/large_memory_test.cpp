@@ -1,9 +1,9 @@
-// Large buffers: lsq::LargeAllocator / large_malloc (huge_pages.hpp) and the
+// Large buffers: base::LargeAllocator / large_malloc (huge_pages.hpp) and the
 // executables' allocation policy keep_freed_memory (memory_policy.hpp).
 // CTest runs each test case in its own process, so the policy set by one
 // case does not reach the others.
-#include "alidade/lsq/huge_pages.hpp"
-#include "alidade/lsq/memory_policy.hpp"
+#include "alidade/base/huge_pages.hpp"
+#include "alidade/base/memory_policy.hpp"
 
 #include <sys/resource.h>
 
@@ -55,9 +55,9 @@ void touch_pages(char* data, std::size_t bytes) {
 
 }  // namespace
 
-TEST_CASE("large_malloc aligns and advises allocations of a huge page or more", "[lsq][memory]") {
-  void* large = lsq::large_malloc(5 * kMiB + 3);
-  void* small = lsq::large_malloc(1000);
+TEST_CASE("large_malloc aligns and advises allocations of a huge page or more", "[base][memory]") {
+  void* large = base::large_malloc(5 * kMiB + 3);
+  void* small = base::large_malloc(1000);
   REQUIRE(large != nullptr);
   REQUIRE(small != nullptr);
   CHECK(reinterpret_cast<std::uintptr_t>(large) % (2 * kMiB) == 0);
@@ -74,37 +74,37 @@ TEST_CASE("large_malloc aligns and advises allocations of a huge page or more", 
   void* grown = std::realloc(large, 9 * kMiB);
   REQUIRE(grown != nullptr);
   CHECK(static_cast<unsigned char*>(grown)[5 * kMiB] == 1);
-  lsq::large_free(grown);
-  lsq::large_free(small);
+  base::large_free(grown);
+  base::large_free(small);
 }
 
-TEST_CASE("large_calloc zeroes small and large allocations", "[lsq][memory]") {
+TEST_CASE("large_calloc zeroes small and large allocations", "[base][memory]") {
   for (std::size_t count : {std::size_t{10}, std::size_t{3} * kMiB}) {
-    auto* data = static_cast<double*>(lsq::large_calloc(count, sizeof(double)));
+    auto* data = static_cast<double*>(base::large_calloc(count, sizeof(double)));
     REQUIRE(data != nullptr);
     bool zero = true;
     for (std::size_t k = 0; k < count; ++k) zero = zero && data[k] == 0.0;
     CHECK(zero);
-    lsq::large_free(data);
+    base::large_free(data);
   }
-  CHECK(lsq::large_calloc(SIZE_MAX / 4, 8) == nullptr);  // count * size overflows
+  CHECK(base::large_calloc(SIZE_MAX / 4, 8) == nullptr);  // count * size overflows
 }
 
-TEST_CASE("LargeVector keeps its elements through growth and copies", "[lsq][memory]") {
-  lsq::LargeVector<int> values(4, 7);
+TEST_CASE("LargeVector keeps its elements through growth and copies", "[base][memory]") {
+  base::LargeVector<int> values(4, 7);
   CHECK(values[3] == 7);
   for (int k = 0; k < 1'000'000; ++k) values.push_back(k);  // grows past 2 MiB
   REQUIRE(values.size() == 1'000'004);
   CHECK(values[4] == 0);
   CHECK(values.back() == 999'999);
-  lsq::LargeVector<int> copy = values;
+  base::LargeVector<int> copy = values;
   CHECK(copy == values);
   copy.assign(3, -1);
-  CHECK(copy == lsq::LargeVector<int>{-1, -1, -1});
+  CHECK(copy == base::LargeVector<int>{-1, -1, -1});
 }
 
-TEST_CASE("keep_freed_memory reuses freed memory without new page faults", "[lsq][memory]") {
-  REQUIRE(lsq::keep_freed_memory());
+TEST_CASE("keep_freed_memory reuses freed memory without new page faults", "[base][memory]") {
+  REQUIRE(base::keep_freed_memory());
   const std::size_t bytes = 64 * kMiB;
   const std::size_t pages = bytes / 4096;
   long before = minor_page_faults();

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-namespace alidade::lsq {
+namespace alidade::base {
 
 void advise_huge_pages(const void* data, std::size_t bytes);
 
@@ -94,4 +94,4 @@ void push_back_advised(std::vector<T>& buffer, const T& value) {
   buffer.push_back(value);
 }
 
-}  // namespace alidade::lsq
+}  // namespace alidade::base
