@@ -67,10 +67,11 @@ class Covariance {
   };
   StoredBlock stored_cofactor(BlockId a, BlockId b) const;
 
-  struct Impl;
-  explicit Covariance(std::unique_ptr<Impl> impl);
+  struct Impl;  // defined in covariance.cpp
 
  private:
+  friend class Adjustment;  // computes the cofactors from its own structure
+  explicit Covariance(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -18,11 +18,11 @@
 //
 // add_normal_terms() is the engine's entry point for the assembly: it
 // evaluates one observation and adds its whitened normal-equation terms
-// (lsq/detail/normal_terms.hpp). Models do not override it: SizedObservationModel
+// (normal_terms.hpp). Models do not override it: SizedObservationModel
 // does so with fixed-size Eigen matrices, the default works with run-time sizes.
 #pragma once
 
-#include "alidade/lsq/detail/normal_terms.hpp"
+#include "alidade/lsq/normal_terms.hpp"
 
 #include <Eigen/Core>
 

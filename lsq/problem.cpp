@@ -60,6 +60,7 @@ void Problem::reserve_blocks(std::int64_t blocks, std::int64_t components) {
 void Problem::reserve_observations(std::int64_t observations, std::int64_t block_ids,
                                    std::int64_t data, std::int64_t weight_entries) {
   reserve_more(observations_, observations);
+  reserve_more(observation_storage_, observations);
   reserve_more(observation_block_ids_, block_ids);
   reserve_more(observation_data_, data);
   reserve_more(covariance_, weight_entries);
@@ -113,10 +114,15 @@ ModelId Problem::add_model(std::shared_ptr<const ObservationModel> model) {
   return static_cast<ModelId>(models_.size() - 1);
 }
 
-// The checks every observation passes: its blocks' number and sizes, at most
-// one eliminated block, its data size and its group.
+// The checks every observation passes: its blocks' number (at most
+// kMaxObservationBlocks, the assembly's and evaluate()'s room) and sizes, at
+// most one eliminated block, its data size and its group.
 void Problem::check_observation(const ObservationModel& m, std::span<const BlockId> blocks,
                                 std::span<const double> data, GroupId group) const {
+  if (blocks.size() > static_cast<std::size_t>(kMaxObservationBlocks))
+    throw std::invalid_argument("add_observation: a " + m.kind() + " observation touches " +
+                                std::to_string(blocks.size()) + " parameter blocks, more than " +
+                                std::to_string(kMaxObservationBlocks) + " (kMaxObservationBlocks)");
   const auto sizes = m.block_sizes();
   if (blocks.size() != sizes.size())
     throw std::invalid_argument("add_observation: wrong number of blocks for " + m.kind());
@@ -143,14 +149,15 @@ ObservationId Problem::store_observation(ModelId model, std::span<const BlockId>
   ObservationRecord record;
   record.model = model;
   record.group = group;
-  record.blocks_offset = static_cast<std::int64_t>(observation_block_ids_.size());
-  record.data_offset = static_cast<std::int64_t>(observation_data_.size());
-  record.weight_offset = static_cast<std::int64_t>(covariance_.size());
+  const ObservationStorage storage{static_cast<std::int64_t>(observation_block_ids_.size()),
+                                   static_cast<std::int64_t>(observation_data_.size()),
+                                   static_cast<std::int64_t>(covariance_.size())};
   observation_block_ids_.insert(observation_block_ids_.end(), blocks.begin(), blocks.end());
   observation_data_.insert(observation_data_.end(), data.begin(), data.end());
   covariance_.insert(covariance_.end(), covariance, covariance + m * m);
   whitening_.insert(whitening_.end(), whitening, whitening + m * m);
   observations_.push_back(record);
+  observation_storage_.push_back(storage);
   return static_cast<ObservationId>(observations_.size() - 1);
 }
 
@@ -203,35 +210,31 @@ ObservationId Problem::add_observation_sigmas(ModelId model, std::span<const Blo
 }
 
 std::span<const BlockId> Problem::observation_blocks(ObservationId i) const {
-  const auto& r = observations_[i];
-  return {observation_block_ids_.data() + r.blocks_offset, models_[r.model]->block_sizes().size()};
+  return {observation_block_ids_.data() + observation_storage_[i].blocks,
+          models_[observations_[i].model]->block_sizes().size()};
 }
 
 std::span<const double> Problem::observation_data(ObservationId i) const {
-  const auto& r = observations_[i];
-  return {observation_data_.data() + r.data_offset,
-          static_cast<size_t>(models_[r.model]->data_size())};
+  return {observation_data_.data() + observation_storage_[i].data,
+          static_cast<size_t>(models_[observations_[i].model]->data_size())};
 }
 
 Eigen::Map<const Eigen::MatrixXd> Problem::covariance(ObservationId i) const {
-  const auto& r = observations_[i];
-  const int n = models_[r.model]->residual_size();
-  return {covariance_.data() + r.weight_offset, n, n};
+  const int n = residual_size(i);
+  return {covariance_.data() + observation_storage_[i].weights, n, n};
 }
 
 Eigen::Map<const Eigen::MatrixXd> Problem::whitening(ObservationId i) const {
-  const auto& r = observations_[i];
-  const int n = models_[r.model]->residual_size();
-  return {whitening_.data() + r.weight_offset, n, n};
+  const int n = residual_size(i);
+  return {whitening_.data() + observation_storage_[i].weights, n, n};
 }
 
 void Problem::set_weight_factor(ObservationId i, double factor) {
   if (!(factor > 0) || !std::isfinite(factor))
     throw std::invalid_argument("set_weight_factor: factor must be positive and finite");
-  const auto& r = observations_[i];
-  const int n = models_[r.model]->residual_size();
+  const int n = residual_size(i);
   Eigen::LLT<Eigen::MatrixXd> llt(Eigen::MatrixXd(covariance(i)));
-  Eigen::Map<Eigen::MatrixXd>(whitening_.data() + r.weight_offset, n, n) =
+  Eigen::Map<Eigen::MatrixXd>(whitening_.data() + observation_storage_[i].weights, n, n) =
       std::sqrt(factor) * llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
 }
 
@@ -258,14 +261,13 @@ bool Problem::evaluate(ObservationId i, double* residual, double* const* jacobia
 
 bool Problem::evaluate(ObservationId i, const double* values, double* residual,
                        double* const* jacobians) const {
-  const auto& r = observations_[i];
-  const ObservationModel& m = *models_[r.model];
+  const ObservationModel& m = *models_[observations_[i].model];
   const auto blocks = observation_blocks(i);
-  constexpr size_t kMaxBlocks = 16;
-  assert(blocks.size() <= kMaxBlocks);
-  const double* block_values[kMaxBlocks];
+  // check_observation let no observation with more blocks in.
+  const double* block_values[kMaxObservationBlocks];
   for (size_t k = 0; k < blocks.size(); ++k) block_values[k] = values + block_offset_[blocks[k]];
-  return m.evaluate(observation_data_.data() + r.data_offset, block_values, residual, jacobians);
+  return m.evaluate(observation_data_.data() + observation_storage_[i].data, block_values, residual,
+                    jacobians);
 }
 
 }  // namespace alidade::lsq

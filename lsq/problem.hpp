@@ -11,6 +11,9 @@
 // (tie points): the solver removes them by the Schur complement. An
 // observation may touch at most one eliminated block.
 //
+// An observation touches at most kMaxObservationBlocks (16) parameter blocks
+// (normal_terms.hpp): add_observation refuses more, in every build.
+//
 // Each observation belongs to a group; a group's variance factor scales the
 // a priori covariance of all its observations (variance components).
 // Storage is flat so that millions of observations cost a few dozen bytes
@@ -36,14 +39,14 @@ using ObservationId = std::int64_t;
 
 enum class ComponentState : std::uint8_t { free, fixed, weighted };
 
+// An observation's model and group, and whether it takes part in the adjustment.
 struct ObservationRecord {
   ModelId model;
   GroupId group;
-  bool active = true;          // false: rejected (kept, reported, not adjusted)
-  std::int64_t blocks_offset;  // into Problem's flat block-id list
-  std::int64_t data_offset;    // into Problem's flat data
-  std::int64_t weight_offset;  // into the flat covariance / whitening arrays (m*m each)
+  bool active = true;  // false: rejected (kept, reported, not adjusted)
 };
+
+class NormalEquations;
 
 class Problem {
  public:
@@ -115,6 +118,10 @@ class Problem {
   // ---- observations -------------------------------------------------------
   // `covariance` is the a priori covariance of the residual components
   // (m x m, symmetric positive definite, in the model's units squared).
+  // Both throw std::invalid_argument for an observation the problem cannot
+  // hold: more than kMaxObservationBlocks blocks, blocks or data that do not
+  // fit the model, more than one eliminated block, an unknown group, a
+  // covariance that is not positive definite.
   ObservationId add_observation(ModelId model, std::span<const BlockId> blocks,
                                 std::span<const double> data,
                                 const Eigen::Ref<const Eigen::MatrixXd>& covariance, GroupId group);
@@ -160,6 +167,17 @@ class Problem {
                 double* const* jacobians) const;
 
  private:
+  // Where an observation's block ids, data and m x m weights start in the
+  // flat arrays below; the assembly lays its own per-block data out like the
+  // block ids.
+  struct ObservationStorage {
+    std::int64_t blocks;
+    std::int64_t data;
+    std::int64_t weights;
+  };
+  friend class NormalEquations;
+  std::int64_t blocks_offset(ObservationId i) const { return observation_storage_[i].blocks; }
+
   void check_observation(const ObservationModel& m, std::span<const BlockId> blocks,
                          std::span<const double> data, GroupId group) const;
   ObservationId store_observation(ModelId model, std::span<const BlockId> blocks,
@@ -183,6 +201,7 @@ class Problem {
   std::vector<std::shared_ptr<const ObservationModel>> models_;
   // observations
   std::vector<ObservationRecord> observations_;
+  std::vector<ObservationStorage> observation_storage_;
   std::vector<BlockId> observation_block_ids_;
   std::vector<double> observation_data_;
   std::vector<double> covariance_;

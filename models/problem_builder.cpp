@@ -508,9 +508,9 @@ class Builder {
       rows.push_back({static_cast<int>(at - blocks.begin()), c});
       data.push_back(carried.values(i));
     }
-    if (blocks.size() > static_cast<std::size_t>(lsq::NormalTermTargets::kMaxBlocks))
+    if (blocks.size() > static_cast<std::size_t>(lsq::kMaxObservationBlocks))
       throw InputError(carried.where, "calibration ... weighted: the prior touches more than " +
-                                          std::to_string(lsq::NormalTermTargets::kMaxBlocks) +
+                                          std::to_string(lsq::kMaxObservationBlocks) +
                                           " parameter blocks (carry fewer cameras or mounts)");
     const Eigen::MatrixXd covariance = prior_covariance(kept);
     out_.calibration_group = problem.add_group(describe(ObservationKind::calibration).group);

@@ -35,8 +35,12 @@ int pair_index(int a, int c) {
 
 // Per-thread state of one assembly.
 struct NormalEquations::Scratch {
-  NormalTermTargets targets;
-  std::vector<double> F;  // E_a C^-1 of the current point, slot after slot
+  // The thread's reduced system: S's values, the right-hand side, the diagonal.
+  double* S = nullptr;
+  double* rhs = nullptr;
+  double* diag = nullptr;
+  NormalTermTargets targets;  // the current observation's destinations in them
+  std::vector<double> F;      // E_a C^-1 of the current point, slot after slot
 };
 
 NormalEquations::NormalEquations(const Problem& problem, bool eliminate_points, int threads)
@@ -154,7 +158,7 @@ void NormalEquations::locate_in_reduced_matrix(const Problem& problem) {
   const auto n_obs = problem.observation_count();
   const std::int64_t refs =
       n_obs == 0 ? 0
-                 : problem.observation(n_obs - 1).blocks_offset +
+                 : problem.blocks_offset(n_obs - 1) +
                        static_cast<std::int64_t>(problem.observation_blocks(n_obs - 1).size());
   obs_slot_.assign(refs, -1);
   const auto point_count = static_cast<std::int64_t>(points_.size());
@@ -182,7 +186,7 @@ void NormalEquations::locate_point(const Problem& problem, std::int64_t p) {
       if (r < 0) continue;
       const Slot* slot = std::lower_bound(
           slots, slots + n, r, [](const Slot& s, int value) { return s.reduced < value; });
-      obs_slot_[problem.observation(i).blocks_offset + j] = static_cast<int>(slot - slots);
+      obs_slot_[problem.blocks_offset(i) + j] = static_cast<int>(slot - slots);
     }
   }
 }
@@ -205,8 +209,8 @@ std::vector<bool> NormalEquations::global_blocks() const {
 }
 
 // The parts of an observation's targets that do not depend on its point.
-void NormalEquations::fill_targets(const Problem& problem, ObservationId i,
-                                   NormalTermTargets& t) const {
+void NormalEquations::fill_targets(const Problem& problem, ObservationId i, Scratch& s) const {
+  NormalTermTargets& t = s.targets;
   const ObservationRecord& record = problem.observation(i);
   const auto blocks = problem.observation_blocks(i);
   const auto data = problem.observation_data(i);
@@ -221,22 +225,24 @@ void NormalEquations::fill_targets(const Problem& problem, ObservationId i,
     t.reduced[k] = r;
     t.fixed[k] = block_has_fixed_[b] ? fixed_.data() + problem.offset(b) : nullptr;
     if (r < 0) continue;
-    t.rhs_start[k] = S_.block_start(r);
+    t.rhs[k] = s.rhs + S_.block_start(r);
+    t.diag[k] = s.diag + S_.block_start(r);
     t.S_stride[k] = S_.column_stride(r);
   }
 }
 
 bool NormalEquations::linearize_direct(const Problem& problem, ObservationId i, Scratch& s) const {
   if (!problem.observation(i).active) return true;
+  fill_targets(problem, i, s);
   NormalTermTargets& t = s.targets;
-  fill_targets(problem, i, t);
   const int nk = static_cast<int>(problem.observation_blocks(i).size());
-  constexpr int kMax = NormalTermTargets::kMaxBlocks;
+  constexpr int K = NormalTermTargets::K;
   for (int k = 0; k < nk; ++k)
     for (int l = k; l < nk; ++l)
       if (t.reduced[k] >= 0 && t.reduced[l] >= 0)
-        t.S_offset[k * kMax + l] = t.S_offset[l * kMax + k] = S_.block_offset(
-            std::min(t.reduced[k], t.reduced[l]), std::max(t.reduced[k], t.reduced[l]));
+        t.S_block[k * K + l] = t.S_block[l * K + k] =
+            s.S + S_.block_offset(std::min(t.reduced[k], t.reduced[l]),
+                                  std::max(t.reduced[k], t.reduced[l]));
   return problem.model(problem.observation(i).model).add_normal_terms(t);
 }
 
@@ -252,14 +258,14 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
   NormalTermTargets& t = s.targets;
   t.C = &C;
   t.b = &cache.b;
-  constexpr int kMax = NormalTermTargets::kMaxBlocks;
+  constexpr int K = NormalTermTargets::K;
   for (auto k = point_obs_begin_[p]; k < point_obs_begin_[p + 1]; ++k) {
     const ObservationId i = point_obs_[k];
     const ObservationRecord& record = problem.observation(i);
     if (!record.active) continue;
-    fill_targets(problem, i, t);
+    fill_targets(problem, i, s);
     const auto blocks = problem.observation_blocks(i);
-    const int* slot_of = obs_slot_.data() + record.blocks_offset;
+    const int* slot_of = obs_slot_.data() + problem.blocks_offset(i);
     const int nk = static_cast<int>(blocks.size());
     for (int a = 0; a < nk; ++a) {
       if (blocks[a] == point) t.point = a;
@@ -267,7 +273,8 @@ bool NormalEquations::linearize_point(const Problem& problem, int p, double lamb
       t.E[a] = E + slots[slot_of[a]].E_offset;
       for (int c = a; c < nk; ++c)
         if (slot_of[c] >= 0)
-          t.S_offset[a * kMax + c] = t.S_offset[c * kMax + a] =
+          t.S_block[a * K + c] = t.S_block[c * K + a] =
+              s.S +
               pairs[pair_index(std::min(slot_of[a], slot_of[c]), std::max(slot_of[a], slot_of[c]))];
     }
     if (!problem.model(record.model).add_normal_terms(t)) return false;
@@ -322,7 +329,6 @@ void NormalEquations::subtract_schur(int p, const double* E, const PointCache& c
   const auto E_size = E_begin_[p + 1] - E_begin_[p];
   if (static_cast<std::int64_t>(s.F.size()) < E_size) s.F.resize(E_size);
   double* F = s.F.data();
-  NormalTermTargets& t = s.targets;
   for (int a = 0; a < n; ++a) {
     const int ra = slots[a].reduced;
     const int na = S_.block_size(ra);
@@ -331,7 +337,7 @@ void NormalEquations::subtract_schur(int p, const double* E, const PointCache& c
       CouplingMap<Na> Fa(F + slots[a].E_offset, na, 3);
       Fa.noalias() =
           ConstCouplingMap<Na>(E + slots[a].E_offset, na, 3).lazyProduct(cache.C_inverse);
-      Eigen::Map<Eigen::Matrix<double, Na, 1>>(t.rhs + S_.block_start(ra), na).noalias() -=
+      Eigen::Map<Eigen::Matrix<double, Na, 1>>(s.rhs + S_.block_start(ra), na).noalias() -=
           Fa.lazyProduct(cache.b);
     });
   }
@@ -343,7 +349,7 @@ void NormalEquations::subtract_schur(int p, const double* E, const PointCache& c
     for (int a = 0; a <= c; ++a) {
       const int na = S_.block_size(slots[a].reduced);
       const double* Fa = F + slots[a].E_offset;
-      double* target = t.S + pairs[pair_index(a, c)];
+      double* target = s.S + pairs[pair_index(a, c)];
       with_size(na, [&](auto size_a) {
         with_size(nc, [&](auto size_c) {
           constexpr int Na = decltype(size_a)::value, Nc = decltype(size_c)::value;
@@ -374,9 +380,9 @@ bool NormalEquations::add_observation_terms(const Problem& problem, double lambd
     add_terms_in_parallel(problem, lambda, reduced_diag, ok, undetermined);
   } else {
     Scratch s;
-    s.targets.S = S_.values().data();
-    s.targets.rhs = rhs_.data();
-    s.targets.diag = reduced_diag.data();
+    s.S = S_.values().data();
+    s.rhs = rhs_.data();
+    s.diag = reduced_diag.data();
     for (const ObservationId i : direct_obs_)
       if (!linearize_direct(problem, i, s)) ok = false;
     for (int p = 0; p < static_cast<int>(points_.size()); ++p)
@@ -400,16 +406,16 @@ void NormalEquations::add_terms_in_parallel(const Problem& problem, double lambd
   {
     const int t = omp_get_thread_num();
     Scratch s;
-    s.targets.S = S_.values().data();
-    s.targets.rhs = rhs_.data();
-    s.targets.diag = reduced_diag.data();
+    s.S = S_.values().data();
+    s.rhs = rhs_.data();
+    s.diag = reduced_diag.data();
     if (t > 0) {
       S_buffers_[t - 1].assign(nnz, 0.0);
       rhs_buffers_[t - 1].assign(n_scalar, 0.0);
       diag_buffers_[t - 1].assign(n_scalar, 0.0);
-      s.targets.S = S_buffers_[t - 1].data();
-      s.targets.rhs = rhs_buffers_[t - 1].data();
-      s.targets.diag = diag_buffers_[t - 1].data();
+      s.S = S_buffers_[t - 1].data();
+      s.rhs = rhs_buffers_[t - 1].data();
+      s.diag = diag_buffers_[t - 1].data();
     }
 
 #pragma omp for schedule(static) nowait

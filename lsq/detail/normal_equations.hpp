@@ -30,7 +30,7 @@
 
 #include "alidade/base/huge_pages.hpp"
 #include "alidade/lsq/detail/block_sparse_matrix.hpp"
-#include "alidade/lsq/detail/normal_terms.hpp"
+#include "alidade/lsq/normal_terms.hpp"
 #include "alidade/lsq/problem.hpp"
 
 #include <Eigen/Core>
@@ -121,7 +121,7 @@ class NormalEquations {
                        std::vector<int>& undetermined);
   void add_reduced_diagonal_terms(const Problem& problem, double lambda,
                                   Eigen::VectorXd& reduced_diag);
-  void fill_targets(const Problem& problem, ObservationId i, NormalTermTargets& t) const;
+  void fill_targets(const Problem& problem, ObservationId i, Scratch& s) const;
   bool linearize_direct(const Problem& problem, ObservationId i, Scratch& s) const;
   bool linearize_point(const Problem& problem, int p, double lambda, Scratch& s, double* E,
                        PointCache& cache, Eigen::Vector3d& undamped_diagonal,

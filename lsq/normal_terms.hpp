@@ -11,14 +11,20 @@
 //     S_kl += A_k^T A_l,   rhs_k -= A_k^T e,   diag_k += column norms of A_k^2,
 //     C    += A_p^T A_p,   b     -= A_p^T e,   E_k    += A_k^T A_p.
 //
-// S blocks are column-major with a leading dimension (BlockSparseMatrix):
-// block (k, l) of the observation lands in S block (min(r_k, r_l), max(r_k, r_l))
-// of the reduced indices r, transposed when r_k > r_l; a block listed twice
-// gets both orders. E_k is n_k x 3 column-major.
+// Where the terms go is a view, NormalTermTargets: for each block of the
+// observation the destination of its terms, filled by the assembly. S_kl
+// goes to the column-major block S_block[k][l] with a leading dimension;
+// with the reduced order r of the blocks, block (k, l) is the matrix
+// block (min(r_k, r_l), max(r_k, r_l)), transposed when r_k > r_l, and a
+// block listed twice gets both orders. E_k is n_k x 3 column-major.
 //
-// add_fixed_size_terms() does this with Eigen fixed-size matrices for models
-// whose sizes are compile-time constants (SizedObservationModel), without
-// any heap allocation; add_dynamic_terms() is the same for run-time sizes.
+// This header is public because the fixed-size kernel is a template
+// instantiated with each model's sizes: SizedObservationModel
+// (observation_model.hpp) overrides ObservationModel::add_normal_terms with
+// it. A model calls none of it. add_fixed_size_terms() works with Eigen
+// fixed-size matrices and without any heap allocation; add_dynamic_terms()
+// is the same for run-time sizes.
+//
 // The block products go through add_product() below: loops with the sizes
 // as compile-time constants over pairs of rows in 2-wide vectors. (At these
 // sizes, a 9 x 2 times 2 x 9 say, Eigen's product heuristic picks its
@@ -42,29 +48,34 @@ namespace alidade::lsq {
 
 class ObservationModel;
 
-// Where one observation's terms go; filled by the assembly per observation.
-struct NormalTermTargets {
-  static constexpr int kMaxBlocks = 16;  // blocks per observation (Problem::evaluate's limit)
+// The most parameter blocks one observation may touch. Problem refuses an
+// observation with more (Problem::add_observation); the assembly and
+// Problem::evaluate hold this many blocks per observation.
+inline constexpr int kMaxObservationBlocks = 16;
 
-  const double* data = nullptr;  // the observation's constant data
-  const double* W = nullptr;     // m x m whitening, column-major
-  double scale = 1.0;            // 1 / sqrt(variance factor of the group)
-  // Per block of the observation, in the model's order:
-  std::array<const double*, kMaxBlocks> values{};       // current values
-  std::array<int, kMaxBlocks> reduced{};                // reduced index, or -1
-  std::array<const std::uint8_t*, kMaxBlocks> fixed{};  // per component 1 = fixed; null: none
-  std::array<std::int64_t, kMaxBlocks> rhs_start{};     // reduced: first scalar in rhs, diag
-  std::array<int, kMaxBlocks> S_stride{};               // reduced: leading dimension of its column
-  std::array<std::int64_t, kMaxBlocks * kMaxBlocks> S_offset{};  // [k * kMaxBlocks + l], symmetric
-  int point = -1;  // position of the eliminated block, or -1
-  // Reduced-system targets; S == nullptr: only the point terms.
-  double* S = nullptr;
-  double* rhs = nullptr;
-  double* diag = nullptr;
-  // Point targets (point >= 0).
+// Where one observation's terms go; filled by the assembly per observation.
+// Per block k of the observation, in the model's order (K = kMaxObservationBlocks):
+struct NormalTermTargets {
+  static constexpr int K = kMaxObservationBlocks;
+
+  const double* data = nullptr;                // the observation's constant data
+  const double* W = nullptr;                   // m x m whitening, column-major
+  double scale = 1.0;                          // 1 / sqrt(variance factor of the group)
+  std::array<const double*, K> values{};       // current values
+  std::array<int, K> reduced{};                // order in the reduced system, or -1: not in it
+  std::array<const std::uint8_t*, K> fixed{};  // per component 1 = fixed; null: none
+  int point = -1;                              // position of the eliminated block, or -1
+  // Reduced blocks: their right-hand side and diagonal (n_k entries each),
+  // S_kl at S_block[k * K + l] (both orders) with the leading dimension
+  // S_stride[l] when r_k <= r_l, else S_stride[k].
+  std::array<double*, K> rhs{};
+  std::array<double*, K> diag{};
+  std::array<double*, K * K> S_block{};
+  std::array<int, K> S_stride{};
+  // The eliminated block (point >= 0): C, b, and E_k of each reduced block k.
   Eigen::Matrix3d* C = nullptr;
   Eigen::Vector3d* b = nullptr;
-  std::array<double*, kMaxBlocks> E{};  // reduced k: E_k
+  std::array<double*, K> E{};
 };
 
 // Run-time sizes: evaluates the model and adds its terms. Returns false where
@@ -219,7 +230,7 @@ struct FixedSizeTerms {
       if (rl < 0 || l == t.point || jacobians[l] == nullptr) return;
       const double* Ak = A + offsets[k];
       const double* Al = A + offsets[l];
-      double* target = t.S + t.S_offset[k * NormalTermTargets::kMaxBlocks + l];
+      double* target = t.S_block[k * NormalTermTargets::K + l];
       if (rk <= rl) {
         add_block_product<Nk, Nl, M>(target, t.S_stride[l], Ak, Nk, Al, Nl);
         if (rk == rl) add_block_product<Nl, Nk, M>(target, t.S_stride[l], Al, Nl, Ak, Nk);
@@ -243,13 +254,10 @@ struct FixedSizeTerms {
       }
       return;
     }
-    if (t.S == nullptr) return;
-    Eigen::Map<Eigen::Matrix<double, Nk, 1>>(t.rhs + t.rhs_start[k]).noalias() -=
-        Ak.transpose().lazyProduct(e);
-    Eigen::Map<Eigen::Matrix<double, Nk, 1>>(t.diag + t.rhs_start[k]) +=
-        Ak.colwise().squaredNorm().transpose();
-    add_block_product<Nk, Nk, M>(t.S + t.S_offset[k * NormalTermTargets::kMaxBlocks + k],
-                                 t.S_stride[k], A + offsets[k], Nk, A + offsets[k], Nk);
+    Eigen::Map<Eigen::Matrix<double, Nk, 1>>(t.rhs[k]).noalias() -= Ak.transpose().lazyProduct(e);
+    Eigen::Map<Eigen::Matrix<double, Nk, 1>>(t.diag[k]) += Ak.colwise().squaredNorm().transpose();
+    add_block_product<Nk, Nk, M>(t.S_block[k * NormalTermTargets::K + k], t.S_stride[k],
+                                 A + offsets[k], Nk, A + offsets[k], Nk);
     (add_pair<k, l>(t, A, jacobians), ...);
   }
 
@@ -276,7 +284,7 @@ struct FixedSizeTerms {
 // signature of ObservationModel::evaluate.
 template <int M, int... N, class Evaluate>
 bool add_fixed_size_terms(const Evaluate& evaluate, const NormalTermTargets& t) {
-  static_assert(sizeof...(N) <= NormalTermTargets::kMaxBlocks);
+  static_assert(sizeof...(N) <= kMaxObservationBlocks);
   return detail::FixedSizeTerms<M, N...>::run(evaluate, t,
                                               std::make_integer_sequence<int, sizeof...(N)>{});
 }

@@ -2,7 +2,7 @@
 // the run-time-size terms of the same observation: with and without an
 // eliminated point, with reduced blocks in either order and with a fixed
 // component.
-#include "alidade/lsq/detail/normal_terms.hpp"
+#include "alidade/lsq/normal_terms.hpp"
 #include "alidade/lsq/detail/block_sparse_matrix.hpp"
 #include "lsq/pinhole_bundle.hpp"
 
@@ -56,24 +56,22 @@ Terms terms(bool fixed_size, std::vector<int> order, bool eliminate, bool fix_on
   t.scale = 0.8;
   t.values = {camera, point, focal};
   t.point = eliminate ? 1 : -1;
-  t.S = out.S.data();
-  t.rhs = out.rhs.data();
-  t.diag = out.diag.data();
   t.C = &out.C;
   t.b = &out.b;
-  constexpr int kMax = lsq::NormalTermTargets::kMaxBlocks;
+  constexpr int K = lsq::NormalTermTargets::K;
   int E_offset = 0;
   for (int k = 0; k < 3; ++k) {
     t.reduced[k] = order[k];
     if (order[k] < 0) continue;
-    t.rhs_start[k] = S.block_start(order[k]);
+    t.rhs[k] = out.rhs.data() + S.block_start(order[k]);
+    t.diag[k] = out.diag.data() + S.block_start(order[k]);
     t.S_stride[k] = S.column_stride(order[k]);
     t.E[k] = out.E.data() + E_offset;
     E_offset += 3 * block_size[k];
     for (int l = 0; l < 3; ++l)
       if (order[l] >= 0)
-        t.S_offset[k * kMax + l] =
-            S.block_offset(std::min(order[k], order[l]), std::max(order[k], order[l]));
+        t.S_block[k * K + l] = out.S.data() + S.block_offset(std::min(order[k], order[l]),
+                                                             std::max(order[k], order[l]));
   }
   if (fix_one) t.fixed[0] = camera_fixed;
   const bool ok = fixed_size ? model.add_normal_terms(t) : lsq::add_dynamic_terms(model, t);

@@ -1,5 +1,5 @@
 // Normal-equation terms of one observation with run-time sizes; see normal_terms.hpp.
-#include "alidade/lsq/detail/normal_terms.hpp"
+#include "alidade/lsq/normal_terms.hpp"
 
 #include "alidade/lsq/observation_model.hpp"
 
@@ -27,7 +27,7 @@ bool add_dynamic_terms(const ObservationModel& model, const NormalTermTargets& t
   for (int k = 0; k < K; ++k) offset[k + 1] = offset[k] + m * sizes[k];
   if (static_cast<int>(residual.size()) < m) residual.resize(m), whitened.resize(m);
   if (static_cast<int>(raw.size()) < offset[K]) raw.resize(offset[K]), weighted.resize(offset[K]);
-  double* jacobians[NormalTermTargets::kMaxBlocks];
+  double* jacobians[kMaxObservationBlocks];
   for (int k = 0; k < K; ++k)
     jacobians[k] = (t.reduced[k] >= 0 || k == t.point) ? raw.data() + offset[k] : nullptr;
   if (!model.evaluate(t.data, t.values.data(), residual.data(), jacobians)) return false;
@@ -59,20 +59,17 @@ bool add_dynamic_terms(const ObservationModel& model, const NormalTermTargets& t
       }
       continue;
     }
-    if (t.S == nullptr) continue;
     const int rk = t.reduced[k];
-    Eigen::Map<Eigen::VectorXd>(t.rhs + t.rhs_start[k], sizes[k]).noalias() -=
-        Ak.transpose().lazyProduct(e);
-    Eigen::Map<Eigen::VectorXd>(t.diag + t.rhs_start[k], sizes[k]) +=
-        Ak.colwise().squaredNorm().transpose();
-    Block(t.S + t.S_offset[k * NormalTermTargets::kMaxBlocks + k], sizes[k], sizes[k],
+    Eigen::Map<Eigen::VectorXd>(t.rhs[k], sizes[k]).noalias() -= Ak.transpose().lazyProduct(e);
+    Eigen::Map<Eigen::VectorXd>(t.diag[k], sizes[k]) += Ak.colwise().squaredNorm().transpose();
+    Block(t.S_block[k * NormalTermTargets::K + k], sizes[k], sizes[k],
           Eigen::OuterStride<>(t.S_stride[k]))
         .noalias() += Ak.transpose().lazyProduct(Ak);
     for (int l = k + 1; l < K; ++l) {
       const int rl = t.reduced[l];
       if (rl < 0 || l == t.point) continue;
       const RowMajorMap Al(jacobians[l], m, sizes[l]);
-      double* target = t.S + t.S_offset[k * NormalTermTargets::kMaxBlocks + l];
+      double* target = t.S_block[k * NormalTermTargets::K + l];
       if (rk <= rl) {
         Block S_kl(target, sizes[k], sizes[l], Eigen::OuterStride<>(t.S_stride[l]));
         S_kl.noalias() += Ak.transpose().lazyProduct(Al);
