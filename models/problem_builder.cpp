@@ -251,9 +251,11 @@ class Builder {
     const auto gps = static_cast<std::int64_t>(block_.gps.size());
     const auto imu = static_cast<std::int64_t>(block_.imu.size());
     const std::int64_t count = images + gps + imu + controls;
-    out_.problem.reserve_observations(count, 3 * images + 6 * gps + 4 * imu + controls,
-                                      2 * images + 7 * gps + 7 * imu + 3 * controls,
-                                      4 * images + 9 * (gps + imu + controls));
+    out_.problem.reserve_observations(
+        count, 3 * images + 6 * gps + 4 * imu + controls,
+        ImageObservationData::kSize * images + GpsObservationData::kSize * gps +
+            ImuObservationData::kSize * imu + ControlObservationData::kSize * controls,
+        4 * images + 9 * (gps + imu + controls));
     out_.source.reserve(static_cast<std::size_t>(count) + 1);  // + the calibration prior
   }
 
@@ -279,11 +281,11 @@ class Builder {
       if (point < 0) continue;  // check point: intersected after the adjustment
       const int camera = block_.mounts[block_.photos[image.photo].mount].camera;
       const lsq::BlockId blocks[3] = {out_.photo[image.photo], point, out_.camera[camera]};
-      const double data[2] = {image.xy_m.x(), image.xy_m.y()};
+      const ImageObservationData data{.xy_m = image.xy_m};
       const double sigmas[2] = {or_default(image.sigma_m.x(), block_.sigmas.image_m.x()),
                                 or_default(image.sigma_m.y(), block_.sigmas.image_m.y())};
       out_.image_observation[i] = problem.add_observation_sigmas(
-          model_of_camera[camera], blocks, data, sigmas, out_.image_group[camera]);
+          model_of_camera[camera], blocks, data.to_array(), sigmas, out_.image_group[camera]);
       record(ObservationKind::image, static_cast<int>(i));
     }
   }
@@ -359,13 +361,11 @@ class Builder {
                                       out_.gps_velocity[s],
                                       out_.datum,
                                       out_.sync[photo.mount]};
-      const Eigen::Vector3d v = velocity(obs.photo);
-      const Eigen::Vector3d antenna = reference_position(obs.photo);
-      const double data[7] = {
-          antenna.x(), antenna.y(), antenna.z(), photo.t_s - reference_time(scope, photo),
-          v.x(),       v.y(),       v.z()};
+      const GpsObservationData data{.antenna_m = reference_position(obs.photo),
+                                    .elapsed_s = photo.t_s - reference_time(scope, photo),
+                                    .velocity_m_s = velocity(obs.photo)};
       out_.gps_observation[g] = problem.add_observation(
-          found->second, blocks, data,
+          found->second, blocks, data.to_array(),
           a_priori_covariance(obs.covariance_m2, obs.sigma_m, block_.sigmas.gps_m, obs.observed),
           out_.gps_group);
       record(ObservationKind::gps, static_cast<int>(g));
@@ -389,13 +389,11 @@ class Builder {
       const int s = scope_index(scope, photo, obs.where);
       const lsq::BlockId blocks[4] = {out_.photo[obs.photo], out_.boresight[photo.mount],
                                       out_.imu_offset[s], out_.imu_rate[s]};
-      const Eigen::Vector3d p_ref = reference_position(obs.photo);
-      const double data[7] = {obs.rph_rad.x(), obs.rph_rad.y(),
-                              obs.rph_rad.z(), photo.t_s - reference_time(scope, photo),
-                              p_ref.x(),       p_ref.y(),
-                              p_ref.z()};
+      const ImuObservationData data{.rph_rad = obs.rph_rad,
+                                    .elapsed_s = photo.t_s - reference_time(scope, photo),
+                                    .reference_m = reference_position(obs.photo)};
       out_.imu_observation[k] =
-          problem.add_observation(found->second, blocks, data,
+          problem.add_observation(found->second, blocks, data.to_array(),
                                   a_priori_covariance(obs.covariance_rad2, obs.sigma_rad,
                                                       block_.sigmas.imu_rad, obs.observed),
                                   out_.imu_group);
@@ -420,9 +418,9 @@ class Builder {
                              problem.add_model(std::make_shared<ControlObservationModel>(observed)))
                     .first;
       const lsq::BlockId blocks[1] = {out_.point[p]};
-      const double data[3] = {point.given.x(), point.given.y(), point.given.z()};
+      const ControlObservationData data{.given_m = point.given};
       out_.control_observation[p] =
-          problem.add_observation(found->second, blocks, data,
+          problem.add_observation(found->second, blocks, data.to_array(),
                                   a_priori_covariance(point.covariance_m2, point.sigma_m,
                                                       block_.sigmas.control_m, observed),
                                   out_.control_group);

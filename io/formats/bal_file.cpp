@@ -186,8 +186,8 @@ lsq::Problem make_bal_problem(const BalProblem& bal) {
   const double sigmas[] = {1.0, 1.0};
   for (const BalObservation& o : bal.observations) {
     const lsq::BlockId blocks[] = {cameras[o.camera], points[o.point]};
-    const double data[] = {o.x, o.y};
-    problem.add_observation_sigmas(model, blocks, data, sigmas, group);
+    const models::BalObservationData data{.xy_px = Eigen::Vector2d(o.x, o.y)};
+    problem.add_observation_sigmas(model, blocks, data.to_array(), sigmas, group);
   }
   hold_datum(bal, cameras, problem);
   return problem;

@@ -79,7 +79,7 @@ const CameraRotation& camera_rotation(const double* w) {
 
 bool BalCameraObservationModel::evaluate(const double* data, const double* const* blocks,
                                          double* residual, double* const* jacobians) const {
-  const Eigen::Map<const Eigen::Vector2d> observed(data);
+  const Eigen::Map<const Eigen::Vector2d> observed(data + BalObservationData::kPixelOffset);
   const Eigen::Map<const Eigen::Vector3d> w(blocks[0]);
   const Eigen::Map<const Eigen::Vector3d> t(blocks[0] + 3);
   const double f = blocks[0][6], k1 = blocks[0][7], k2 = blocks[0][8];

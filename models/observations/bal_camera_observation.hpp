@@ -21,7 +21,7 @@
 //
 // Blocks: 0 camera (w 3 rad, t 3, f pixels, k1, k2), the BAL order;
 //         1 point (X 3).
-// Data (2): measured pixel x, y.
+// Data (2, BalObservationData): measured pixel x, y.
 // evaluate() returns false only where the model is undefined: P_z = 0 or a
 // non-finite result. As in the BAL reference, a point behind the camera
 // (P_z > 0) is not rejected.
@@ -31,7 +31,25 @@
 
 #include <Eigen/Core>
 
+#include <array>
+
 namespace alidade::models {
+
+// The data of one BAL observation: the offsets the model reads it at and its
+// size, the values by name, and the array the BAL reader passes.
+struct BalObservationData {
+  static constexpr int kPixelOffset = 0;  // measured x, y (2)
+  static constexpr int kSize = kPixelOffset + 2;
+
+  Eigen::Vector2d xy_px;  // measured pixel, origin at the image centre
+
+  std::array<double, kSize> to_array() const {
+    std::array<double, kSize> data;
+    data[kPixelOffset + 0] = xy_px.x();
+    data[kPixelOffset + 1] = xy_px.y();
+    return data;
+  }
+};
 
 // R(w) and, when `right_jacobian` is not null, J(w).
 Eigen::Matrix3d angle_axis_matrix(const Eigen::Vector3d& w, Eigen::Matrix3d* right_jacobian);
@@ -42,5 +60,7 @@ class BalCameraObservationModel final : public lsq::SizedObservationModel<2, 2, 
   bool evaluate(const double* data, const double* const* blocks, double* residual,
                 double* const* jacobians) const override;
 };
+
+static_assert(BalObservationData::kSize == BalCameraObservationModel::kDataSize);
 
 }  // namespace alidade::models

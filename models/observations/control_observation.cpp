@@ -17,7 +17,7 @@ int count(const std::array<bool, 3>& observed) {
 }  // namespace
 
 ControlObservationModel::ControlObservationModel(std::array<bool, 3> observed)
-    : lsq::DynamicObservationModel(count(observed), {3}, 3), observed_(observed) {
+    : lsq::DynamicObservationModel(count(observed), {3}, kDataSize), observed_(observed) {
   assert(count(observed) > 0);
 }
 
@@ -27,7 +27,7 @@ bool ControlObservationModel::evaluate(const double* data, const double* const* 
   int row = 0;
   for (int axis = 0; axis < 3; ++axis) {
     if (!observed_[axis]) continue;
-    residual[row] = blocks[0][axis] - data[axis];
+    residual[row] = blocks[0][axis] - data[ControlObservationData::kGivenOffset + axis];
     if (want_jacobian)
       for (int c = 0; c < 3; ++c) jacobians[0][row * 3 + c] = c == axis ? 1.0 : 0.0;
     ++row;

@@ -27,9 +27,9 @@ int count(const std::array<bool, 3>& observed) {
 // The residual and Jacobians of all three components (the header's formula).
 bool evaluate_full(const Frame& frame, const double* data, const double* const* blocks,
                    double* residual, double* const* jacobians) {
-  const Eigen::Map<const Eigen::Vector3d> observed_m(data);
-  const double dt_s = data[3];
-  const Eigen::Map<const Eigen::Vector3d> velocity_m_s(data + 4);
+  const Eigen::Map<const Eigen::Vector3d> observed_m(data + GpsObservationData::kAntennaOffset);
+  const double dt_s = data[GpsObservationData::kElapsedOffset];
+  const Eigen::Map<const Eigen::Vector3d> velocity_m_s(data + GpsObservationData::kVelocityOffset);
   const Eigen::Map<const Eigen::Vector3d> x0_m(blocks[0]);
   const Eigen::Map<const Eigen::Vector3d> opk_rad(blocks[0] + 3);
   const Eigen::Map<const Eigen::Vector3d> lever_m_camera(blocks[1]);

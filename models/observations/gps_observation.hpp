@@ -27,10 +27,11 @@
 //         3 GPS drift velocity V (m/s, frame axes); 4 datum transfer
 //         (X_DT, Y_DT, Z_DT m, mu_DT, rx, ry, rz rad); 5 sync dt (s).
 // Parameters not estimated are fixed blocks held at zero by the engine.
-// Data (7): antenna position (3, m, frame coordinates: the observed
-//           components, and for unobserved ones an approximation, read only
-//           by the utm scale mu), t - t0 (s), antenna velocity v (3, m/s,
-//           frame axes; unobserved components not read).
+// Data (7, GpsObservationData): antenna position (3, m, frame coordinates:
+//           the observed components, and for unobserved ones an
+//           approximation, read only by the utm scale mu), t - t0 (s),
+//           antenna velocity v (3, m/s, frame axes; unobserved components
+//           not read).
 //
 // The residual size M (1, 2 or 3 observed components) is a compile-time
 // constant, so every mask takes the engine's fixed-size normal-term path;
@@ -41,12 +42,37 @@
 #include "alidade/lsq/observation_model.hpp"
 #include "alidade/models/block.hpp"
 
+#include <Eigen/Core>
+
 #include <array>
 #include <memory>
 #include <span>
 #include <vector>
 
 namespace alidade::models {
+
+// The data of one GPS observation: the offsets the model reads it at and its
+// size, the values by name, and the array the problem builder passes.
+struct GpsObservationData {
+  static constexpr int kAntennaOffset = 0;                    // antenna position (3)
+  static constexpr int kElapsedOffset = kAntennaOffset + 3;   // t - t0 (1)
+  static constexpr int kVelocityOffset = kElapsedOffset + 1;  // antenna velocity (3)
+  static constexpr int kSize = kVelocityOffset + 3;
+
+  Eigen::Vector3d antenna_m;     // frame coordinates; approximate where not observed
+  double elapsed_s = 0;          // t - t0, the exposure since the drift's reference time
+  Eigen::Vector3d velocity_m_s;  // antenna velocity, frame axes
+
+  std::array<double, kSize> to_array() const {
+    std::array<double, kSize> data;
+    for (int c = 0; c < 3; ++c) {
+      data[kAntennaOffset + c] = antenna_m[c];
+      data[kVelocityOffset + c] = velocity_m_s[c];
+    }
+    data[kElapsedOffset] = elapsed_s;
+    return data;
+  }
+};
 
 // M observed components, selected by `observed` (M of them true).
 template <int M>
@@ -70,6 +96,10 @@ extern template class GpsObservationModelOf<3>;
 
 // All three components observed.
 using GpsObservationModel = GpsObservationModelOf<3>;
+
+static_assert(GpsObservationData::kSize == GpsObservationModelOf<1>::kDataSize);
+static_assert(GpsObservationData::kSize == GpsObservationModelOf<2>::kDataSize);
+static_assert(GpsObservationData::kSize == GpsObservationModelOf<3>::kDataSize);
 
 // The model of the observed components `observed` (at least one).
 std::shared_ptr<lsq::ObservationModel> make_gps_observation_model(const Frame& frame,

@@ -13,7 +13,7 @@ bool ImageObservationModel<Calibration>::evaluate(const double* data, const doub
                                                   double* residual,
                                                   double* const* jacobians) const {
   using Base = lsq::SizedObservationModel<2, 2, 6, 3, Calibration::kSize>;
-  const Eigen::Map<const Eigen::Vector2d> xy_m(data);
+  const Eigen::Map<const Eigen::Vector2d> xy_m(data + ImageObservationData::kXyOffset);
   const Eigen::Map<const Eigen::Vector3d> x0_m(blocks[0]);
   const Eigen::Map<const Eigen::Vector3d> p_m(blocks[1]);
   const Eigen::Map<const typename Calibration::Block> calibration(blocks[2]);

@@ -25,7 +25,7 @@
 //         omega, phi, kappa rad); 1 point (X, Y, Z m in frame axes);
 //         2 camera calibration: Brown 8 (c, x0, y0, k1, k2, k3, p1, p2) or
 //         Ebner 15 (c, x0, y0, b1..b12), see camera.hpp.
-// Data (2): measured x, y (m).
+// Data (2): measured x, y (m), laid out as ImageObservationData.
 // evaluate() returns false when u_z >= 0 (the point is not in front of the camera).
 #pragma once
 
@@ -33,7 +33,27 @@
 #include "alidade/models/block.hpp"
 #include "alidade/models/geometry/camera.hpp"
 
+#include <Eigen/Core>
+
+#include <array>
+
 namespace alidade::models {
+
+// The data of one image observation: the offsets the model reads it at and
+// its size, the values by name, and the array the problem builder passes.
+struct ImageObservationData {
+  static constexpr int kXyOffset = 0;  // measured x, y (2)
+  static constexpr int kSize = kXyOffset + 2;
+
+  Eigen::Vector2d xy_m;  // measured image coordinates (m)
+
+  std::array<double, kSize> to_array() const {
+    std::array<double, kSize> data;
+    data[kXyOffset + 0] = xy_m.x();
+    data[kXyOffset + 1] = xy_m.y();
+    return data;
+  }
+};
 
 template <class Calibration>
 class ImageObservationModel final
@@ -53,5 +73,8 @@ class ImageObservationModel final
 
 extern template class ImageObservationModel<BrownCalibration>;
 extern template class ImageObservationModel<EbnerCalibration>;
+
+static_assert(ImageObservationData::kSize == ImageObservationModel<BrownCalibration>::kDataSize);
+static_assert(ImageObservationData::kSize == ImageObservationModel<EbnerCalibration>::kDataSize);
 
 }  // namespace alidade::models

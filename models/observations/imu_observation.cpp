@@ -29,7 +29,7 @@ Eigen::Matrix<double, 9, 1> row_major(const Eigen::Matrix3d& m) {
 }  // namespace
 
 ImuObservationModel::ImuObservationModel(const Frame& frame, std::array<bool, 3> observed)
-    : lsq::DynamicObservationModel(count(observed), {6, 3, 3, 3}, 7),
+    : lsq::DynamicObservationModel(count(observed), {6, 3, 3, 3}, kDataSize),
       frame_(frame),
       observed_(observed) {
   assert(count(observed) > 0);
@@ -37,9 +37,9 @@ ImuObservationModel::ImuObservationModel(const Frame& frame, std::array<bool, 3>
 
 bool ImuObservationModel::evaluate(const double* data, const double* const* blocks,
                                    double* residual, double* const* jacobians) const {
-  const Eigen::Map<const Eigen::Vector3d> observed_rad(data);
-  const double dt_s = data[3];
-  const Eigen::Map<const Eigen::Vector3d> reference_m(data + 4);
+  const Eigen::Map<const Eigen::Vector3d> observed_rad(data + ImuObservationData::kAnglesOffset);
+  const double dt_s = data[ImuObservationData::kElapsedOffset];
+  const Eigen::Map<const Eigen::Vector3d> reference_m(data + ImuObservationData::kReferenceOffset);
   const Eigen::Map<const Eigen::Vector3d> opk_rad(blocks[0] + 3);
   const Eigen::Map<const Eigen::Vector3d> boresight_rad(blocks[1]);
   const Eigen::Map<const Eigen::Vector3d> offset_rad(blocks[2]);

@@ -22,8 +22,9 @@
 // Blocks: 0 photo EO (6: X0, Y0, Z0, omega, phi, kappa; the position columns
 //         are zero); 1 boresight (omega, phi, kappa rad, camera -> IMU);
 //         2 IMU offset (DR0, DP0, DH0 rad); 3 IMU drift rate (DR1, DP1, DH1 rad/s).
-// Data (7): observed roll, pitch, heading (rad; unobserved ones are not read),
-//           t - t0 (s), p_ref (3, m, frame coordinates).
+// Data (7, ImuObservationData): observed roll, pitch, heading (rad;
+//           unobserved ones are not read), t - t0 (s), p_ref (3, m, frame
+//           coordinates).
 // The mask given to the constructor selects the observed angles; the residual
 // holds them in the order roll, pitch, heading.
 #pragma once
@@ -31,12 +32,39 @@
 #include "alidade/lsq/observation_model.hpp"
 #include "alidade/models/block.hpp"
 
+#include <Eigen/Core>
+
 #include <array>
 
 namespace alidade::models {
 
+// The data of one IMU observation: the offsets the model reads it at and its
+// size, the values by name, and the array the problem builder passes.
+struct ImuObservationData {
+  static constexpr int kAnglesOffset = 0;                      // roll, pitch, heading (3)
+  static constexpr int kElapsedOffset = kAnglesOffset + 3;     // t - t0 (1)
+  static constexpr int kReferenceOffset = kElapsedOffset + 1;  // p_ref (3)
+  static constexpr int kSize = kReferenceOffset + 3;
+
+  Eigen::Vector3d rph_rad;      // observed roll, pitch, heading
+  double elapsed_s = 0;         // t - t0, the exposure since the drift's reference time
+  Eigen::Vector3d reference_m;  // p_ref, frame coordinates
+
+  std::array<double, kSize> to_array() const {
+    std::array<double, kSize> data;
+    for (int c = 0; c < 3; ++c) {
+      data[kAnglesOffset + c] = rph_rad[c];
+      data[kReferenceOffset + c] = reference_m[c];
+    }
+    data[kElapsedOffset] = elapsed_s;
+    return data;
+  }
+};
+
 class ImuObservationModel final : public lsq::DynamicObservationModel {
  public:
+  static constexpr int kDataSize = ImuObservationData::kSize;
+
   ImuObservationModel(const Frame& frame, std::array<bool, 3> observed);
 
   std::string kind() const override { return "imu"; }

@@ -58,8 +58,8 @@ std::optional<CollinearityResidual> BlockCollinearity::residual(
   CollinearityResidual out;
   const double* blocks[3] = {eo.data(), point_m.data(), calibration_[c].data()};
   double* jacobians[3] = {out.d_eo.data(), out.d_point.data(), nullptr};
-  if (!model_[c]->evaluate(block_.images[image].xy_m.data(), blocks, out.residual_m.data(),
-                           jacobians))
+  const models::ImageObservationData data{.xy_m = block_.images[image].xy_m};
+  if (!model_[c]->evaluate(data.to_array().data(), blocks, out.residual_m.data(), jacobians))
     return std::nullopt;
   return out;
 }

@@ -35,15 +35,16 @@ Eigen::Vector3d attitude_rad(const models::Block& block, const models::Mount& mo
   std::copy(opk.data(), opk.data() + 3, eo.begin() + 3);
 
   const models::ImuObservationModel model(block.frame, {true, true, true});
-  const double data[7] = {imu.rph_rad.x(), imu.rph_rad.y(), imu.rph_rad.z(), 0,
-                          gps_m.x(),       gps_m.y(),       gps_m.z()};
+  const std::array<double, models::ImuObservationData::kSize> data =
+      models::ImuObservationData{.rph_rad = imu.rph_rad, .elapsed_s = 0, .reference_m = gps_m}
+          .to_array();
   const double zero[3] = {0, 0, 0};
   const double* blocks[4] = {eo.data(), mount.boresight_rad.data(), zero, zero};
   Eigen::Vector3d residual;
   Eigen::Matrix<double, 3, 6, Eigen::RowMajor> d_eo;
   double* jacobians[4] = {d_eo.data(), nullptr, nullptr, nullptr};
   for (int step = 0; step < kAttitudeMaxSteps; ++step) {
-    if (!model.evaluate(data, blocks, residual.data(), jacobians)) break;
+    if (!model.evaluate(data.data(), blocks, residual.data(), jacobians)) break;
     const Eigen::Vector3d correction = -d_eo.rightCols<3>().partialPivLu().solve(residual);
     for (int i = 0; i < 3; ++i) eo[3 + i] += correction(i);
     if (correction.norm() < kAttitudeStep_rad) break;
@@ -56,8 +57,10 @@ Eigen::Vector3d position_m(const models::Block& block, const models::Mount& moun
                            const models::GpsObservation& gps, const Eigen::Vector3d& opk_rad,
                            const Eigen::Vector3d& velocity_m_s) {
   const models::GpsObservationModel model(block.frame);
-  const double data[7] = {gps.position_m.x(), gps.position_m.y(), gps.position_m.z(), 0,
-                          velocity_m_s.x(),   velocity_m_s.y(),   velocity_m_s.z()};
+  const std::array<double, models::GpsObservationData::kSize> data =
+      models::GpsObservationData{
+          .antenna_m = gps.position_m, .elapsed_s = 0, .velocity_m_s = velocity_m_s}
+          .to_array();
   ExteriorOrientation eo{gps.position_m.x(), gps.position_m.y(), gps.position_m.z(),
                          opk_rad.x(),        opk_rad.y(),        opk_rad.z()};
   const double zero[7] = {0, 0, 0, 0, 0, 0, 0};
@@ -65,7 +68,7 @@ Eigen::Vector3d position_m(const models::Block& block, const models::Mount& moun
                              &mount.sync_s};
   Eigen::Vector3d residual;
   for (int step = 0; step < kPositionSteps; ++step) {
-    model.evaluate(data, blocks, residual.data(), nullptr);
+    model.evaluate(data.data(), blocks, residual.data(), nullptr);
     for (int i = 0; i < 3; ++i) eo[i] -= residual(i);
   }
   return {eo[0], eo[1], eo[2]};

@@ -2,6 +2,7 @@
 #include "alidade/models/photogrammetry/image_problem.hpp"
 
 #include "alidade/lsq/adjustment.hpp"
+#include "alidade/models/observations/image_observation.hpp"
 
 #include <memory>
 #include <string>
@@ -67,9 +68,9 @@ lsq::BlockId ImageProblem::camera_block(int camera) {
 void ImageProblem::add_image(int image, lsq::BlockId photo, lsq::BlockId point) {
   const int camera = collinearity_.camera(image);
   const lsq::BlockId blocks[3] = {photo, point, camera_block(camera)};
-  const Eigen::Vector2d& xy_m = collinearity_.block().images[image].xy_m;
+  const models::ImageObservationData data{.xy_m = collinearity_.block().images[image].xy_m};
   const Eigen::Vector2d sigma_m = collinearity_.sigma_m(image);
-  problem_.add_observation_sigmas(model_of_camera_[camera], blocks, {xy_m.data(), 2},
+  problem_.add_observation_sigmas(model_of_camera_[camera], blocks, data.to_array(),
                                   {sigma_m.data(), 2}, group_);
 }
 

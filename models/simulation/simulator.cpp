@@ -60,7 +60,8 @@ bool predict_image(const lsq::ObservationModel& model, const std::array<double, 
   xy_m.setZero();
   for (int iteration = 0; iteration < 50; ++iteration) {
     Eigen::Vector2d residual;
-    if (!model.evaluate(xy_m.data(), blocks, residual.data(), nullptr)) return false;
+    const ImageObservationData data{.xy_m = xy_m};
+    if (!model.evaluate(data.to_array().data(), blocks, residual.data(), nullptr)) return false;
     if (residual.norm() < 1e-14) return true;
     xy_m += residual;
   }
@@ -343,23 +344,19 @@ void observe_gps(const SimulationSpec& spec, const std::vector<PhotoGeometry>& p
     const double* blocks[6] = {truth.photo_eo[i].data(),    spec.lever_m_camera.data(),
                                truth.gps_shift_m[s].data(), truth.gps_velocity_m_s[s].data(),
                                spec.datum.data(),           sync_block};
-    const Eigen::Vector3d& v = *photo.velocity_m_s;
-    double data[7] = {truth.photo_eo[i][0],
-                      truth.photo_eo[i][1],
-                      truth.photo_eo[i][2],
-                      clock.elapsed_s(spec.gps_drift_scope, photo),
-                      v.x(),
-                      v.y(),
-                      v.z()};
+    GpsObservationData data{.antenna_m = Eigen::Vector3d(truth.photo_eo[i][0], truth.photo_eo[i][1],
+                                                         truth.photo_eo[i][2]),
+                            .elapsed_s = clock.elapsed_s(spec.gps_drift_scope, photo),
+                            .velocity_m_s = *photo.velocity_m_s};
     for (int pass = 0; pass < 3; ++pass) {
-      double residual[3];
-      gps_model.evaluate(data, blocks, residual, nullptr);
-      for (int c = 0; c < 3; ++c) data[c] += residual[c];
+      Eigen::Vector3d residual;
+      gps_model.evaluate(data.to_array().data(), blocks, residual.data(), nullptr);
+      data.antenna_m += residual;
     }
     GpsObservation gps;
     gps.photo = static_cast<int>(i);
-    gps.position_m = Eigen::Vector3d(data[0], data[1], data[2]) +
-                     photos[i].frame_wrt_enu * gps_noise.normal3(noise * spec.gps_sigma_m);
+    gps.position_m =
+        data.antenna_m + photos[i].frame_wrt_enu * gps_noise.normal3(noise * spec.gps_sigma_m);
     out.block.gps.push_back(gps);
   }
 }
@@ -381,10 +378,11 @@ void observe_imu(const SimulationSpec& spec, const DriftClock& clock, SimulatedB
     const Eigen::Vector3d p_ref =
         spec.with_gps ? block.gps[i].position_m
                       : Eigen::Vector3d((*photo.eo)[0], (*photo.eo)[1], (*photo.eo)[2]);
-    const double data[7] = {
-        0, 0, 0, clock.elapsed_s(spec.imu_drift_scope, photo), p_ref.x(), p_ref.y(), p_ref.z()};
+    const ImuObservationData data{.rph_rad = Eigen::Vector3d::Zero(),
+                                  .elapsed_s = clock.elapsed_s(spec.imu_drift_scope, photo),
+                                  .reference_m = p_ref};
     Eigen::Vector3d rph;
-    imu_model.evaluate(data, blocks, rph.data(), nullptr);
+    imu_model.evaluate(data.to_array().data(), blocks, rph.data(), nullptr);
     const Eigen::Vector3d e = imu_noise.normal3(noise * spec.imu_sigma_rad);
     ImuObservation imu;
     imu.photo = static_cast<int>(i);
