@@ -30,18 +30,12 @@ const models::ObservationKindInfo* kind_named(const std::string& word) {
   return nullptr;
 }
 
-// The IDs that name an observation of the kind: photo and point for a ray,
-// the point for a control observation, none for the calibration prior (one
-// per block), the photo for the others.
-std::size_t id_count(const models::ObservationKindInfo& kind) {
-  if (kind.ray) return 2;
-  return std::string(kind.name) == "calibration" ? 0 : 1;
-}
-
-// `image PHOTO POINT`, `gps PHOTO`, `imu PHOTO`, `control POINT`, `calibration`.
+// `KIND IDS`: the kind, then the IDs that name one of its observations
+// (ObservationKindInfo::named_by_photo, named_by_point): `image PHOTO POINT`,
+// `gps PHOTO`, `imu PHOTO`, `control POINT`, `calibration`.
 models::ObservationKey observation_key(const std::vector<std::string>& words) {
   const models::ObservationKindInfo& kind = *kind_named(words[0]);
-  const std::size_t ids = id_count(kind);
+  const std::size_t ids = std::size_t{kind.named_by_photo} + std::size_t{kind.named_by_point};
   if (words.size() != ids + 1)
     throw models::InputError({},
                              fmt::format("a {} observation is named by {}", words[0],
@@ -49,10 +43,9 @@ models::ObservationKey observation_key(const std::vector<std::string>& words) {
                                          : ids == 0 ? "its kind alone (no ID)"
                                                     : "one ID"),
                              fmt::format("{}", fmt::join(words, " ")));
-  if (ids == 2) return {words[0], words[1], words[2]};
-  if (ids == 0) return {words[0], "", ""};
-  const bool has_photo = std::string(kind.name) != "control";
-  return {words[0], has_photo ? words[1] : "", has_photo ? "" : words[1]};
+  const std::string photo = kind.named_by_photo ? words[1] : "";
+  const std::string point = kind.named_by_point ? words[ids] : "";
+  return {words[0], photo, point};
 }
 
 std::string key_text(const models::ObservationKey& key) {

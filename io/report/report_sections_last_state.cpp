@@ -74,8 +74,11 @@ struct PhotoSums {
 
 void write_photos(const models::AdjustmentResult& r, std::ostream& out) {
   std::map<std::string, PhotoSums> photos;
+  const models::NaturalUnit* ray_unit = nullptr;  // of the image coordinates
   for (const auto& o : r.observations) {
-    if (!models::describe(o.kind).ray || o.rejected || o.photo.empty()) continue;
+    const models::ObservationKindInfo& kind = models::describe(o.kind);
+    if (!kind.ray || o.rejected || o.photo.empty()) continue;
+    ray_unit = &kind.unit;
     PhotoSums& p = photos[o.photo];
     ++p.rays;
     for (std::size_t c = 0; c < o.residual.size(); ++c) {
@@ -88,7 +91,7 @@ void write_photos(const models::AdjustmentResult& r, std::ostream& out) {
   std::sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) {
     return a.second.normalised.rms() > b.second.normalised.rms();
   });
-  const models::NaturalUnit& unit = models::describe(models::ObservationKind::image).unit;
+  const models::NaturalUnit& unit = *ray_unit;
   out << fmt::format("\nImage residuals per photo (worst {} of {} by RMS v/sigma):\n",
                      std::min(kWorstPhotos, worst.size()), worst.size());
   out << fmt::format("{:<12} {:>6} {:>12} {:>12} {:>12}\n", "photo", "rays",

@@ -146,24 +146,47 @@ std::vector<int> observed(const Block& block, int index) {
   return index == 0 ? calibration_prior_components(block) : std::vector<int>{};
 }
 
+double carried_value(const Block& block, int, int c) {
+  return block.calibration->values(c);
+}
+
+void set_carried_value(Block& block, int, int c, double value_si) {
+  block.calibration->values(c) = value_si;
+}
+
+// One datum per row: the carried value of each component the prior holds.
+int data_size(const Block& block, int index) {
+  return static_cast<int>(observed(block, index).size());
+}
+
+std::string carried_covariance(const Block& block) {
+  return "the covariance of " + block.calibration->file +
+         " (calibration ... weighted), with its correlations";
+}
+
 }  // namespace
 
 const ObservationKindInfo& calibration_prior_kind() {
-  static const ObservationKindInfo info{"calibration",
-                                        {},
-                                        {"SI", as_is},
-                                        ObservedQuantity::parameters,
-                                        "calibration",
-                                        kAuxiliary,
-                                        /*ray=*/false,
-                                        none,
-                                        none,
-                                        observed,
-                                        nullptr,
-                                        /*rejectable=*/false,
-                                        carried_count,
-                                        carried_name,
-                                        carried_unit};
+  static const ObservationKindInfo info{.name = "calibration",
+                                        .components = {},
+                                        .unit = {"SI", as_is},
+                                        .quantity = ObservedQuantity::parameters,
+                                        .group = "calibration",
+                                        .auxiliary = kAuxiliary,
+                                        .ray = false,
+                                        .named_by_photo = false,
+                                        .named_by_point = false,
+                                        .photo = none,
+                                        .point = none,
+                                        .observed = observed,
+                                        .observed_value = carried_value,
+                                        .set_observed_value = set_carried_value,
+                                        .data_size = data_size,
+                                        .rejectable = false,
+                                        .block_full_size = carried_count,
+                                        .block_component_name = carried_name,
+                                        .block_component_unit = carried_unit,
+                                        .sigma_source = carried_covariance};
   return info;
 }
 

@@ -76,14 +76,37 @@ std::vector<int> observed(const Block& block, int index) {
   return components;
 }
 
+double given_coordinate(const Block& block, int index, int c) {
+  return block.points[static_cast<std::size_t>(index)].given[c];
+}
+
+void set_given_coordinate(Block& block, int index, int c, double value_m) {
+  block.points[static_cast<std::size_t>(index)].given[c] = value_m;
+}
+
+int data_size(const Block&, int) {
+  return ControlObservationData::kSize;
+}
+
 }  // namespace
 
 const ObservationKindInfo& control_observation_kind() {
-  static const ObservationKindInfo info{
-      "control",        kComponents, {"m", metres}, ObservedQuantity::position,
-      "control",        {},
-      /*ray=*/false,    no_photo,    point_of,      observed,
-      given_coordinates};
+  static const ObservationKindInfo info{.name = "control",
+                                        .components = kComponents,
+                                        .unit = {"m", metres},
+                                        .quantity = ObservedQuantity::position,
+                                        .group = "control",
+                                        .auxiliary = {},
+                                        .ray = false,
+                                        .named_by_photo = false,
+                                        .named_by_point = true,
+                                        .photo = no_photo,
+                                        .point = point_of,
+                                        .observed = observed,
+                                        .observed_value = given_coordinate,
+                                        .set_observed_value = set_given_coordinate,
+                                        .data_size = data_size,
+                                        .frame_position = given_coordinates};
   return info;
 }
 

@@ -227,14 +227,37 @@ std::vector<int> observed(const Block& block, int index) {
   return components;
 }
 
+double observed_coordinate(const Block& block, int index, int c) {
+  return block.gps[static_cast<std::size_t>(index)].position_m[c];
+}
+
+void set_observed_coordinate(Block& block, int index, int c, double value_m) {
+  block.gps[static_cast<std::size_t>(index)].position_m[c] = value_m;
+}
+
+int data_size(const Block&, int) {
+  return GpsObservationData::kSize;
+}
+
 }  // namespace
 
 const ObservationKindInfo& gps_observation_kind() {
-  static const ObservationKindInfo info{
-      "gps",           kComponents, {"m", metres}, ObservedQuantity::position,
-      "gps",           kAuxiliary,
-      /*ray=*/false,   photo_of,    no_point,      observed,
-      antenna_position};
+  static const ObservationKindInfo info{.name = "gps",
+                                        .components = kComponents,
+                                        .unit = {"m", metres},
+                                        .quantity = ObservedQuantity::position,
+                                        .group = "gps",
+                                        .auxiliary = kAuxiliary,
+                                        .ray = false,
+                                        .named_by_photo = true,
+                                        .named_by_point = false,
+                                        .photo = photo_of,
+                                        .point = no_point,
+                                        .observed = observed,
+                                        .observed_value = observed_coordinate,
+                                        .set_observed_value = set_observed_coordinate,
+                                        .data_size = data_size,
+                                        .frame_position = antenna_position};
   return info;
 }
 

@@ -108,20 +108,36 @@ std::vector<int> observed(const Block&, int) {
   return {0, 1};
 }
 
+double measured(const Block& block, int index, int c) {
+  return block.images[static_cast<std::size_t>(index)].xy_m[c];
+}
+
+void set_measured(Block& block, int index, int c, double value_m) {
+  block.images[static_cast<std::size_t>(index)].xy_m[c] = value_m;
+}
+
+int data_size(const Block&, int) {
+  return ImageObservationData::kSize;
+}
+
 }  // namespace
 
 const ObservationKindInfo& image_observation_kind() {
-  static const ObservationKindInfo info{"image",
-                                        kComponents,
-                                        {"um", micrometres_from_metres},
-                                        ObservedQuantity::image_coordinates,
-                                        "image",
-                                        kAuxiliary,
-                                        /*ray=*/true,
-                                        photo_of,
-                                        point_of,
-                                        observed,
-                                        /*frame_position=*/nullptr};
+  static const ObservationKindInfo info{.name = "image",
+                                        .components = kComponents,
+                                        .unit = {"um", micrometres_from_metres},
+                                        .quantity = ObservedQuantity::image_coordinates,
+                                        .group = "image",
+                                        .auxiliary = kAuxiliary,
+                                        .ray = true,
+                                        .named_by_photo = true,
+                                        .named_by_point = true,
+                                        .photo = photo_of,
+                                        .point = point_of,
+                                        .observed = observed,
+                                        .observed_value = measured,
+                                        .set_observed_value = set_measured,
+                                        .data_size = data_size};
   return info;
 }
 

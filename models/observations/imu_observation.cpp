@@ -127,20 +127,36 @@ std::vector<int> observed(const Block& block, int index) {
   return components;
 }
 
+double observed_angle(const Block& block, int index, int c) {
+  return block.imu[static_cast<std::size_t>(index)].rph_rad[c];
+}
+
+void set_observed_angle(Block& block, int index, int c, double value_rad) {
+  block.imu[static_cast<std::size_t>(index)].rph_rad[c] = value_rad;
+}
+
+int data_size(const Block&, int) {
+  return ImuObservationData::kSize;
+}
+
 }  // namespace
 
 const ObservationKindInfo& imu_observation_kind() {
-  static const ObservationKindInfo info{"imu",
-                                        kComponents,
-                                        {"arcsec", arcsec_from_rad},
-                                        ObservedQuantity::attitude,
-                                        "imu",
-                                        kAuxiliary,
-                                        /*ray=*/false,
-                                        photo_of,
-                                        no_point,
-                                        observed,
-                                        /*frame_position=*/nullptr};
+  static const ObservationKindInfo info{.name = "imu",
+                                        .components = kComponents,
+                                        .unit = {"arcsec", arcsec_from_rad},
+                                        .quantity = ObservedQuantity::attitude,
+                                        .group = "imu",
+                                        .auxiliary = kAuxiliary,
+                                        .ray = false,
+                                        .named_by_photo = true,
+                                        .named_by_point = false,
+                                        .photo = photo_of,
+                                        .point = no_point,
+                                        .observed = observed,
+                                        .observed_value = observed_angle,
+                                        .set_observed_value = set_observed_angle,
+                                        .data_size = data_size};
   return info;
 }
 

@@ -21,6 +21,12 @@
 // and units come from the block (full_size(block), component_name(block, c),
 // unit_of(block, c)); the fixed sets of the other kinds need no block.
 //
+// A kind's observed values are the block's own (ImageObservation::xy_m,
+// GpsObservation::position_m, ImuObservation::rph_rad, Point::given,
+// CalibrationCarryOver::values); the description reads and sets them
+// (observed_value, set_observed_value), so that re-linearising an
+// observation (models/pipeline/observation_linearisation.hpp) names no kind.
+//
 // Adding a kind: its enumerator below, its description beside its model (in
 // <name>_observation.cpp, declared at the end of this header), and one line
 // in the registry at the end of this header. Only this header and the
@@ -67,6 +73,11 @@ struct ObservationKindInfo {
   // Each observation is one ray to its point: a point needs two to be
   // determined, so data snooping never leaves it fewer.
   bool ray;
+  // The IDs that name one observation of the kind, photo first (`alidade
+  // explain KIND IDS`, the photo and point of an observation in result.json):
+  // its photo, its point, both, or neither (one observation per block).
+  bool named_by_photo;
+  bool named_by_point;
   // The photo and the point (indices into the block) observation `index`
   // refers to; -1 where it has none or `index` is not an observation of the block.
   int (*photo)(const Block& block, int index);
@@ -74,6 +85,16 @@ struct ObservationKindInfo {
   // Indices in the full set of the residual rows of observation `index`, as
   // the problem builder keeps them.
   std::vector<int> (*observed)(const Block& block, int index);
+  // The observed value (SI) of component `c` of the full set of observation
+  // `index` as the block holds it: the value the kind's model subtracts in
+  // the residual row of `c`. `index` is an observation of the block and `c`
+  // one of observed(block, index).
+  double (*observed_value)(const Block& block, int index, int c);
+  // Replaces that value by `value_si`.
+  void (*set_observed_value)(Block& block, int index, int c, double value_si);
+  // The number of doubles of data the problem builder gives the model of
+  // observation `index` (the model's data_size(), its data struct's kSize).
+  int (*data_size)(const Block& block, int index);
   // For a position quantity: the observed frame coordinates (m) of
   // observation `index`, where a frame conversion takes its Jacobian; empty
   // for the other quantities or an index out of range.
@@ -87,6 +108,11 @@ struct ObservationKindInfo {
   int (*block_full_size)(const Block& block) = nullptr;
   std::string (*block_component_name)(const Block& block, int c) = nullptr;
   NaturalUnit (*block_component_unit)(const Block& block, int c) = nullptr;
+  // Where the a priori sigmas of the kind's group come from when the block
+  // gives them apart from the observation records and the sigma defaults
+  // (the calibration prior: the carried covariance), for a block whose
+  // problem has the group; null otherwise.
+  std::string (*sigma_source)(const Block& block) = nullptr;
 
   int full_size() const { return static_cast<int>(components.size()); }
   // The name of component `c` of the full set; "?" out of range.

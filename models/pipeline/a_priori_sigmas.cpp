@@ -57,9 +57,8 @@ std::vector<GroupSigmas> a_priori_sigmas(const BlockProblem& built,
     group.source = uniform ? uniform_source(result.block)
                            : "per record: sigma= or cov= of the observation records, the "
                              "default for the others";
-    if (group.group == describe(ObservationKind::calibration).group && result.block.calibration)
-      group.source = "the covariance of " + result.block.calibration->file +
-                     " (calibration ... weighted), with its correlations";
+    const ObservationKindInfo& kind = describe_group(group.group);
+    if (kind.sigma_source) group.source = kind.sigma_source(result.block);
   }
   return groups;
 }

@@ -11,32 +11,13 @@
 namespace alidade::models {
 namespace {
 
-// The observed value of component `full` (of the kind's full set) of
-// observation `index`, as the project gives it, SI.
-template <class AnyBlock>  // Block or const Block
-auto& observed_value(AnyBlock& block, ObservationKind kind, int index, int full) {
-  const auto i = static_cast<std::size_t>(index);
-  switch (kind) {
-    case ObservationKind::image:
-      return block.images[i].xy_m(full);
-    case ObservationKind::gps:
-      return block.gps[i].position_m(full);
-    case ObservationKind::imu:
-      return block.imu[i].rph_rad(full);
-    case ObservationKind::control:
-      return block.points[i].given(full);
-    case ObservationKind::calibration:
-      return block.calibration->values(full);
-  }
-  throw std::logic_error("observed_value: unknown observation kind");
-}
-
+// The observed values of the residual rows of `source`, as the project gives them, SI.
 Eigen::VectorXd observed_values(const Block& block, const ObservationSource& source) {
-  const std::vector<int> rows = describe(source.kind).observed(block, source.index);
+  const ObservationKindInfo& kind = describe(source.kind);
+  const std::vector<int> rows = kind.observed(block, source.index);
   Eigen::VectorXd observed(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t r = 0; r < rows.size(); ++r)
-    observed(static_cast<Eigen::Index>(r)) =
-        observed_value(block, source.kind, source.index, rows[r]);
+    observed(static_cast<Eigen::Index>(r)) = kind.observed_value(block, source.index, rows[r]);
   return observed;
 }
 
@@ -117,10 +98,11 @@ std::vector<ParameterEffect> bias_effect_on_auxiliary(const Block& block,
   const auto id = find_observation(plain, key);
   if (!id) throw InputError({state.file, 0}, "no such observation in the project", key.kind);
   const ObservationSource source = plain.built.source[*id];
-  const std::vector<int> rows = describe(source.kind).observed(plain.block, source.index);
+  const ObservationKindInfo& kind = describe(source.kind);
+  const int component = kind.observed(plain.block, source.index).at(static_cast<std::size_t>(row));
   Block biased = block;
-  observed_value(biased, source.kind, source.index, rows.at(static_cast<std::size_t>(row))) +=
-      bias_si;
+  kind.set_observed_value(biased, source.index, component,
+                          kind.observed_value(biased, source.index, component) + bias_si);
   RebuiltAdjustment shifted = rebuild_adjustment(std::move(biased), state);
   const Eigen::VectorXd difference = stepped_values(shifted) - stepped_values(plain);
 

@@ -1,7 +1,8 @@
 // Tests of models/observations/observation_kind: the registry's descriptions
 // against the documented full sets and units (docs/project-format.md), and
-// their photo, point, component and group lookups against a block built by
-// hand and the lsq problem the problem builder makes of it.
+// their photo, point, component and group lookups, data sizes and observed
+// values against a block built by hand and the lsq problem the problem
+// builder makes of it.
 #include "alidade/models/observations/observation_kind.hpp"
 
 #include "alidade/models/block.hpp"
@@ -67,6 +68,35 @@ Block hand_built_block() {
   block.gps[1].observed = {false, false, true};
   block.imu[1].observed = {false, true, true};
   return block;
+}
+
+// The hand-built block with a weighted calibration carrying the camera
+// constant and the lever arm's z (uncorrelated, 2 um and 1 cm): an
+// observation of every kind. The control point's approximation is its given
+// position, so that its parameters start there whatever it is given.
+Block block_with_every_kind() {
+  Block block = hand_built_block();
+  block.points[1].approx = block.points[1].given;
+  CalibrationCarryOver carried;
+  carried.file = "cal/result.json";
+  carried.weighted = true;
+  carried.names = {"camera.cam.c", "mount.m1.lever.z"};
+  carried.values = Eigen::Vector2d(0.15, 0.0);
+  carried.covariance = Eigen::Vector2d(4e-12, 1e-4).asDiagonal();
+  block.calibration = carried;
+  return block;
+}
+
+// The residual of every observation of the problem built from `block`.
+std::vector<Eigen::VectorXd> residuals_of(const Block& block) {
+  const BlockProblem built = build_problem(block);
+  std::vector<Eigen::VectorXd> residuals;
+  for (alidade::lsq::ObservationId i = 0; i < built.problem.observation_count(); ++i) {
+    Eigen::VectorXd v(built.problem.residual_size(i));
+    REQUIRE(built.problem.evaluate(i, v.data(), nullptr));
+    residuals.push_back(v);
+  }
+  return residuals;
 }
 
 // Whether the parameter block `name` is of `family`, where a segment ID or
@@ -228,6 +258,74 @@ TEST_CASE("observation kinds: components, groups and blocks agree with the built
       bool known = false;
       for (const char* family : info.auxiliary) known = known || of_family(name, family);
       CHECK(known);
+    }
+  }
+}
+
+TEST_CASE("observation kinds: every registered kind gives every entry of its description") {
+  for (const ObservationKindRegistration& registration : kObservationKindRegistry) {
+    const ObservationKindInfo& info = registration.describe();
+    INFO(static_cast<int>(registration.kind));
+    CHECK(&describe(registration.kind) == &info);
+    CHECK(info.name != nullptr);
+    CHECK(info.group != nullptr);
+    CHECK(info.unit.name != nullptr);
+    CHECK(info.unit.from_si != nullptr);
+    CHECK(info.photo != nullptr);
+    CHECK(info.point != nullptr);
+    CHECK(info.observed != nullptr);
+    CHECK(info.observed_value != nullptr);
+    CHECK(info.set_observed_value != nullptr);
+    CHECK(info.data_size != nullptr);
+    // A block-dependent full set gives its size, names and units together.
+    CHECK((info.block_full_size != nullptr) == (info.block_component_name != nullptr));
+    CHECK((info.block_full_size != nullptr) == (info.block_component_unit != nullptr));
+  }
+}
+
+TEST_CASE("observation kinds: data sizes and naming IDs agree with the built problem") {
+  const Block block = block_with_every_kind();
+  const BlockProblem built = build_problem(block);
+  const auto& problem = built.problem;
+  std::set<ObservationKind> kinds;
+  for (alidade::lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
+    const ObservationSource& source = built.source[i];
+    const ObservationKindInfo& info = describe(source.kind);
+    INFO(info.name << " " << source.index);
+    kinds.insert(source.kind);
+    const int data_size = info.data_size(block, source.index);
+    CHECK(data_size == problem.model(problem.observation(i).model).data_size());
+    CHECK(data_size == static_cast<int>(problem.observation_data(i).size()));
+    CHECK(info.named_by_photo == (info.photo(block, source.index) >= 0));
+    CHECK(info.named_by_point == (info.point(block, source.index) >= 0));
+  }
+  CHECK(kinds.size() == observation_kinds().size());  // the block has every kind
+}
+
+TEST_CASE("observation kinds: the observed value is the one the model's residual subtracts") {
+  // Each residual is computed minus observed: raising the observed value of
+  // one row by delta lowers that row's residual by delta and leaves the
+  // others. The hand-built block is in a local frame with an undistorted
+  // camera, so every model is exactly linear in its observed values. The
+  // margin, 1e-11 (1e-8 of delta), is a hundred times the rounding of a
+  // residual of coordinates up to 1000 m (ulp 1.1e-13).
+  const double delta = 1e-3;
+  const Block block = block_with_every_kind();
+  const BlockProblem built = build_problem(block);
+  const std::vector<Eigen::VectorXd> before = residuals_of(block);
+  for (alidade::lsq::ObservationId i = 0; i < built.problem.observation_count(); ++i) {
+    const ObservationSource& source = built.source[i];
+    const ObservationKindInfo& info = describe(source.kind);
+    const std::vector<int> rows = info.observed(block, source.index);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      INFO(info.name << " " << source.index << " row " << r);
+      Block shifted = block;
+      const double value = info.observed_value(block, source.index, rows[r]);
+      info.set_observed_value(shifted, source.index, rows[r], value + delta);
+      CHECK(info.observed_value(shifted, source.index, rows[r]) == value + delta);
+      const Eigen::VectorXd change = residuals_of(shifted)[i] - before[i];
+      for (Eigen::Index k = 0; k < change.size(); ++k)
+        CHECK(change(k) == Approx(k == static_cast<Eigen::Index>(r) ? -delta : 0).margin(1e-11));
     }
   }
 }
