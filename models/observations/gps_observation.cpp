@@ -27,9 +27,9 @@ int count(const std::array<bool, 3>& observed) {
 // The residual and Jacobians of all three components (the header's formula).
 bool evaluate_full(const Frame& frame, const double* data, const double* const* blocks,
                    double* residual, double* const* jacobians) {
-  const Eigen::Map<const Eigen::Vector3d> observed_m(data);
-  const double dt_s = data[3];
-  const Eigen::Map<const Eigen::Vector3d> velocity_m_s(data + 4);
+  const Eigen::Map<const Eigen::Vector3d> observed_m(data + GpsObservationData::kAntennaOffset);
+  const double dt_s = data[GpsObservationData::kElapsedOffset];
+  const Eigen::Map<const Eigen::Vector3d> velocity_m_s(data + GpsObservationData::kVelocityOffset);
   const Eigen::Map<const Eigen::Vector3d> x0_m(blocks[0]);
   const Eigen::Map<const Eigen::Vector3d> opk_rad(blocks[0] + 3);
   const Eigen::Map<const Eigen::Vector3d> lever_m_camera(blocks[1]);
@@ -227,14 +227,37 @@ std::vector<int> observed(const Block& block, int index) {
   return components;
 }
 
+double observed_coordinate(const Block& block, int index, int c) {
+  return block.gps[static_cast<std::size_t>(index)].position_m[c];
+}
+
+void set_observed_coordinate(Block& block, int index, int c, double value_m) {
+  block.gps[static_cast<std::size_t>(index)].position_m[c] = value_m;
+}
+
+int data_size(const Block&, int) {
+  return GpsObservationData::kSize;
+}
+
 }  // namespace
 
 const ObservationKindInfo& gps_observation_kind() {
-  static const ObservationKindInfo info{
-      "gps",           kComponents, {"m", metres}, ObservedQuantity::position,
-      "gps",           kAuxiliary,
-      /*ray=*/false,   photo_of,    no_point,      observed,
-      antenna_position};
+  static const ObservationKindInfo info{.name = "gps",
+                                        .components = kComponents,
+                                        .unit = {"m", metres},
+                                        .quantity = ObservedQuantity::position,
+                                        .group = "gps",
+                                        .auxiliary = kAuxiliary,
+                                        .ray = false,
+                                        .named_by_photo = true,
+                                        .named_by_point = false,
+                                        .photo = photo_of,
+                                        .point = no_point,
+                                        .observed = observed,
+                                        .observed_value = observed_coordinate,
+                                        .set_observed_value = set_observed_coordinate,
+                                        .data_size = data_size,
+                                        .frame_position = antenna_position};
   return info;
 }
 

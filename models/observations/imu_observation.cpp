@@ -29,7 +29,7 @@ Eigen::Matrix<double, 9, 1> row_major(const Eigen::Matrix3d& m) {
 }  // namespace
 
 ImuObservationModel::ImuObservationModel(const Frame& frame, std::array<bool, 3> observed)
-    : lsq::DynamicObservationModel(count(observed), {6, 3, 3, 3}, 7),
+    : lsq::DynamicObservationModel(count(observed), {6, 3, 3, 3}, kDataSize),
       frame_(frame),
       observed_(observed) {
   assert(count(observed) > 0);
@@ -37,9 +37,9 @@ ImuObservationModel::ImuObservationModel(const Frame& frame, std::array<bool, 3>
 
 bool ImuObservationModel::evaluate(const double* data, const double* const* blocks,
                                    double* residual, double* const* jacobians) const {
-  const Eigen::Map<const Eigen::Vector3d> observed_rad(data);
-  const double dt_s = data[3];
-  const Eigen::Map<const Eigen::Vector3d> reference_m(data + 4);
+  const Eigen::Map<const Eigen::Vector3d> observed_rad(data + ImuObservationData::kAnglesOffset);
+  const double dt_s = data[ImuObservationData::kElapsedOffset];
+  const Eigen::Map<const Eigen::Vector3d> reference_m(data + ImuObservationData::kReferenceOffset);
   const Eigen::Map<const Eigen::Vector3d> opk_rad(blocks[0] + 3);
   const Eigen::Map<const Eigen::Vector3d> boresight_rad(blocks[1]);
   const Eigen::Map<const Eigen::Vector3d> offset_rad(blocks[2]);
@@ -127,20 +127,36 @@ std::vector<int> observed(const Block& block, int index) {
   return components;
 }
 
+double observed_angle(const Block& block, int index, int c) {
+  return block.imu[static_cast<std::size_t>(index)].rph_rad[c];
+}
+
+void set_observed_angle(Block& block, int index, int c, double value_rad) {
+  block.imu[static_cast<std::size_t>(index)].rph_rad[c] = value_rad;
+}
+
+int data_size(const Block&, int) {
+  return ImuObservationData::kSize;
+}
+
 }  // namespace
 
 const ObservationKindInfo& imu_observation_kind() {
-  static const ObservationKindInfo info{"imu",
-                                        kComponents,
-                                        {"arcsec", arcsec_from_rad},
-                                        ObservedQuantity::attitude,
-                                        "imu",
-                                        kAuxiliary,
-                                        /*ray=*/false,
-                                        photo_of,
-                                        no_point,
-                                        observed,
-                                        /*frame_position=*/nullptr};
+  static const ObservationKindInfo info{.name = "imu",
+                                        .components = kComponents,
+                                        .unit = {"arcsec", arcsec_from_rad},
+                                        .quantity = ObservedQuantity::attitude,
+                                        .group = "imu",
+                                        .auxiliary = kAuxiliary,
+                                        .ray = false,
+                                        .named_by_photo = true,
+                                        .named_by_point = false,
+                                        .photo = photo_of,
+                                        .point = no_point,
+                                        .observed = observed,
+                                        .observed_value = observed_angle,
+                                        .set_observed_value = set_observed_angle,
+                                        .data_size = data_size};
   return info;
 }
 
