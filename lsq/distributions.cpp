@@ -1,4 +1,5 @@
-// Incomplete gamma/beta and the distributions built on them; see distributions.hpp.
+// Incomplete gamma/beta and the distributions built on them (Pope's tau on
+// Student's t); see distributions.hpp.
 #include "alidade/lsq/distributions.hpp"
 
 #include <cmath>
@@ -140,6 +141,13 @@ double student_t_quantile(double p, double dof) {
   if (p == 0.5) return 0.0;
   if (p < 0.5) return -student_t_quantile(1 - p, dof);
   return invert([dof](double x) { return student_t_cdf(x, dof); }, p, 0.0, 10.0);
+}
+
+double tau_quantile(double p, double redundancy) {
+  if (!(redundancy > 1)) throw std::domain_error("tau_quantile: the redundancy must exceed 1");
+  // tau = sqrt(r) t / sqrt(r - 1 + t^2), t ~ t(r - 1), increasing in t (Pope 1976).
+  const double t = student_t_quantile(p, redundancy - 1);
+  return std::sqrt(redundancy) * t / std::sqrt(redundancy - 1 + t * t);
 }
 
 double fisher_cdf(double x, double dof1, double dof2) {

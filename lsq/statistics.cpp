@@ -118,6 +118,40 @@ void observation_cofactors(const Problem& problem, const Covariance& covariance,
   }
 }
 
+// The tests of component k of an observation in the adjustment: w, tau,
+// gross error, MDB and external reliability in their general forms, from
+// (P v)_c, (P Q_vv P)_cc and P_cc.
+void test_adjusted_component(std::int64_t k, double pv, double pqp, double p, double sigma0,
+                             double delta0, Reliability& out) {
+  if (!(pqp > 0)) {  // no redundancy: nothing to test
+    out.w[k] = out.tau[k] = out.gross_error[k] = out.mdb[k] = out.external[k] = 0.0;
+    return;
+  }
+  out.w[k] = pv / std::sqrt(pqp);
+  out.tau[k] = sigma0 > 0 ? out.w[k] / sigma0 : 0.0;
+  out.gross_error[k] = -pv / pqp;
+  out.mdb[k] = delta0 / std::sqrt(pqp);
+  out.external[k] = delta0 * std::sqrt(std::max(p / pqp - 1.0, 0.0));
+}
+
+// The tests of component k of a rejected observation, a prediction with
+// residual v and sigma sigma_pred = sqrt(Q_ll + A Q_xx A^T)_cc: the estimates
+// do not depend on it, so its whole residual is the estimated error (-v),
+// w = v / sigma_pred, the MDB is delta0 sigma_pred and the external
+// reliability 0.
+void test_predicted_component(std::int64_t k, double v, double sigma_pred, double sigma0,
+                              double delta0, Reliability& out) {
+  if (!(sigma_pred > 0)) {
+    out.w[k] = out.tau[k] = out.gross_error[k] = out.mdb[k] = out.external[k] = 0.0;
+    return;
+  }
+  out.w[k] = v / sigma_pred;
+  out.tau[k] = sigma0 > 0 ? out.w[k] / sigma0 : 0.0;
+  out.gross_error[k] = -v;
+  out.mdb[k] = delta0 * sigma_pred;
+  out.external[k] = 0.0;
+}
+
 // The tests of observation i (m residual rows; M = m or Eigen::Dynamic)
 // from s.M = W A Q_xx A^T W^T: R = I - M (I + M for a prediction, not part
 // of the adjustment), Q_vv P = W^-1 R W, Q_vv = W^-1 R W^-T,
@@ -143,19 +177,13 @@ void test_observation(const ObservationScratch& s, int m, bool active, Observati
   out.block_test[i] = e.dot(R.ldlt().solve(e));
   for (int c = 0; c < m; ++c) {
     const auto k = out.first[i] + c;
-    const double pqp = PQvvP(c, c);
     out.residual[k] = v[c];
     out.sigma_v[k] = std::sqrt(std::max(Qvv(c, c), 0.0));
     out.redundancy[k] = active ? QvvP(c, c) : 0.0;
-    if (pqp > 0) {
-      out.w[k] = Pv[c] / std::sqrt(pqp);
-      out.tau[k] = sigma0 > 0 ? out.w[k] / sigma0 : 0.0;
-      out.gross_error[k] = -Pv[c] / pqp;
-      out.mdb[k] = delta0 / std::sqrt(pqp);
-      out.external[k] = delta0 * std::sqrt(std::max(P(c, c) / pqp - 1.0, 0.0));
-    } else {  // no redundancy: nothing to test
-      out.w[k] = out.tau[k] = out.gross_error[k] = out.mdb[k] = out.external[k] = 0.0;
-    }
+    if (active)
+      test_adjusted_component(k, Pv[c], PQvvP(c, c), P(c, c), sigma0, delta0, out);
+    else
+      test_predicted_component(k, v[c], out.sigma_v[k], sigma0, delta0, out);
   }
 }
 

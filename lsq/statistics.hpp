@@ -7,18 +7,18 @@
 // (e = W v, W^T W = P) one observation's block is R = I - W A Q_xx A^T W^T,
 // formed from the cofactor blocks of the parameter blocks it touches
 // (Covariance), never from a dense inverse. For component i:
-//   redundancy number      r_i  = (Q_vv P)_ii
-//   Baarda w-test          w_i  = (P v)_i / (sigma0 sqrt((P Q_vv P)_ii))   (a priori sigma0 = 1)
-//   Pope tau-test          tau_i = w_i / sigma0^                             (a posteriori)
-//   estimated gross error  g_i  = -(P v)_i / (P Q_vv P)_ii                   (= -v_i / r_i)
-//   minimal detectable bias  mdb_i = delta0 / sqrt((P Q_vv P)_ii)            (= delta0 sigma_i /
-//   sqrt(r_i)) external reliability   ext_i = delta0 sqrt(P_ii / (P Q_vv P)_ii - 1)      (= delta0
-//   sqrt((1 - r_i) / r_i))
+//   redundancy number r_i = (Q_vv P)_ii; w-test w_i = (P v)_i / sqrt((P Q_vv P)_ii) (a priori
+//   sigma0 = 1); Pope's tau_i = w_i / sigma0^, distributed as tau(r), not normally
+//   (tau_quantile, distributions.hpp); gross error g_i = -(P v)_i / (P Q_vv P)_ii; MDB
+//   mdb_i = delta0 / sqrt((P Q_vv P)_ii); external ext_i = delta0 sqrt(P_ii / (P Q_vv P)_ii - 1)
+//   (diagonal P: v_i / (sigma_i sqrt(r_i)), -v_i / r_i, delta0 sigma_i / sqrt(r_i), ...),
 // with delta0 = z(1 - alpha0/2) + z(1 - beta) (4.13 for alpha0 = 0.001,
 // beta = 0.20); ext_i is the MDB's effect on the unknowns, sqrt(dx^T N dx).
 // The block test of an observation with m components is T = e^T R^-1 e,
 // chi-square with m degrees of freedom. Rejected (inactive) observations are
-// tested as predictions: R = I + W A Q_xx A^T W^T.
+// tested as predictions: R = I + W A Q_xx A^T W^T, sigma_pred,i = sqrt((Q_vv)_ii),
+// w_i = v_i / sigma_pred,i, g_i = -v_i, mdb_i = delta0 sigma_pred,i, ext_i = 0, and
+// their tau_i = w_i / sigma0^ is Student's t(r).
 // Weighted parameters (priors) are observations too: their redundancy numbers
 // complete the sum, sum r_i = redundancy.
 #pragma once

@@ -1,6 +1,7 @@
 // Reliability from the sparse cofactor blocks equals a dense reference
 // computation Q_vv = Q_ll - A Q_xx A^T with Q_xx a dense inverse, and the
-// redundancy numbers add up to the redundancy.
+// redundancy numbers add up to the redundancy; a rejected observation's
+// tests are those of its prediction, against a dense re-adjustment without it.
 #include "alidade/lsq/statistics.hpp"
 #include "alidade/lsq/adjustment.hpp"
 #include "lsq/pinhole_bundle.hpp"
@@ -17,16 +18,20 @@ struct DenseReference {
   Eigen::MatrixXd Qll;  // a priori cofactors (block diagonal)
   Eigen::VectorXd v;    // residuals
   Eigen::MatrixXd Qxx;
+  Eigen::MatrixXd N;         // A^T P A over the active observations, plus the priors
+  Eigen::VectorXd gradient;  // A^T P v over the active observations, plus the priors
+  std::vector<bool> active;  // per row: of an active observation (in N)
 };
 
 DenseReference dense_reference(const lsq::Problem& problem) {
   const auto n = problem.parameter_count();
-  const auto rows = problem.observation_component_count() - 0;
+  Eigen::Index rows = 0;  // the components of every observation, active or not
+  for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i)
+    rows += problem.residual_size(i);
   DenseReference ref;
   ref.A = Eigen::MatrixXd::Zero(rows, n);
   ref.Qll = Eigen::MatrixXd::Zero(rows, rows);
   ref.v = Eigen::VectorXd::Zero(rows);
-  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, n);
   Eigen::Index row = 0;
   for (lsq::ObservationId i = 0; i < problem.observation_count(); ++i) {
     const auto blocks = problem.observation_blocks(i);
@@ -46,16 +51,24 @@ DenseReference dense_reference(const lsq::Problem& problem) {
               storage[k][a * problem.block_size(blocks[k]) + c];
     ref.Qll.block(row, row, m, m) = problem.covariance(i);
     ref.v.segment(row, m) = r;
+    ref.active.insert(ref.active.end(), m, problem.observation(i).active);
     row += m;
   }
-  const Eigen::MatrixXd Aobs = ref.A.topRows(row);
+  // N from the active observations only (a rejected one is not in the adjustment).
+  Eigen::MatrixXd Aobs = ref.A.topRows(row);
+  for (Eigen::Index k = 0; k < row; ++k)
+    if (!ref.active[k]) Aobs.row(k).setZero();
   const Eigen::MatrixXd P = ref.Qll.topLeftCorner(row, row).inverse();
+  Eigen::MatrixXd& N = ref.N;
   N = Aobs.transpose() * P * Aobs;
+  ref.gradient = Aobs.transpose() * (P * ref.v.head(row));
   for (lsq::BlockId b = 0; b < problem.block_count(); ++b)
     for (int c = 0; c < problem.block_size(b); ++c)
       if (problem.state(b, c) == lsq::ComponentState::weighted) {
         const double s = problem.prior_sigma(b, c);
-        N(problem.offset(b) + c, problem.offset(b) + c) += 1.0 / (s * s);
+        const auto j = problem.offset(b) + c;
+        N(j, j) += 1.0 / (s * s);
+        ref.gradient[j] += (problem.values(b)[c] - problem.prior_value(b, c)) / (s * s);
       }
   ref.Qxx = N.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
   ref.A.conservativeResize(row, n);
@@ -150,4 +163,69 @@ TEST_CASE("a rejected image observation is tested as a prediction", "[lsq][stati
   // A prediction's residual cofactor is Q_ll + A Q_xx A^T: larger than its sigma.
   CHECK(reliability.sigma_v[k] > 0.5);      // the image sigma of the bundle is 0.5
   CHECK(std::abs(reliability.w[k]) < 5.0);  // noise only: |w| within a few units
+}
+
+namespace {
+
+// Dense Gauss-Newton on the active observations and the priors of `problem`,
+// from its current values until the corrections vanish: the re-adjustment
+// without the inactive observations, independent of the engine's sparse
+// path. Returns the dense Q_xx at the solution.
+Eigen::MatrixXd dense_readjustment(lsq::Problem& problem) {
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const auto ref = dense_reference(problem);
+    const Eigen::VectorXd dx = -ref.N.ldlt().solve(ref.gradient);
+    problem.all_values() += dx;
+    if (std::sqrt(dx.dot(ref.N * dx)) < 1e-12) break;  // in sigmas: far below 1e-9
+  }
+  return dense_reference(problem).Qxx;
+}
+
+}  // namespace
+
+TEST_CASE("a rejected observation is tested by its prediction: MDB delta0 sigma_pred",
+          "[lsq][statistics]") {
+  // The engine's adjustment without observation 5 against a dense
+  // re-adjustment without it from the same start: the predicted residual
+  // v = f(x^) - l, sigma_pred = sqrt(Q_ll + A Q_xx A^T), the MDB delta0
+  // sigma_pred, the estimated error -v, w = v / sigma_pred, no external
+  // reliability.
+  const lsq::ObservationId rejected = 5;
+  auto bundle = testing::make_pinhole_bundle({});
+  auto dense = testing::make_pinhole_bundle({});
+  bundle.problem.set_active(rejected, false);
+  dense.problem.set_active(rejected, false);
+  lsq::SolverOptions options;
+  options.correction_tolerance = 1e-10;  // the engine's solution to 1e-10 sigma
+  lsq::Adjustment adjustment(bundle.problem, options);
+  const auto summary = adjustment.solve();
+  REQUIRE(summary.converged());
+  const lsq::TestSettings settings;
+  const auto reliability =
+      lsq::compute_reliability(bundle.problem, adjustment.covariance(), summary.sigma0, settings);
+
+  const Eigen::MatrixXd Qxx = dense_readjustment(dense.problem);
+  const auto ref = dense_reference(dense.problem);
+  const Eigen::Index row = reliability.first[rejected];  // both number rows alike
+  for (int c = 0; c < dense.problem.residual_size(rejected); ++c) {
+    const auto k = row + c;
+    REQUIRE_FALSE(ref.active[k]);
+    const double v = ref.v[k];
+    const double sigma_pred =
+        std::sqrt(ref.Qll(k, k) + ref.A.row(k) * Qxx * ref.A.row(k).transpose());
+    const double sigma = std::sqrt(ref.Qll(k, k));
+    CHECK(sigma_pred > sigma);
+    // Two solutions of the same problem, each to 1e-10 of its sigmas, and
+    // the same cofactors from a sparse and a dense inverse (condition
+    // ~1e6): 1e-9 of the observation's sigma.
+    CHECK(reliability.residual[k] / sigma == Approx(v / sigma).margin(1e-9));
+    CHECK(reliability.sigma_v[k] / sigma == Approx(sigma_pred / sigma).margin(1e-9));
+    CHECK(reliability.mdb[k] / sigma ==
+          Approx(settings.delta0() * sigma_pred / sigma).margin(1e-9));
+    CHECK(reliability.gross_error[k] / sigma == Approx(-v / sigma).margin(1e-9));
+    CHECK(reliability.w[k] == Approx(v / sigma_pred).margin(1e-9));
+    CHECK(reliability.external[k] == 0.0);
+    // The in-adjustment formula would give delta0 sigma^2 / sigma_pred, below delta0 sigma.
+    CHECK(reliability.mdb[k] > settings.delta0() * sigma);
+  }
 }
