@@ -112,6 +112,7 @@ models::AdjustmentResult read_and_adjust(const AdjustArguments& arguments, int t
   outputs.prepare();
   models::AdjustmentResult result = models::adjust_block(std::move(block), options);
   result.phases.insert(result.phases.begin(), reading.begin(), reading.end());
+  result.phase_totals = models::phase_totals(result.phases);
   return result;
 }
 

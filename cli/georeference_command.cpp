@@ -9,6 +9,7 @@
 #include "alidade/io/report/georeference_report.hpp"
 #include "alidade/io/report/result_json.hpp"
 #include "alidade/io/report/svg_plots.hpp"
+#include "alidade/models/pipeline/checkpoint_statistics.hpp"
 #include "alidade/models/pipeline/georeference_block.hpp"
 
 #include <fmt/core.h>
@@ -42,12 +43,12 @@ models::Block read_block(const GeoreferenceArguments& arguments) {
 }
 
 void print_summary(const models::AdjustmentResult& result, const std::filesystem::path& directory) {
-  const io::CheckpointRms rms = io::checkpoint_rms(result);
+  const models::CheckpointStatistics& s = result.checkpoint_statistics;
   fmt::print(
       "check-point RMS X Y H {:.3f} {:.3f} {:.3f} m, predicted {:.3f} {:.3f} {:.3f} m; "
       "written to {}\n",
-      rms.observed.x(), rms.observed.y(), rms.observed.z(), rms.predicted.x(), rms.predicted.y(),
-      rms.predicted.z(), directory.string());
+      s.difference[0].rms, s.difference[1].rms, s.difference[2].rms, s.predicted_sigma[0].rms,
+      s.predicted_sigma[1].rms, s.predicted_sigma[2].rms, directory.string());
 }
 
 int run_georeference(const GeoreferenceArguments& arguments) {

@@ -114,17 +114,11 @@ void write_iterations(const models::AdjustmentResult& r, std::ostream& out) {
       "initial v^T P v {:.6g}, final {:.6g}, {} iterations in {} solve{}, {:.3f} s\n",
       r.summary.initial_vtpv, r.summary.final_vtpv, r.summary.iterations, r.rounds.size(),
       r.rounds.size() == 1 ? "" : "s", r.summary.seconds);
-  double assembly = 0, factorization = 0, step = 0, evaluation = 0;
-  for (const auto& it : r.summary.log) {
-    assembly += it.assembly_seconds;
-    factorization += it.factorization_seconds;
-    step += it.step_seconds;
-    evaluation += it.evaluation_seconds;
-  }
+  const models::IterationTimes& times = r.iteration_times;
   out << fmt::format(
       "time in assembly {:.3f} s, factorisation {:.3f} s, solve and back-substitution {:.3f} s, "
       "evaluation {:.3f} s\n",
-      assembly, factorization, step, evaluation);
+      times.assembly, times.factorization, times.step, times.evaluation);
   if (!r.summary.ordering.empty()) out << "ordering: " << r.summary.ordering << "\n";
 }
 

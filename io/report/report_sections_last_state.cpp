@@ -2,7 +2,8 @@
 // convergence, rank deficiency, cofactors not available): why, from the
 // residuals v = computed - observed at the last values
 // (models/pipeline/last_state.hpp) normalised by their a priori sigma
-// (v / sigma, no redundancy numbers being available):
+// (v / sigma, no redundancy numbers being available), the statistics the
+// result holds (models/pipeline/last_state_summary.hpp):
 //   - per group: components, RMS and largest |v / sigma|, models undefined;
 //   - per photo: image rays and RMS of x, y (natural unit) and v / sigma,
 //     the worst first;
@@ -16,7 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -40,54 +40,23 @@ std::vector<Normalised> normalised_residuals(const models::AdjustmentResult& r) 
   return all;
 }
 
-struct Sums {
-  double squares = 0, largest = 0;
-  std::int64_t count = 0, undefined = 0;
-  void add(double x) {
-    if (!std::isfinite(x)) {
-      ++undefined;
-      return;
-    }
-    squares += x * x;
-    largest = std::max(largest, std::fabs(x));
-    ++count;
-  }
-  double rms() const { return count > 0 ? std::sqrt(squares / static_cast<double>(count)) : NAN; }
-};
+// largest |v / sigma| of a kind or photo: 0 when none is defined.
+double largest(const models::ComponentStatistics& s) {
+  return s.count > 0 ? s.largest_abs : 0.0;
+}
 
-void write_groups(const std::vector<Normalised>& all, std::ostream& out) {
-  std::map<std::string, Sums> groups;
-  for (const Normalised& n : all)
-    if (!n.observation->rejected) groups[models::describe(n.observation->kind).name].add(n.value);
+void write_kinds(const models::LastStateSummary& last_state, std::ostream& out) {
   out << "Normalised residuals v / sigma per kind (about 1 when the weights fit):\n";
   out << fmt::format("{:<10} {:>10} {:>12} {:>12} {:>10}\n", "kind", "components", "RMS v/sigma",
                      "max |v/s|", "undefined");
-  for (const auto& [name, s] : groups)
-    out << fmt::format("{:<10} {:>10} {:>12.3g} {:>12.3g} {:>10}\n", name, s.count, s.rms(),
-                       s.largest, s.undefined);
+  for (const models::KindLastState& k : last_state.kinds)
+    out << fmt::format("{:<10} {:>10} {:>12.3g} {:>12.3g} {:>10}\n", k.kind, k.normalised.count,
+                       k.normalised.rms, largest(k.normalised), k.normalised.skipped);
 }
 
-struct PhotoSums {
-  Sums x, y, normalised;
-  int rays = 0;
-};
-
-void write_photos(const models::AdjustmentResult& r, std::ostream& out) {
-  std::map<std::string, PhotoSums> photos;
-  for (const auto& o : r.observations) {
-    if (!models::describe(o.kind).ray || o.rejected || o.photo.empty()) continue;
-    PhotoSums& p = photos[o.photo];
-    ++p.rays;
-    for (std::size_t c = 0; c < o.residual.size(); ++c) {
-      (o.components[c] == 0 ? p.x : p.y).add(o.residual[c]);
-      p.normalised.add(o.residual[c] / o.sigma[c]);
-    }
-  }
-  if (photos.empty()) return;
-  std::vector<std::pair<std::string, PhotoSums>> worst(photos.begin(), photos.end());
-  std::sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) {
-    return a.second.normalised.rms() > b.second.normalised.rms();
-  });
+void write_photos(const models::LastStateSummary& last_state, std::ostream& out) {
+  const std::vector<models::PhotoLastState>& worst = last_state.photos;
+  if (worst.empty()) return;
   const models::NaturalUnit& unit = models::describe(models::ObservationKind::image).unit;
   out << fmt::format("\nImage residuals per photo (worst {} of {} by RMS v/sigma):\n",
                      std::min(kWorstPhotos, worst.size()), worst.size());
@@ -95,9 +64,9 @@ void write_photos(const models::AdjustmentResult& r, std::ostream& out) {
                      fmt::format("RMS x ({})", unit.name), fmt::format("RMS y ({})", unit.name),
                      "RMS v/sigma");
   for (std::size_t k = 0; k < worst.size() && k < kWorstPhotos; ++k) {
-    const PhotoSums& p = worst[k].second;
-    out << fmt::format("{:<12} {:>6} {:>12.3g} {:>12.3g} {:>12.3g}\n", worst[k].first, p.rays,
-                       unit.from_si(p.x.rms()), unit.from_si(p.y.rms()), p.normalised.rms());
+    const models::PhotoLastState& p = worst[k];
+    out << fmt::format("{:<12} {:>6} {:>12.3g} {:>12.3g} {:>12.3g}\n", p.photo, p.rays,
+                       unit.from_si(p.x.rms), unit.from_si(p.y.rms), p.normalised.rms);
   }
 }
 
@@ -205,8 +174,8 @@ void write_last_state(const models::AdjustmentResult& r, std::ostream& out) {
   if (r.observations.empty()) return;
   out << '\n';
   const std::vector<Normalised> all = normalised_residuals(r);
-  write_groups(all, out);
-  write_photos(r, out);
+  write_kinds(r.last_state, out);
+  write_photos(r.last_state, out);
   write_largest(r.block, all, out);
   out << "v = computed - observed at the last values; sigma: a priori. Without a solution there "
          "are no redundancy numbers, w-tests or parameter sigmas.\n";

@@ -1,5 +1,8 @@
 // Report sections about observations: check-point differences (the seed
-// paper's Table 1), data-snooping rejections and the largest residuals.
+// paper's Table 1, here intersected - given, the sign of every difference in
+// report.txt: computed - given), data-snooping rejections and the largest
+// residuals. The check-point RMS is the result's
+// (models/pipeline/checkpoint_statistics.hpp).
 #include "alidade/io/report/report_sections.hpp"
 
 #include "alidade/models/observations/observation_kind.hpp"
@@ -22,6 +25,10 @@ struct Component {
   double abs_w;
 };
 
+std::string metres(double v) {
+  return std::isfinite(v) ? fmt::format("{:.3f}", v) : "-";
+}
+
 double at(const models::ObservationRows<double>& values, int i) {
   return i < static_cast<int>(values.size()) ? values[i] : std::nan("");
 }
@@ -30,28 +37,29 @@ double at(const models::ObservationRows<double>& values, int i) {
 
 void write_checkpoints(const models::AdjustmentResult& r, std::ostream& out) {
   if (r.checkpoints.empty()) return;
-  heading(out, "Check points: given - intersected");
+  heading(out, "Check points: intersected - given");
   out << fmt::format("{:<16} {:>10} {:>10} {:>10} {:>6}\n", "point", "dX (m)", "dY (m)", "dH (m)",
                      "rays");
-  Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
-  int used = 0;
   for (const auto& c : r.checkpoints) {
     if (!c.failure.empty()) {
       out << fmt::format("{:<16} not intersected: {}\n", c.point, c.failure);
       continue;
     }
-    const auto& d = c.difference;
-    out << fmt::format("{:<16} {:>10.3f} {:>10.3f} {:>10.3f} {:>6}\n", c.point, d.x(), d.y(), d.z(),
-                       c.rays);
-    sum_sq += d.cwiseAbs2();
-    ++used;
+    // The result holds given - intersected (models/pipeline/adjustment_result.hpp).
+    out << fmt::format("{:<16} {:>10} {:>10} {:>10} {:>6}\n", c.point, metres(-c.difference.x()),
+                       metres(-c.difference.y()), metres(-c.difference.z()), c.rays);
   }
-  if (used == 0) return;
-  const Eigen::Vector3d rms = (sum_sq / used).cwiseSqrt();
-  out << fmt::format("{:<16} {:>10.3f} {:>10.3f} {:>10.3f} {:>6}\n", "RMS", rms.x(), rms.y(),
-                     rms.z(), used);
-  out << fmt::format("RMS over {} of {} check points, X Y H in frame axes.\n", used,
+  const models::CheckpointStatistics& s = r.checkpoint_statistics;
+  if (s.intersected == 0) return;
+  out << fmt::format("{:<16} {:>10} {:>10} {:>10} {:>6}\n", "RMS", metres(s.difference[0].rms),
+                     metres(s.difference[1].rms), metres(s.difference[2].rms), s.intersected);
+  out << fmt::format("RMS over {} of {} check points, X Y H in frame axes", s.intersected,
                      r.checkpoints.size());
+  if (s.difference[0].count != s.intersected || s.difference[1].count != s.intersected ||
+      s.difference[2].count != s.intersected)
+    out << fmt::format("; over {} / {} / {} in X / Y / H ('-': not given)", s.difference[0].count,
+                       s.difference[1].count, s.difference[2].count);
+  out << ".\n";
 }
 
 void write_rejections(const models::AdjustmentResult& r, std::ostream& out) {

@@ -1,3 +1,4 @@
+// SVG figures of one adjustment; see svg_plots.hpp.
 #include "alidade/io/report/svg_plots.hpp"
 
 #include "alidade/io/report/svg_plots_canvas.hpp"
@@ -26,6 +27,18 @@ using svg::kHeightPx;
 using svg::kWidthPx;
 using svg::plan_of;
 
+// The RMS per axis of the result (models/pipeline/checkpoint_statistics.hpp),
+// as report.txt gives it; 0 where no check point was intersected.
+std::string title(const models::CheckpointStatistics& statistics) {
+  const auto rms = [&](int a) {
+    const models::ComponentStatistics& s = statistics.difference[a];
+    if (statistics.intersected == 0) return std::string("0.000");
+    return std::isfinite(s.rms) ? fmt::format("{:.3f}", s.rms) : std::string("-");
+  };
+  return fmt::format("Check points, given - intersected: RMS X {} m, Y {} m, H {} m", rms(0),
+                     rms(1), rms(2));
+}
+
 std::string checkpoint_differences(const models::AdjustmentResult& r) {
   const auto& block = r.block;
   std::unordered_map<std::string, const models::Point*> by_id;
@@ -39,7 +52,6 @@ std::string checkpoint_differences(const models::AdjustmentResult& r) {
   std::vector<Item> items;
   std::vector<Eigen::Vector2d> positions;
   double max_plan = 0, max_h = 0;
-  Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
   for (const auto& c : r.checkpoints) {
     if (!c.failure.empty()) continue;
     Item item{c.point, std::nullopt, c.difference};
@@ -49,15 +61,9 @@ std::string checkpoint_differences(const models::AdjustmentResult& r) {
     }
     max_plan = std::max(max_plan, c.difference.head<2>().norm());
     max_h = std::max(max_h, std::fabs(c.difference.z()));
-    sum_sq += c.difference.cwiseAbs2();
     items.push_back(item);
   }
-  const Eigen::Vector3d rms = items.empty() ? Eigen::Vector3d::Zero()
-                                            : Eigen::Vector3d((sum_sq / items.size()).cwiseSqrt());
-  svg::Document doc(kWidthPx, kHeightPx,
-                    fmt::format("Check points, given - intersected: RMS X {:.3f} m, Y {:.3f} m, "
-                                "H {:.3f} m",
-                                rms.x(), rms.y(), rms.z()));
+  svg::Document doc(kWidthPx, kHeightPx, title(r.checkpoint_statistics));
   if (items.empty()) {
     doc.text(kWidthPx / 2, kHeightPx / 2, "no intersected check points", R"(text-anchor="middle")");
     return doc.str();
@@ -70,13 +76,15 @@ std::string checkpoint_differences(const models::AdjustmentResult& r) {
   const double scale = max_plan > 0 ? 0.1 * extent / max_plan : 1.0;
   std::vector<Eigen::Vector2d> drawn = positions;
   for (const auto& item : items)
-    if (item.xy) drawn.push_back(*item.xy + scale * item.d.head<2>());
+    if (item.xy && item.d.head<2>().allFinite())  // X and Y given
+      drawn.push_back(*item.xy + scale * item.d.head<2>());
   const svg::Panel plan_panel = fit({100, 50, kWidthPx - 130, 400}, drawn);
   doc.axes(plan_panel, "X (m)", "Y (m)");
   for (const auto& item : items) {
     if (!item.xy) continue;
     const double x = plan_panel.px(item.xy->x()), y = plan_panel.py(item.xy->y());
     doc.circle(x, y, 2.5, R"(class="checkpoint" fill="black")");
+    if (!item.d.head<2>().allFinite()) continue;
     doc.line(x, y, plan_panel.px(item.xy->x() + scale * item.d.x()),
              plan_panel.py(item.xy->y() + scale * item.d.y()),
              R"(class="vector" stroke="#d62728" stroke-width="1.5")");
@@ -97,8 +105,9 @@ std::string checkpoint_differences(const models::AdjustmentResult& r) {
   for (std::size_t i = 0; i < items.size(); ++i) {
     const double centre = bars.px(static_cast<double>(i) + 0.5);
     const double y0 = bars.py(0), y1 = bars.py(items[i].d.z());
-    doc.rect(centre - bar_w / 2, std::min(y0, y1), bar_w, std::fabs(y1 - y0),
-             R"(class="bar" fill="#1f77b4")");
+    if (std::isfinite(y1))  // H given
+      doc.rect(centre - bar_w / 2, std::min(y0, y1), bar_w, std::fabs(y1 - y0),
+               R"(class="bar" fill="#1f77b4")");
     if (items.size() <= 40)
       doc.text(centre, bars.top + bars.height + 16, items[i].id,
                R"(font-size="10" text-anchor="middle")");

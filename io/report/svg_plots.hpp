@@ -14,7 +14,9 @@
 //                               (io/report/svg_plots_layout.hpp; Figures 1-4, 7);
 //   checkpoint_differences.svg  given - intersected at the check points:
 //                               planimetric vectors, scaled, and height bars
-//                               (Figure 10).
+//                               (Figure 10), none for a coordinate not given;
+//                               the title gives the result's RMS per axis
+//                               (models/pipeline/checkpoint_statistics.hpp).
 // Positions come from AdjustmentResult::block (photo eo, point approx or
 // given). Plans are in the frame's E N axes; a geocentric block is shown on
 // the tangent plane at the centroid of its photo centres (sphere normal, a

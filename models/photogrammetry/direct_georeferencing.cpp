@@ -5,7 +5,6 @@
 #include "alidade/models/photogrammetry/forward_intersection.hpp"
 #include "alidade/models/photogrammetry/gps_imu_orientation.hpp"
 
-#include <cmath>
 #include <limits>
 
 namespace alidade::models {
@@ -45,21 +44,6 @@ PointDifference compare(const Block& block, int q, const Intersection& x) {
 
 }  // namespace
 
-AxisRms rms_per_axis(const std::vector<PointDifference>& differences) {
-  AxisRms out;
-  for (const auto& d : differences) {
-    if (!d.difference_m) continue;
-    for (int c = 0; c < 3; ++c) {
-      if (!d.observed[c]) continue;
-      out.rms_m(c) += (*d.difference_m)(c) * (*d.difference_m)(c);
-      ++out.count[c];
-    }
-  }
-  for (int c = 0; c < 3; ++c)
-    if (out.count[c] > 0) out.rms_m(c) = std::sqrt(out.rms_m(c) / out.count[c]);
-  return out;
-}
-
 DirectGeoreferencing direct_georeferencing(const Block& block) {
   DirectGeoreferencing out;
   out.eo = eo_from_gps_imu(block);
@@ -73,8 +57,6 @@ DirectGeoreferencing direct_georeferencing(const Block& block) {
     if (kind == PointKind::control) out.control.push_back(compare(block, q, x));
     if (kind == PointKind::check) out.check.push_back(compare(block, q, x));
   }
-  out.control_rms = rms_per_axis(out.control);
-  out.check_rms = rms_per_axis(out.check);
   return out;
 }
 

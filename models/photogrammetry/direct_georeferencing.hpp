@@ -23,7 +23,8 @@
 // NaN, with `observed` false (in geocentric, where an unobserved ECEF
 // coordinate has no east/north/height counterpart, such a point is not
 // compared). A point that cannot be intersected has no difference, and
-// `failure` says why; it is reported, never dropped.
+// `failure` says why; it is reported, never dropped. Their statistics are
+// the result's (models/pipeline/checkpoint_statistics.hpp).
 #pragma once
 
 #include "alidade/models/block.hpp"
@@ -46,18 +47,10 @@ struct PointDifference {
   std::string failure;  // why difference_m is absent
 };
 
-// RMS per axis over the compared components of the differences present.
-struct AxisRms {
-  Eigen::Vector3d rms_m = Eigen::Vector3d::Zero();
-  std::array<int, 3> count{0, 0, 0};
-};
-AxisRms rms_per_axis(const std::vector<PointDifference>& differences);
-
 struct DirectGeoreferencing {
   std::vector<std::optional<ExteriorOrientation>> eo;   // per photo; absent without GPS/IMU
   std::vector<std::optional<Eigen::Vector3d>> point_m;  // per point, frame coordinates
   std::vector<PointDifference> control, check;
-  AxisRms control_rms, check_rms;
 };
 
 DirectGeoreferencing direct_georeferencing(const models::Block& block);

@@ -340,6 +340,8 @@ AdjustmentResult adjust_block(models::Block block, const AdjustOptions& options)
   AdjustmentResult result = adjust_in_frame(std::move(block), options);
   warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
   result.warnings = std::move(warnings);
+  result.phase_totals = phase_totals(result.phases);
+  result.iteration_times = iteration_times(result.summary.log);
   return result;
 }
 

@@ -10,6 +10,9 @@
 #include "alidade/models/block.hpp"
 #include "alidade/models/checks/warning.hpp"
 #include "alidade/models/pipeline/a_priori_sigmas.hpp"
+#include "alidade/models/pipeline/checkpoint_statistics.hpp"
+#include "alidade/models/pipeline/component_statistics.hpp"
+#include "alidade/models/pipeline/last_state_summary.hpp"
 #include "alidade/models/pipeline/observation_rows.hpp"
 #include "alidade/models/pipeline/point_residuals.hpp"
 #include "alidade/models/pipeline/precision_summary.hpp"
@@ -19,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
 #include <deque>
 
@@ -82,6 +86,14 @@ struct CheckpointResult {
   // propagated from the GPS, IMU and image sigmas (and a weighted
   // calibration); NaN after an adjustment.
   Eigen::Vector3d predicted_sigma = Eigen::Vector3d::Constant(std::nan(""));
+};
+
+// Direct georeferencing: the photos oriented from GPS/IMU and the mean and
+// largest of their a priori sigmas per component X Y Z (m), omega phi kappa
+// (rad) (models/pipeline/component_statistics.hpp); photos 0 after an adjustment.
+struct OrientationPrecision {
+  int photos = 0;
+  std::array<ComponentStatistics, 6> sigma;
 };
 
 struct Rejection {
@@ -173,6 +185,10 @@ struct AdjustmentResult {
   // Adjustment::release_structure) piece by piece instead of fresh pages.
   std::deque<ObservationResult> observations;
   std::vector<CheckpointResult> checkpoints;
+  // Their RMS, mean and largest difference per axis
+  // (models/pipeline/checkpoint_statistics.hpp), for every report to format.
+  CheckpointStatistics checkpoint_statistics;
+  OrientationPrecision orientation_precision;  // direct georeferencing only
   std::vector<Rejection> rejections;
   RobustResult robust;
   VarianceComponentResult variance_components;
@@ -190,10 +206,15 @@ struct AdjustmentResult {
   std::vector<GroupSigmas> a_priori_sigmas;
   PrecisionSummary precision;
   std::vector<PointResiduals> point_residuals;  // control and check points
+  // Not solved: the residual statistics of the last state
+  // (models/pipeline/last_state_summary.hpp); empty otherwise.
+  LastStateSummary last_state;
   // The run (models/pipeline/run_record.hpp).
   RunInformation run;
   std::vector<SolveRound> rounds;  // the solves of summary.log, labelled
   std::vector<PhaseTime> phases;   // every timed phase, in order
+  PhaseTotals phase_totals;        // of `phases`, by name
+  IterationTimes iteration_times;  // of summary.log
 };
 
 }  // namespace alidade::models

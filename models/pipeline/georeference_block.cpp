@@ -5,6 +5,8 @@
 #include "alidade/models/geometry/map_frame_block.hpp"
 #include "alidade/models/photogrammetry/direct_georeferencing.hpp"
 #include "alidade/models/photogrammetry/georeferencing_precision.hpp"
+#include "alidade/models/pipeline/checkpoint_statistics.hpp"
+#include "alidade/models/pipeline/component_statistics.hpp"
 #include "alidade/models/pipeline/map_frame_result.hpp"
 #include "alidade/models/pipeline/result_assembly.hpp"
 
@@ -139,11 +141,26 @@ AdjustmentResult georeference_in_frame(const Block& block, const std::string& pr
   return result;
 }
 
-}  // namespace
+// The photos' parameters photo.ID.C of the result (in its final axes) and
+// their sigmas per component C.
+OrientationPrecision orientation_precision(const AdjustmentResult& result) {
+  static const char* const kComponents[] = {".X", ".Y", ".Z", ".omega", ".phi", ".kappa"};
+  OrientationPrecision out;
+  std::array<ComponentAccumulator, 6> sigma;
+  for (const ParameterResult& p : result.parameters) {
+    if (!p.name.starts_with("photo.")) continue;
+    for (std::size_t c = 0; c < sigma.size(); ++c)
+      if (p.name.ends_with(kComponents[c])) {
+        sigma[c].add(p.sigma);
+        out.photos += c == 0;
+      }
+  }
+  for (std::size_t c = 0; c < sigma.size(); ++c) out.sigma[c] = sigma[c].statistics();
+  return out;
+}
 
-AdjustmentResult georeference_block(const Block& block, const std::string& project) {
-  if (block.frame.kind != FrameKind::utm || block.frame.utm_model != UtmModel::rigorous)
-    return georeference_in_frame(block, project);
+// frame utm (model rigorous): in the Cartesian map frame, the result in UTM.
+AdjustmentResult georeference_in_map_frame(const Block& block, const std::string& project) {
   const MapFrame map = block_map_frame(block);
   const Block cartesian = cartesian_block(block, map);
   AdjustmentResult result = georeference_in_frame(cartesian, project);
@@ -157,6 +174,18 @@ AdjustmentResult georeference_block(const Block& block, const std::string& proje
     sigma = (j.cwiseAbs2() * sigma.cwiseAbs2()).cwiseSqrt();
   }
   utm_result_from_cartesian(map, block, result);
+  return result;
+}
+
+}  // namespace
+
+AdjustmentResult georeference_block(const Block& block, const std::string& project) {
+  const bool map_frame =
+      block.frame.kind == FrameKind::utm && block.frame.utm_model == UtmModel::rigorous;
+  AdjustmentResult result =
+      map_frame ? georeference_in_map_frame(block, project) : georeference_in_frame(block, project);
+  result.checkpoint_statistics = checkpoint_statistics(result);
+  result.orientation_precision = orientation_precision(result);
   return result;
 }
 

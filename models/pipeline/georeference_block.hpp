@@ -11,7 +11,10 @@
 //    and, when the calibration is carried `weighted`, its covariance
 //    (models/photogrammetry/georeferencing_precision.hpp); sigma0 is 1;
 //  - check points are compared (given - intersected, X Y H), each with its
-//    predicted sigma.
+//    predicted sigma, and their statistics computed
+//    (models/pipeline/checkpoint_statistics.hpp);
+//  - the oriented photos are counted with the mean and largest of their
+//    sigmas (AdjustmentResult::orientation_precision).
 // Parameters: photo.ID.* and point.ID.* as intersected (state "free", given
 // = the project's approximation where it has one), the auxiliary parameters
 // as used ("fixed", or "weighted" with the calibration's sigmas). frame utm

@@ -3,6 +3,7 @@
 
 #include "alidade/models/observations/calibration_prior.hpp"
 #include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/pipeline/last_state_summary.hpp"
 #include "alidade/models/pipeline/result_assembly.hpp"
 
 #include <cmath>
@@ -100,6 +101,7 @@ void fill_last_state(const BlockProblem& built, const Eigen::VectorXd& given,
   fill_groups(problem, last_group_statistics(problem), result, result.groups);
   last_parameters(built, given, result);
   store_estimates(built, result.block);
+  result.last_state = summarise_last_state(result);
 }
 
 }  // namespace alidade::models

@@ -2,7 +2,8 @@
 // deficiency, cofactors not available): the last state, so that the outputs
 // show why. Every observation with its residual v = computed - observed at
 // the last values (NaN where the model is undefined there) and its a priori
-// sigma; the group RMS of those residuals; every reported parameter with its
+// sigma; the group RMS of those residuals and their statistics per kind and
+// photo (models/pipeline/last_state_summary.hpp); every reported parameter with its
 // last value, given value and difference; the block with the last values.
 // What needs cofactors (parameter sigmas, redundancy numbers, w-tests, MDB,
 // correlations, tests, check points) is NaN or left empty.

@@ -1,9 +1,12 @@
 // The record of one run of the adjustment: which program ran what, when, and
 // where the time went. Filled by the pipeline (solve rounds, phases of the
 // adjustment) and by the command that ran it (program, version, start, command
-// line, reading the project); report.txt and result.json render it.
+// line, reading the project), with the sums of its times; report.txt and
+// result.json render it.
 // Times are wall-clock seconds; the start is UTC, ISO 8601.
 #pragma once
+
+#include "alidade/lsq/solver.hpp"
 
 #include <string>
 #include <vector>
@@ -27,6 +30,26 @@ struct SolveRound {
   int first_log_entry = 0;
   int log_entries = 0;
 };
+
+// The phases of the same name summed, in the order of their first
+// appearance, and the sum of those (report.txt's Timing section).
+struct PhaseTotal {
+  std::string name;
+  int count = 0;  // phases of the name
+  double seconds = 0;
+};
+struct PhaseTotals {
+  std::vector<PhaseTotal> phases;
+  double seconds = 0;
+};
+PhaseTotals phase_totals(const std::vector<PhaseTime>& phases);
+
+// The iteration log's times (lsq::IterationInfo) summed per part of an
+// iteration, over every solve (report.txt's Iterations section).
+struct IterationTimes {
+  double assembly = 0, factorization = 0, step = 0, evaluation = 0;
+};
+IterationTimes iteration_times(const std::vector<lsq::IterationInfo>& log);
 
 struct RunInformation {
   std::string program = "alidade";

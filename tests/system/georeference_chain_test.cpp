@@ -5,10 +5,10 @@
 // blocks checked at their check points (given = truth) against the
 // precision the run predicts.
 #include "alidade/io/project/calibration_carry_over.hpp"
-#include "alidade/io/report/georeference_report.hpp"
 #include "alidade/io/report/result_json.hpp"
 #include "alidade/models/photogrammetry/direct_georeferencing.hpp"
 #include "alidade/models/pipeline/adjust_block.hpp"
+#include "alidade/models/pipeline/checkpoint_statistics.hpp"
 #include "alidade/models/pipeline/georeference_block.hpp"
 #include "io/formats/scratch_directory.hpp"
 #include "system/calibration_spec.hpp"
@@ -100,8 +100,8 @@ TEST_CASE("georeference with a carried calibration meets the predicted precision
     const auto with = models::georeference_block(production_block(seed, true, false), "p");
     const auto without = models::georeference_block(production_block(seed, false, false), "p");
     carried.add(with);
-    carried_rms_h = std::max(carried_rms_h, io::checkpoint_rms(with).observed.z());
-    nominal_rms_h = std::max(nominal_rms_h, io::checkpoint_rms(without).observed.z());
+    carried_rms_h = std::max(carried_rms_h, with.checkpoint_statistics.difference[2].rms);
+    nominal_rms_h = std::max(nominal_rms_h, without.checkpoint_statistics.difference[2].rms);
   }
   const Eigen::Vector3d ratio = carried.ratio();
   INFO("observed / predicted RMS X Y H " << ratio.transpose());

@@ -2,12 +2,14 @@
 // utm block of two strips of three photos, a boresight of the ICC paper's
 // Table 2 (0° 4' 25.57" (2.12"), -0° 1' 52.35" (1.63"), 180° 1' 14.64"
 // (1.53")), a lever arm, a heading drift rate, a camera, groups image/gps/imu,
-// image and IMU observations, check points (one not intersected), tests, a
-// correlation and a rejection. `non_converged` gives the variant that
-// stopped without convergence.
+// image and IMU observations, check points (one not intersected) with their
+// statistics, tests, a correlation and a rejection. `non_converged` gives the
+// variant that stopped without convergence.
 #pragma once
 
 #include "alidade/models/pipeline/adjustment_result.hpp"
+#include "alidade/models/pipeline/checkpoint_statistics.hpp"
+#include "alidade/models/pipeline/last_state_summary.hpp"
 
 #include <numbers>
 
@@ -156,6 +158,7 @@ inline models::AdjustmentResult hand_built_result() {
   r.checkpoints = {{"k1", {0.12, -0.08, 0.21}, 6, ""},
                    {"k2", {-0.05, 0.15, -0.11}, 4, ""},
                    {"k3", Eigen::Vector3d::Zero(), 1, "seen in one photo only"}};
+  r.checkpoint_statistics = models::checkpoint_statistics(r);  // as the result assembly does
   r.rejections = {{1, ObservationKind::image, 12, "p5", "t1", 5.9, 3.29}};
 
   models::TestResult t;
@@ -174,6 +177,7 @@ inline models::AdjustmentResult non_converged() {
   auto r = hand_built_result();
   r.summary.termination = lsq::Termination::no_convergence;
   r.summary.message = "20 iterations without convergence: v^T P v still changes by 3.1e-2";
+  r.last_state = models::summarise_last_state(r);  // as fill_last_state does
   return r;
 }
 

@@ -32,7 +32,7 @@ TEST_CASE("report has every section heading") {
   for (const char* heading :
        {"Run", "Project summary", "Iterations", "Sigma0 and global test", "Variance components",
         "RMS of residuals", "Auxiliary parameters", "Camera calibration", "Hypothesis tests",
-        "Check points: given - intersected", "Correlations |rho| >= 0.9 among auxiliary parameters",
+        "Check points: intersected - given", "Correlations |rho| >= 0.9 among auxiliary parameters",
         "Data snooping", "Largest residuals (top 20 by |w|)",
         "GPS and IMU residuals per photo, strip by strip", "Convergence"}) {
     INFO(heading);

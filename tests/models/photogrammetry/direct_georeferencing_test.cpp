@@ -62,8 +62,6 @@ TEST_CASE("direct georeferencing: noise-free GPS/IMU give check points to roundi
                                    << " m");
   CHECK(check_m < 1e-8);
   CHECK(control_m < 1e-8);
-  CHECK(dg.check_rms.rms_m.maxCoeff() < 1e-8);
-  CHECK(dg.check_rms.count[0] == static_cast<int>(dg.check.size()));
   // Tie points are intersected too.
   for (size_t q = 0; q < s.block.points.size(); ++q) {
     REQUIRE(dg.point_m[q]);
@@ -109,9 +107,6 @@ TEST_CASE("direct georeferencing: a boresight error of 1 arcmin displaces the gr
     CHECK(std::abs(d.difference_m->y() - expected_north_m) < 2e-4);
     CHECK(std::abs(d.difference_m->z() - (-y_m * delta_rad)) < 2e-4);
   }
-  // The RMS per axis of Table 1: north 0.437 m, east 0.
-  CHECK(dg.check_rms.rms_m.x() < 2e-4);
-  CHECK(std::abs(dg.check_rms.rms_m.y() - std::abs(expected_north_m)) < 2e-4);
 }
 
 TEST_CASE("direct georeferencing: photos without a full IMU attitude are not oriented",
@@ -150,8 +145,6 @@ TEST_CASE("direct georeferencing: control points compare only their given coordi
   CHECK(std::isnan(d.difference_m->x()));
   CHECK(std::isnan(d.difference_m->y()));
   CHECK(d.difference_m->z() == Approx(0.25).margin(1e-8));
-  CHECK(dg.control_rms.count == std::array<int, 3>{0, 0, 1});
-  CHECK(dg.control_rms.rms_m.z() == Approx(0.25).margin(1e-8));
 }
 
 TEST_CASE("check points after an adjustment: intersected with the photos' eo and compared",
