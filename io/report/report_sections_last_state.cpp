@@ -57,7 +57,7 @@ void write_kinds(const models::LastStateSummary& last_state, std::ostream& out) 
 void write_photos(const models::LastStateSummary& last_state, std::ostream& out) {
   const std::vector<models::PhotoLastState>& worst = last_state.photos;
   if (worst.empty()) return;
-  const models::NaturalUnit& unit = models::describe(models::ObservationKind::image).unit;
+  const models::NaturalUnit& unit = *last_state.ray_unit;
   out << fmt::format("\nImage residuals per photo (worst {} of {} by RMS v/sigma):\n",
                      std::min(kWorstPhotos, worst.size()), worst.size());
   out << fmt::format("{:<12} {:>6} {:>12} {:>12} {:>12}\n", "photo", "rays",

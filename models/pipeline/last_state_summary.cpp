@@ -51,7 +51,13 @@ std::vector<PhotoLastState> photos_of(const AdjustmentResult& result) {
 }  // namespace
 
 LastStateSummary summarise_last_state(const AdjustmentResult& result) {
-  return {kinds_of(result), photos_of(result)};
+  const NaturalUnit* ray_unit = nullptr;
+  for (const ObservationResult& o : result.observations)
+    if (describe(o.kind).ray) {
+      ray_unit = &describe(o.kind).unit;
+      break;
+    }
+  return {kinds_of(result), photos_of(result), ray_unit};
 }
 
 }  // namespace alidade::models

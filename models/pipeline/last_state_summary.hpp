@@ -8,9 +8,11 @@
 //    `skipped` counts the components where the model is undefined;
 //  - per photo with image rays: its rays, the statistics of its image
 //    residuals x and y (m) and of their v / sigma, the photos in descending
-//    order of the RMS of v / sigma (the worst first).
+//    order of the RMS of v / sigma (the worst first), and the unit of the
+//    ray kind's image coordinates they are shown in.
 #pragma once
 
+#include "alidade/models/observations/observation_kind.hpp"
 #include "alidade/models/pipeline/component_statistics.hpp"
 
 #include <string>
@@ -35,6 +37,7 @@ struct PhotoLastState {
 struct LastStateSummary {
   std::vector<KindLastState> kinds;
   std::vector<PhotoLastState> photos;
+  const NaturalUnit* ray_unit = nullptr;  // of the image coordinates, when there are rays
 };
 
 // From result.observations at the last values (in their final axes).
