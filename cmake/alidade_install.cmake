@@ -16,7 +16,7 @@ foreach(library base lsq models io)
   set_target_properties(alidade_${library} PROPERTIES EXPORT_NAME ${library})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${library}/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/alidade/${library}
-          FILES_MATCHING PATTERN "*.hpp")
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
 endforeach()
 
 install(TARGETS alidade RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,9 +1,10 @@
 # The installed package (cmake/alidade_install.cmake), as a user of it sees
 # it: installs the build tree BUILD_DIR into WORK_DIR/prefix, checks the
-# program, man page, bash completion, headers and CMake package there,
-# then configures, builds and runs the consumer project CONSUMER_DIR (a
-# straight-line fit through alidade::lsq checked against its closed form)
-# against that prefix alone. Run as
+# program, man page, bash completion, headers and CMake package there (the
+# public headers under include/alidade/<folder>/, no detail/ header), then
+# configures, builds and runs the consumer project CONSUMER_DIR (a
+# straight-line fit through alidade::lsq, including <alidade/lsq/...>,
+# checked against its closed form) against that prefix alone. Run as
 #   cmake -DBUILD_DIR=... -DCONSUMER_DIR=... -DWORK_DIR=... -P install_and_consume.cmake
 
 function(run)
@@ -28,13 +29,28 @@ run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 
 foreach(file bin/alidade share/man/man1/alidade.1 share/bash-completion/completions/alidade
         include/alidade/base/huge_pages.hpp include/alidade/lsq/adjustment.hpp
-        include/alidade/lsq/detail/normal_terms.hpp
+        include/alidade/lsq/normal_terms.hpp
         include/alidade/models/block.hpp include/alidade/io/project/project_parser.hpp
         lib/cmake/alidade/alidade-config.cmake lib/cmake/alidade/alidade-config-version.cmake
         lib/cmake/alidade/alidade-targets.cmake)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "not installed: ${prefix}/${file}")
   endif()
+endforeach()
+# The internals stay in the tree: no detail/ folder is installed, and every
+# header an installed header includes from alidade is installed too.
+file(GLOB_RECURSE installed_headers RELATIVE ${prefix}/include ${prefix}/include/*)
+foreach(header ${installed_headers})
+  if(header MATCHES "/detail/")
+    message(FATAL_ERROR "an internal header is installed: include/${header}")
+  endif()
+  file(STRINGS ${prefix}/include/${header} includes REGEX "^#include [\"<]alidade/")
+  foreach(line ${includes})
+    string(REGEX REPLACE "^#include [\"<]([^\">]+)[\">].*" "\\1" included "${line}")
+    if(NOT EXISTS ${prefix}/include/${included})
+      message(FATAL_ERROR "include/${header} includes ${included}, which is not installed")
+    endif()
+  endforeach()
 endforeach()
 
 run(${prefix}/bin/alidade --version)
