@@ -9,8 +9,12 @@
 //
 // Usage: shared_supernode_cost [--threads N]     (default 2)
 // Prints `barrier on N threads: T us` and one `dgemm n x k: R GFlop/s` line
-// per size, medians of 7 and 5 repetitions.
-#include "alidade/lsq/detail/blas.hpp"
+// per size, medians of 7 and 5 repetitions. It measures the BLAS the
+// program links and OpenMP, not lsq: the one BLAS routine it calls is
+// declared here (the reference interface, as lsq/detail/blas.hpp declares
+// it for the engine), and BLAS runs on one thread as base::set_blas_threads
+// sets it for the factorisation.
+#include "alidade/base/thread_policy.hpp"
 
 #include <fmt/core.h>
 #include <omp.h>
@@ -20,7 +24,10 @@
 #include <string>
 #include <vector>
 
-extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
+extern "C" void dgemm_(const char* transa, const char* transb, const int* m, const int* n,
+                       const int* k, const double* alpha, const double* a, const int* lda,
+                       const double* b, const int* ldb, const double* beta, double* c,
+                       const int* ldc);
 
 namespace {
 
@@ -67,7 +74,7 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "usage: {} [--threads N]\n", argv[0]);
     return 1;
   }
-  if (openblas_set_num_threads != nullptr) openblas_set_num_threads(1);
+  alidade::base::set_blas_threads(1);
   fmt::print("barrier on {} threads: {:.2f} us\n", threads, 1e6 * barrier_seconds(threads));
   for (const auto& [n, k] : {std::pair{48, 24}, {96, 48}, {192, 96}, {384, 192}})
     fmt::print("dgemm {} x {}: {:.1f} GFlop/s\n", n, k, 1e-9 * dgemm_flops_per_second(n, k));

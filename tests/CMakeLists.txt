@@ -33,13 +33,27 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
 endif()
 add_subdirectory(install)
 
-# The layers' include graph points down (docs/architecture.md); the fixture
-# with an upward include shows that the check fails when it should.
+# The layers' include graph points down (docs/architecture.md); each fixture
+# plants one violation and shows that the check fails on it.
 add_test(NAME "architecture: the include graph points down"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/include_graph.cmake)
-add_test(NAME "architecture: an upward include fails the check"
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/architecture/upward_include
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/include_graph.cmake)
-set_tests_properties("architecture: an upward include fails the check" PROPERTIES
-                     PASS_REGULAR_EXPRESSION "lsq/upward.hpp includes alidade/models/block.hpp \\(lsq may not\\)")
+function(include_graph_fixture name fixture expected)
+  add_test(NAME "architecture: ${name} fails the check"
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/architecture/${fixture}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/include_graph.cmake)
+  # CMake wraps the message at spaces: any run of blanks may be a new line.
+  string(REPLACE " " "[ \n]+" expected "${expected}")
+  set_tests_properties("architecture: ${name} fails the check" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "${expected}")
+endfunction()
+include_graph_fixture("an upward include" upward_include
+                      "lsq/upward.hpp includes alidade/models/block.hpp \\(lsq may not\\)")
+include_graph_fixture("a detail header in a public lsq header" exposed_detail
+                      "lsq/exposed.hpp includes alidade/lsq/detail/normal_equations.hpp \\(a public header of lsq exposes no detail\\)")
+include_graph_fixture("a detail header in a benchmark" bench_detail
+                      "bench/uses_detail.cpp includes alidade/lsq/detail/blas.hpp \\(lsq/detail/ is internal to lsq\\)")
+include_graph_fixture("lsq in io/files" files_above_base
+                      "io/files/uses_lsq.cpp includes alidade/lsq/problem.hpp \\(io/files may include only base\\)")
+include_graph_fixture("a header without its alidade/ prefix" old_spelling
+                      "models/old_spelling.cpp includes lsq/problem.hpp \\(spelled alidade/lsq/problem.hpp\\)")
