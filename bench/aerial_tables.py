@@ -280,8 +280,8 @@ decimetre corrections to come). Times are of the solve alone
 run of every size (the solvers taking turns), so that all sizes meet the same machine
 conditions; cost (v^T P v / 2), iterations and peak memory (getrusage ru_maxrss of the whole
 process, simulation included) are those of the median run. Observations count residual
-components (two per image point). Both executables call lsq::keep_freed_memory
-(lsq/memory_policy.hpp) first, as `alidade` does: freed memory stays with the process
+components (two per image point). Both executables call base::keep_freed_memory
+(base/memory_policy.hpp) first, as `alidade` does: freed memory stays with the process
 for reuse instead of being mapped fresh.
 
 Machine: {os.cpu_count()} cores, {os_name()}, shared with other jobs; {now}.
