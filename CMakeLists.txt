@@ -17,7 +17,6 @@ option(ALIDADE_BUILD_BENCH "Build the benchmarks (never run by the tests)" ON)
 option(ALIDADE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-include(alidade_include_directory)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)
@@ -35,6 +34,10 @@ add_subdirectory(lsq)
 add_subdirectory(models)
 add_subdirectory(io)
 add_subdirectory(cli)
+# The NIST StRD check of the engine, for the tests and benchmarks only.
+if(ALIDADE_BUILD_TESTS OR ALIDADE_BUILD_BENCH)
+  add_subdirectory(nist)
+endif()
 include(alidade_install)
 
 if(ALIDADE_BUILD_TESTS)

@@ -8,6 +8,8 @@ foreach(source ${bench_sources})
   set_target_properties(bench_${name} PROPERTIES OUTPUT_NAME ${name})
   target_link_libraries(bench_${name} PRIVATE alidade::io fmt::fmt)
 endforeach()
+# The NIST StRD problems (nist/).
+target_link_libraries(bench_nist PRIVATE alidade::nist)
 # The barrier and BLAS figures behind the factorisation's shared supernodes.
 target_link_libraries(bench_shared_supernode_cost PRIVATE OpenMP::OpenMP_CXX LAPACK::LAPACK)
 

@@ -2,17 +2,17 @@
 // start points with the same solver options and prints one line per run,
 //     PROBLEM START LRE_PARAMS LRE_SD
 // (minimum log relative errors against the certified values and standard
-// deviations, see io/formats/nist_runner.hpp), or PROBLEM START REASON for a run
+// deviations, see nist/nist_runner.hpp), or PROBLEM START REASON for a run
 // that did not converge. After the table, comment lines (#) give the
 // iterations and the solver's message for every run below the target
 // (LRE_PARAMS >= 6 and LRE_SD >= 4), and the last line counts the runs on
 // target.
 //
 // Usage: nist DIR      (DIR holds Misra1a.dat, ..., Bennett5.dat)
-#include "alidade/io/formats/nist_dataset.hpp"
-#include "alidade/io/formats/nist_runner.hpp"
 #include "alidade/models/input_error.hpp"
-#include "alidade/models/observations/nist_functions.hpp"
+#include "nist/nist_dataset.hpp"
+#include "nist/nist_functions.hpp"
+#include "nist/nist_runner.hpp"
 
 #include <fmt/core.h>
 
@@ -39,11 +39,11 @@ int main(int argc, char** argv) {
   std::vector<std::string_view> names(argv + 2, argv + argc);
   const bool verbose = std::getenv("ALIDADE_NIST_VERBOSE") != nullptr;
   if (names.empty()) {
-    const auto all = alidade::models::nist_function_names();
+    const auto all = alidade::nist::nist_function_names();
     names.assign(all.begin(), all.end());
   }
   const std::filesystem::path dir = argv[1];
-  alidade::lsq::SolverOptions options = alidade::io::nist_solver_options();
+  alidade::lsq::SolverOptions options = alidade::nist::nist_solver_options();
   if (verbose)
     options.on_iteration = [](const alidade::lsq::IterationInfo& info) {
       fmt::print(stderr, "{:6d} vtpv {:.15e} ratio {:.3e} lambda {:.3e} {}\n", info.iteration,
@@ -53,15 +53,15 @@ int main(int argc, char** argv) {
   int on_target = 0;
   std::vector<std::string> notes;
   for (std::string_view name : names) {
-    alidade::io::NistDataset dataset;
+    alidade::nist::NistDataset dataset;
     try {
-      dataset = alidade::io::read_nist_dataset(dir / (std::string(name) + ".dat"));
+      dataset = alidade::nist::read_nist_dataset(dir / (std::string(name) + ".dat"));
     } catch (const alidade::models::InputError& e) {
       fmt::print(stderr, "ERROR: {}\n", e.what());
       return 1;
     }
     for (int start : {1, 2}) {
-      const alidade::io::NistRun run = alidade::io::run_nist(dataset, start, options);
+      const alidade::nist::NistRun run = alidade::nist::run_nist(dataset, start, options);
       ++runs;
       const bool good =
           run.ok() && run.lre_values >= kTargetLreValues && run.lre_sds >= kTargetLreSds;

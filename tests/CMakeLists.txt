@@ -26,6 +26,7 @@ alidade_test_suite(alidade_lsq_tests lsq alidade::lsq SuiteSparse::CHOLMOD)
 alidade_test_suite(alidade_models_tests models alidade::models)
 alidade_test_suite(alidade_io_tests io alidade::io)
 alidade_test_suite(alidade_system_tests system alidade::io)
+alidade_test_suite(alidade_nist_tests nist alidade::nist)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
@@ -41,4 +42,4 @@ add_test(NAME "architecture: an upward include fails the check"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/architecture/upward_include
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/include_graph.cmake)
 set_tests_properties("architecture: an upward include fails the check" PROPERTIES
-                     PASS_REGULAR_EXPRESSION "lsq/upward.hpp includes alidade/models/block.hpp \\(lsq may not\\)")
+                     PASS_REGULAR_EXPRESSION "lsq/upward.hpp includes models/block.hpp \\(lsq may not\\)")

@@ -1,9 +1,9 @@
-// Tests of models/observations/curve_fit_observation: sizes, zero residual on the curve,
+// Tests of nist/curve_fit_observation: sizes, zero residual on the curve,
 // one residual by hand, the Jacobian as the function's gradient, and
 // non-finite values reported as an undefined state.
-#include "alidade/models/observations/curve_fit_observation.hpp"
+#include "nist/curve_fit_observation.hpp"
 
-#include "alidade/models/observations/nist_functions.hpp"
+#include "nist/nist_functions.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,8 +12,8 @@
 
 namespace {
 
-using alidade::models::CurveFitObservation;
-using alidade::models::nist_function;
+using alidade::nist::CurveFitObservation;
+using alidade::nist::nist_function;
 
 }  // namespace
 

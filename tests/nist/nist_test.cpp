@@ -5,9 +5,9 @@
 // standard deviations test the chain residuals -> sigma0 -> cofactors),
 // except where double precision cannot represent that many, see below.
 // Skips with a warning where the shared data are absent.
-#include "alidade/io/formats/nist_dataset.hpp"
-#include "alidade/io/formats/nist_runner.hpp"
-#include "alidade/models/observations/nist_functions.hpp"
+#include "nist/nist_dataset.hpp"
+#include "nist/nist_runner.hpp"
+#include "nist/nist_functions.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -30,8 +30,8 @@ constexpr double kMinLreSds = 4;
 // Only Lanczos1, whose certified RSS (1.4e-25) is at the rounding level of
 // its data, has fewer than 4 such digits (2.6); every other problem has 9 or
 // more, so the limit changes nothing there.
-double representable_lre_sds(const alidade::io::NistDataset& dataset) {
-  const auto function = alidade::models::nist_function(dataset.name);
+double representable_lre_sds(const alidade::nist::NistDataset& dataset) {
+  const auto function = alidade::nist::nist_function(dataset.name);
   double square_sum = 0;
   for (double y : dataset.y) square_sum += std::pow(function->response(y), 2);
   const double delta = std::numeric_limits<double>::epsilon() * std::sqrt(square_sum);
@@ -49,20 +49,20 @@ bool known_unsolved(std::string_view name, int start) {
 
 }  // namespace
 
-TEST_CASE("nist: lower and average difficulty problems reach the certified digits") {
+TEST_CASE("StRD: lower and average difficulty problems reach the certified digits") {
   const auto dir = std::filesystem::path(ALIDADE_SHARED_DATA_DIR) / "nist";
   if (!std::filesystem::is_directory(dir)) {
     WARN("skipped: " << dir << " is absent");
     return;
   }
-  const auto options = alidade::io::nist_solver_options();
+  const auto options = alidade::nist::nist_solver_options();
   int tested = 0;
-  for (std::string_view name : alidade::models::nist_function_names()) {
-    const auto dataset = alidade::io::read_nist_dataset(dir / (std::string(name) + ".dat"));
-    if (dataset.difficulty == alidade::io::NistDifficulty::higher) continue;
+  for (std::string_view name : alidade::nist::nist_function_names()) {
+    const auto dataset = alidade::nist::read_nist_dataset(dir / (std::string(name) + ".dat"));
+    if (dataset.difficulty == alidade::nist::NistDifficulty::higher) continue;
     const double min_lre_sds = std::min(kMinLreSds, representable_lre_sds(dataset));
     for (int start : {1, 2}) {
-      const auto run = alidade::io::run_nist(dataset, start, options);
+      const auto run = alidade::nist::run_nist(dataset, start, options);
       ++tested;
       INFO(name << " start " << start << ": " << run.summary.iterations << " iterations, "
                 << run.summary.message);
@@ -84,18 +84,18 @@ TEST_CASE("nist: lower and average difficulty problems reach the certified digit
 // the same count), and every run that reports convergence has the digits. The runs that miss it
 // today are Lanczos1 from both starts (its data's rounding, above), MGH17 from start 1 (b4 = b5)
 // and BoxBOD from start 1, whose path reaches the plateau b2 -> infinity.
-TEST_CASE("nist: at least 50 of the 54 StRD runs reach the certified digits") {
+TEST_CASE("StRD: at least 50 of the 54 runs reach the certified digits") {
   const auto dir = std::filesystem::path(ALIDADE_SHARED_DATA_DIR) / "nist";
   if (!std::filesystem::is_directory(dir)) {
     WARN("skipped: " << dir << " is absent");
     return;
   }
-  const auto options = alidade::io::nist_solver_options();
+  const auto options = alidade::nist::nist_solver_options();
   int runs = 0, on_target = 0;
-  for (std::string_view name : alidade::models::nist_function_names()) {
-    const auto dataset = alidade::io::read_nist_dataset(dir / (std::string(name) + ".dat"));
+  for (std::string_view name : alidade::nist::nist_function_names()) {
+    const auto dataset = alidade::nist::read_nist_dataset(dir / (std::string(name) + ".dat"));
     for (int start : {1, 2}) {
-      const auto run = alidade::io::run_nist(dataset, start, options);
+      const auto run = alidade::nist::run_nist(dataset, start, options);
       ++runs;
       const bool good = run.ok() && run.lre_values >= kMinLreValues && run.lre_sds >= kMinLreSds;
       on_target += good;

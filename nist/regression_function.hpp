@@ -10,7 +10,7 @@
 #include <span>
 #include <string>
 
-namespace alidade::models {
+namespace alidade::nist {
 
 class RegressionFunction {
  public:
@@ -24,4 +24,4 @@ class RegressionFunction {
                           double* gradient) const = 0;
 };
 
-}  // namespace alidade::models
+}  // namespace alidade::nist

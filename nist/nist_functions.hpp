@@ -12,13 +12,13 @@
 // Parameters are b1..bp at indices 0..p-1; predictors x1..xk at 0..k-1.
 #pragma once
 
-#include "alidade/models/observations/regression_function.hpp"
+#include "nist/regression_function.hpp"
 
 #include <memory>
 #include <span>
 #include <string_view>
 
-namespace alidade::models {
+namespace alidade::nist {
 
 class NistFunction final : public RegressionFunction {
  public:
@@ -56,4 +56,4 @@ std::span<const std::string_view> nist_function_names();
 // The function of the named problem; null when `name` is not an StRD problem.
 std::shared_ptr<const NistFunction> nist_function(std::string_view name);
 
-}  // namespace alidade::models
+}  // namespace alidade::nist

@@ -1,6 +1,6 @@
-// Tests of io/formats/nist_dataset: the reader on a real NIST file (values parsed
+// Tests of nist/nist_dataset: the reader on a real NIST file (values parsed
 // exactly as printed) and errors that name FILE:LINE on bad input.
-#include "alidade/io/formats/nist_dataset.hpp"
+#include "nist/nist_dataset.hpp"
 
 #include "alidade/models/input_error.hpp"
 
@@ -12,10 +12,10 @@
 
 namespace {
 
-using alidade::io::NistDifficulty;
-using alidade::io::parse_nist_dataset;
-using alidade::io::read_nist_dataset;
 using alidade::models::InputError;
+using alidade::nist::NistDifficulty;
+using alidade::nist::parse_nist_dataset;
+using alidade::nist::read_nist_dataset;
 using Catch::Matchers::Contains;
 
 const std::filesystem::path kNistDir = std::filesystem::path(ALIDADE_SHARED_DATA_DIR) / "nist";
@@ -36,7 +36,7 @@ const std::string kMini =
     "      14.73E0     114.9E0\n"                                              // 11
     "      17.94E0     141.1E0\n";                                             // 12
 
-alidade::io::NistDataset parse(const std::string& text) {
+alidade::nist::NistDataset parse(const std::string& text) {
   std::istringstream in(text);
   return parse_nist_dataset(in, "test.dat");
 }

@@ -1,15 +1,15 @@
 // NIST StRD file reader: keyword-driven header, then the data block.
-#include "alidade/io/formats/nist_dataset.hpp"
+#include "nist/nist_dataset.hpp"
 
 #include "alidade/models/input_error.hpp"
-#include "alidade/models/observations/nist_functions.hpp"
+#include "nist/nist_functions.hpp"
 
 #include <charconv>
 #include <fstream>
 #include <sstream>
 #include <string_view>
 
-namespace alidade::io {
+namespace alidade::nist {
 namespace {
 
 using models::InputError;
@@ -180,7 +180,7 @@ class DatasetReader {
 
   // The named problem's model has the file's parameters and predictors.
   void check_model() const {
-    const auto function = models::nist_function(d_.name);
+    const auto function = nist_function(d_.name);
     const SourceLocation at_name{d_.file, name_line_};
     if (!function)
       throw InputError(at_name, "not a NIST StRD nonlinear regression problem", d_.name);
@@ -218,4 +218,4 @@ NistDataset read_nist_dataset(const std::filesystem::path& path) {
   return parse_nist_dataset(in, path.string());
 }
 
-}  // namespace alidade::io
+}  // namespace alidade::nist

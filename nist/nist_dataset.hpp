@@ -5,7 +5,7 @@
 // the certified residual sum of squares, the degrees of freedom, the number
 // of observations, and after the header line "Data: y x" (or "y x1 x2") the
 // observations, response first. The name must be one of the 27 StRD
-// problems of models/observations/nist_functions.hpp, with that function's number of
+// problems of nist/nist_functions.hpp, with that function's number of
 // parameters and predictors.
 //
 // Errors throw models::InputError naming FILE:LINE and the offending token.
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace alidade::io {
+namespace alidade::nist {
 
 enum class NistDifficulty { lower, average, higher };
 
@@ -51,4 +51,4 @@ struct NistDataset {
 NistDataset parse_nist_dataset(std::istream& in, const std::string& file);
 NistDataset read_nist_dataset(const std::filesystem::path& path);
 
-}  // namespace alidade::io
+}  // namespace alidade::nist

@@ -1,10 +1,10 @@
 // Curve-fit observation: residual = f(x; b) - y with the analytic gradient.
-#include "alidade/models/observations/curve_fit_observation.hpp"
+#include "nist/curve_fit_observation.hpp"
 
 #include <cmath>
 #include <span>
 
-namespace alidade::models {
+namespace alidade::nist {
 
 CurveFitObservation::CurveFitObservation(std::shared_ptr<const RegressionFunction> function)
     : lsq::DynamicObservationModel(1, {function->parameter_count()},
@@ -28,4 +28,4 @@ bool CurveFitObservation::evaluate(const double* data, const double* const* bloc
   return true;
 }
 
-}  // namespace alidade::models
+}  // namespace alidade::nist

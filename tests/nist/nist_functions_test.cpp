@@ -1,7 +1,7 @@
-// Tests of models/observations/nist_functions: lookup, one value per function against an
+// Tests of nist/nist_functions: lookup, one value per function against an
 // independent evaluation, and every analytic gradient against central
 // differences, all at the certified parameter values.
-#include "alidade/models/observations/nist_functions.hpp"
+#include "nist/nist_functions.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,8 +12,8 @@
 
 namespace {
 
-using alidade::models::nist_function;
-using alidade::models::nist_function_names;
+using alidade::nist::nist_function;
+using alidade::nist::nist_function_names;
 
 struct Case {
   std::string name;

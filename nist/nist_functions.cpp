@@ -1,14 +1,14 @@
 // NIST StRD model functions and their analytic gradients. Each formula
 // returns f(x; b) and, when g is not null, writes df/db_j to g[j]; the
 // derivative of every line is written next to it.
-#include "alidade/models/observations/nist_functions.hpp"
+#include "nist/nist_functions.hpp"
 
 #include <array>
 #include <cassert>
 #include <cmath>
 #include <numbers>
 
-namespace alidade::models {
+namespace alidade::nist {
 namespace {
 
 using std::numbers::pi;
@@ -350,4 +350,4 @@ std::shared_ptr<const NistFunction> nist_function(std::string_view name) {
   return nullptr;
 }
 
-}  // namespace alidade::models
+}  // namespace alidade::nist

@@ -13,14 +13,14 @@
 // parameters.
 #pragma once
 
-#include "alidade/io/formats/nist_dataset.hpp"
 #include "alidade/lsq/solver.hpp"
+#include "nist/nist_dataset.hpp"
 
 #include <span>
 #include <string>
 #include <vector>
 
-namespace alidade::io {
+namespace alidade::nist {
 
 struct NistRun {
   std::string problem;
@@ -46,4 +46,4 @@ lsq::SolverOptions nist_solver_options();
 // `start` is 1 or 2.
 NistRun run_nist(const NistDataset& dataset, int start, const lsq::SolverOptions& options);
 
-}  // namespace alidade::io
+}  // namespace alidade::nist

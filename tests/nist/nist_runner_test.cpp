@@ -1,5 +1,5 @@
-// Tests of io/formats/nist_runner's scoring: the log relative error and its minimum.
-#include "alidade/io/formats/nist_runner.hpp"
+// Tests of nist/nist_runner's scoring: the log relative error and its minimum.
+#include "nist/nist_runner.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-using alidade::io::log_relative_error;
-using alidade::io::min_log_relative_error;
+using alidade::nist::log_relative_error;
+using alidade::nist::min_log_relative_error;
 
 TEST_CASE("nist_runner: LRE counts the correct significant digits") {
   // |x - c| / |c| = 1e-7 up to the rounding of 1 + 1e-7 (a few 1e-16 relative).

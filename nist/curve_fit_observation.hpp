@@ -9,12 +9,12 @@
 #pragma once
 
 #include "alidade/lsq/observation_model.hpp"
-#include "alidade/models/observations/regression_function.hpp"
+#include "nist/regression_function.hpp"
 
 #include <memory>
 #include <string>
 
-namespace alidade::models {
+namespace alidade::nist {
 
 class CurveFitObservation final : public lsq::DynamicObservationModel {
  public:
@@ -28,4 +28,4 @@ class CurveFitObservation final : public lsq::DynamicObservationModel {
   std::shared_ptr<const RegressionFunction> function_;
 };
 
-}  // namespace alidade::models
+}  // namespace alidade::nist

@@ -1,11 +1,11 @@
 // NIST StRD runner: build the curve-fit problem, adjust, compute the
 // standard deviations from the cofactors, score with LREs.
-#include "alidade/io/formats/nist_runner.hpp"
+#include "nist/nist_runner.hpp"
 
 #include "alidade/lsq/covariance.hpp"
 #include "alidade/lsq/problem.hpp"
-#include "alidade/models/observations/curve_fit_observation.hpp"
-#include "alidade/models/observations/nist_functions.hpp"
+#include "nist/curve_fit_observation.hpp"
+#include "nist/nist_functions.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -13,7 +13,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace alidade::io {
+namespace alidade::nist {
 namespace {
 
 constexpr double kMaxLre = 11;
@@ -65,7 +65,7 @@ lsq::SolverOptions nist_solver_options() {
 
 NistRun run_nist(const NistDataset& dataset, int start, const lsq::SolverOptions& options) {
   assert(start == 1 || start == 2);
-  const auto function = models::nist_function(dataset.name);
+  const auto function = nist_function(dataset.name);
   assert(function);  // the reader accepts StRD names only
   const int p = dataset.parameter_count();
   const int k = dataset.predictor_count;
@@ -75,8 +75,7 @@ NistRun run_nist(const NistDataset& dataset, int start, const lsq::SolverOptions
   for (int j = 1; j <= p; ++j) names->push_back(std::to_string(j).insert(0, 1, 'b'));
   const lsq::BlockId b = problem.add_block(dataset.name, names, dataset.start(start));
   const lsq::GroupId group = problem.add_group("y");
-  const lsq::ModelId model =
-      problem.add_model(std::make_shared<models::CurveFitObservation>(function));
+  const lsq::ModelId model = problem.add_model(std::make_shared<CurveFitObservation>(function));
   const double sigma[] = {1.0};
   std::vector<double> data(k + 1);
   for (int i = 0; i < dataset.observation_count(); ++i) {
@@ -107,4 +106,4 @@ NistRun run_nist(const NistDataset& dataset, int start, const lsq::SolverOptions
   return run;
 }
 
-}  // namespace alidade::io
+}  // namespace alidade::nist
