@@ -36,7 +36,7 @@
 #include <string>
 #include <vector>
 
-namespace alidade::io::test {
+namespace alidade::testing {
 
 inline constexpr double kDeg = std::numbers::pi / 180;
 inline constexpr double kGroundHeight_m = 200;
@@ -305,4 +305,4 @@ inline const char* frame_name(models::FrameKind kind) {
   return "?";
 }
 
-}  // namespace alidade::io::test
+}  // namespace alidade::testing

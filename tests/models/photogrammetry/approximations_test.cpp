@@ -12,8 +12,7 @@
 #include <string>
 
 using namespace alidade;
-using namespace alidade::io;
-using namespace alidade::io::test;
+using namespace alidade::testing;
 using models::FrameKind;
 using models::PointKind;
 

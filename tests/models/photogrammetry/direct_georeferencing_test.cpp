@@ -11,8 +11,7 @@
 #include <numbers>
 
 using namespace alidade;
-using namespace alidade::io;
-using namespace alidade::io::test;
+using namespace alidade::testing;
 using models::FrameKind;
 using models::PointKind;
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 using namespace alidade;
-using namespace alidade::io::test;
+using namespace alidade::testing;
 using models::FrameKind;
 
 namespace {
