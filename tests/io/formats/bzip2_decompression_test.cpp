@@ -38,7 +38,9 @@ Bytes compressed_by_tool(const std::string& text, int level, const ScratchDirect
   const auto plain = dir.path() / "plain.txt";
   std::ofstream(plain, std::ios::binary) << text;
   const std::string command = "bzip2 -f -" + std::to_string(level) + " '" + plain.string() + "'";
-  INFO("the bzip2 tool (Debian package bzip2, installed by tools/setup) compresses the input");
+  INFO(
+      "the bzip2 tool (Debian package bzip2, installed by tools/setup --tests) compresses the "
+      "input");
   REQUIRE(std::system(command.c_str()) == 0);
   std::ifstream in(dir.path() / "plain.txt.bz2", std::ios::binary);
   return Bytes(std::istreambuf_iterator<char>(in), {});
