@@ -20,7 +20,7 @@ class CurveFitObservation final : public lsq::DynamicObservationModel {
  public:
   explicit CurveFitObservation(std::shared_ptr<const RegressionFunction> function);
 
-  std::string kind() const override { return "curve-fit " + function_->name(); }
+  std::string kind() const override { return std::string("curve-fit ").append(function_->name()); }
   bool evaluate(const double* data, const double* const* blocks, double* residual,
                 double* const* jacobians) const override;
 

@@ -85,8 +85,11 @@ int write_and_sync(int descriptor, const std::function<void(std::ostream&)>& wri
 
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write) {
-  const std::filesystem::path temporary =
-      path.parent_path() / ("." + path.filename().string() + ".tmp");
+  // Appended, not `"." + name`: GCC 12 misreads that concatenation (-Wrestrict).
+  std::string temporary_name = ".";
+  temporary_name += path.filename().string();
+  temporary_name += ".tmp";
+  const std::filesystem::path temporary = path.parent_path() / temporary_name;
   const int descriptor = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (descriptor < 0) throw OutputError(path, system_reason(errno));
   int error = 0;

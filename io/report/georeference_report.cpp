@@ -49,8 +49,8 @@ void write_table_1(const models::AdjustmentResult& r, std::ostream& out) {
       continue;
     }
     std::string line = fmt::format("{:<16} {:>5}", c.point, c.rays);
-    for (int a = 0; a < 3; ++a) line += " " + metres(c.difference(a));
-    for (int a = 0; a < 3; ++a) line += " " + metres(c.predicted_sigma(a));
+    for (int a = 0; a < 3; ++a) line += fmt::format(" {}", metres(c.difference(a)));
+    for (int a = 0; a < 3; ++a) line += fmt::format(" {}", metres(c.predicted_sigma(a)));
     report::write_line(out, line);
   }
   const CheckpointRms rms = checkpoint_rms(r);
@@ -58,9 +58,9 @@ void write_table_1(const models::AdjustmentResult& r, std::ostream& out) {
   std::string predicted = fmt::format("{:<22}", "RMS predicted");
   std::string ratio = fmt::format("{:<22}", "observed / predicted");
   for (int a = 0; a < 3; ++a) {
-    observed += " " + metres(rms.observed(a));
-    predicted += " " + metres(rms.predicted(a));
-    ratio += " " + metres(rms.observed(a) / rms.predicted(a));
+    observed += fmt::format(" {}", metres(rms.observed(a)));
+    predicted += fmt::format(" {}", metres(rms.predicted(a)));
+    ratio += fmt::format(" {}", metres(rms.observed(a) / rms.predicted(a)));
   }
   report::write_line(out, observed);
   report::write_line(out, predicted);

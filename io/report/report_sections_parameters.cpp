@@ -62,7 +62,7 @@ Formatted format_auxiliary(const models::ParameterResult& p) {
   const bool fixed = p.state == "fixed";
   return {format_quantity(unit, p.given, false), format_quantity(unit, p.value, false),
           fixed ? "-" : format_quantity(unit, p.difference, true),
-          fixed ? "-" : "(" + format_quantity(unit, p.sigma, true) + ")"};
+          fixed ? "-" : fmt::format("({})", format_quantity(unit, p.sigma, true))};
 }
 
 std::string t_text(const models::ParameterResult& p) {

@@ -129,7 +129,8 @@ TEST_CASE("output set: abandoned while another thread still writes into it, noth
       // Bounded, so that a sibling that is never removed ends the test as a failure.
       for (int k = 0; k < 2000; ++k) {
         try {
-          set.write("f" + std::to_string(k), [](std::ostream& file) { file << "new"; });
+          set.write(std::string("f").append(std::to_string(k)),
+                    [](std::ostream& file) { file << "new"; });
           ++written;
         } catch (const OutputError&) {
           return;  // the sibling is gone

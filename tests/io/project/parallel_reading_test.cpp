@@ -13,6 +13,7 @@
 #include "alidade/models/input_error.hpp"
 #include "alidade/models/problem_builder.hpp"
 
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -54,9 +55,9 @@ std::string image_line(int point, int j, double scale) {
 }
 
 std::string point_line(int point) {
-  const std::string xyz = " " + std::to_string(10.0 * (point % 97)) + " " +
-                          std::to_string(7.5 * (point % 89)) + " " +
-                          std::to_string(100.0 + point % 13);
+  const std::string xyz =
+      fmt::format(" {} {} {}", std::to_string(10.0 * (point % 97)),
+                  std::to_string(7.5 * (point % 89)), std::to_string(100.0 + point % 13));
   const std::string id = std::to_string(point);
   if (point % 500 == 3) return "control p" + id + xyz + " sigma=0.02,0.02,0.03";
   if (point % 500 == 7) return "check p" + id + xyz;

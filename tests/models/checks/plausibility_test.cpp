@@ -33,7 +33,10 @@ Block two_strip_block() {
   for (int i = 0; i < 8; ++i) {
     const int strip = i / 4, k = i % 4;
     const double east = strip == 0 ? 500.0 * k : 1500.0 - 500.0 * k;
-    Photo photo{.id = "p" + std::to_string(i), .mount = 0, .strip = strip, .t_s = 10.0 * i};
+    Photo photo{.id = std::string("p").append(std::to_string(i)),
+                .mount = 0,
+                .strip = strip,
+                .t_s = 10.0 * i};
     photo.where = {"block.adj", 10 + i};
     block.photos.push_back(photo);
     block.gps.push_back({.photo = i, .position_m = Eigen::Vector3d(east, 500.0 * strip, 1000)});

@@ -152,7 +152,8 @@ TEST_CASE("conventions example: the rotation matrix, camera vector and image poi
   const Eigen::Matrix3d r_hand = rotation_written_out(photo.eo[3], photo.eo[4], photo.eo[5]);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      const std::string key = "r" + std::to_string(i + 1) + std::to_string(j + 1);
+      const std::string key =
+          std::string("r").append(std::to_string(i + 1)).append(std::to_string(j + 1));
       check_printed(ex, key, {r(i, j)});
       check_printed(ex, key, {r_hand(i, j)});
     }
