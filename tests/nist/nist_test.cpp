@@ -6,8 +6,8 @@
 // except where double precision cannot represent that many, see below.
 // Skips with a warning where the shared data are absent.
 #include "nist/nist_dataset.hpp"
-#include "nist/nist_runner.hpp"
 #include "nist/nist_functions.hpp"
+#include "nist/nist_runner.hpp"
 
 #include <catch2/catch.hpp>
 
