@@ -33,6 +33,16 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
 endif()
 add_subdirectory(install)
 
+# The README's first command (tools/setup) compiles the program and what it
+# links, a share of the translation units the second compiles:
+# tools/count_translation_units configures both in temporary directories.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "build: the first command compiles at most 62 % of the translation units"
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/count_translation_units
+                   --max-ratio 0.62)
+endif()
+
 # The layers' include graph points down (docs/architecture.md); the fixture
 # with an upward include shows that the check fails when it should.
 add_test(NAME "architecture: the include graph points down"
