@@ -311,44 +311,6 @@ faults are the minor faults of the process, 4 KiB or 2 MiB each):
 {chr(10).join(phases)}
 
 {factorisation_section(out, sizes)}{scaling_section(out, sizes, phase_runs)}
-Earlier runs of the series (`bench/run_aerial.sh`, 516 / 2002 / 8032 photos; seconds,
-alidade against Ceres' SPARSE_SCHUR, and alidade's time per observation at 8032
-photos relative to 516, 1.00 = linear), with what changed after each:
-
-| run (UTC) | alidade s | Ceres s | ratios | growth | changed after this run |
-|---|---|---|---|---|---|
-| 2026-12-14 20:23 (load 3.6 to 7.7) | 2.02 / 8.41 / 41.98 | 4.37 / 22.77 / 119.98 | 0.46 / 0.37 / 0.35 | 1.32 | fixed-size assembly; nested dissection chosen when cheaper; relaxed supernode amalgamation |
-| 2026-12-15 00:05 | 0.51 / 2.09 / 10.04 | 2.14 / 8.24 / 44.70 | 0.24 / 0.25 / 0.22 | 1.26 | huge-page buffers (lsq/huge_pages.hpp); freed memory kept for reuse (lsq/memory_policy.hpp); no zero fill of the coupling cache (8032-photo set-up 2.32 to 0.65 s); tighter supernode merging; the chord step (docs/adjustment.md, section 4) |
-| 2026-12-15 02:17 | 0.36 / 1.56 / 8.45 | 2.31 / 7.61 / 34.03 | 0.16 / 0.20 / 0.25 | 1.50 | tree-parallel numeric factorisation (lsq/detail/cholmod/supernodal_numeric.cpp; 8032 photos: 0.45 to 0.55 s per refactorisation with CHOLMOD, 0.23 to 0.25 s) |
-| 2026-12-15 03:20 | 0.36 / 1.60 / 7.11 | 2.42 / 9.28 / 41.25 | 0.15 / 0.17 / 0.17 | 1.24 | per-thread rotation cache and rotation derivatives from one set of sines and cosines (assembly 0.50 / 0.54 / 0.55 to 0.35 / 0.28 / 0.28 us per observation, evaluation 0.15 to 0.07) |
-| 2026-12-15 04:00 | 0.24 / 0.93 / 4.16 | 1.84 / 6.82 / 32.60 | 0.13 / 0.14 / 0.13 | 1.11 | triangular solves on the factorisation's tree cut (8032 photos: solve and back-substitution 0.31 to 0.25 s) |
-| 2026-12-15 04:17 | 0.21 / 0.93 / 4.27 | 1.87 / 7.21 / 38.34 | 0.11 / 0.13 / 0.11 | 1.26 | (none to the solve; the host was busier: Ceres 1.18 times its time per observation of the run before) |
-| 2026-12-15 05:35 (load about 2) | 0.29 / 1.16 / 5.11 | 2.09 / 8.56 / 36.98 | 0.14 / 0.14 / 0.14 | 1.10 | the threads share the Cholesky of the root supernode (lsq/detail/cholmod/supernodal_numeric.cpp; refactorisation at 8032 photos about 0.26 to 0.23 s) |
-| 2026-12-15 06:20 (load about 1.8) | 0.29 / 1.20 / 4.35 | 2.40 / 8.03 / 42.59 | 0.12 / 0.15 / 0.10 | 0.95 | (none to the solve; the sources rearranged into one concern per folder; `aerial_block --factorization cholmod` timed beside the default from the next run on) |
-| 2026-12-20 13:53 (load 5 to 7) | 1.06 / 2.77 / 15.71 | 4.22 / 17.08 / 60.21 | 0.25 / 0.16 / 0.26 | 0.94 | (none to the solve; a host with 5 to 7 runnable jobs for its 2 cores: the tree-parallel factorisation took 0.15 / 0.24 / 1.02 s per factorisation, CHOLMOD's 0.04 / 0.21 / 0.87 s) |
-
-Lessons of those runs. Memory mapped fresh costs about 1.3 s per GiB on this VM (the
-host backs each page again after Linux reports it free), memory the process kept 0.04 s
-per GiB: the first iteration of the 8032-photo block costs 0.4 to 0.6 s more than the
-others, mostly in its factorisation, whose 162 MB of factor the process had not held
-before (the first factorisation 0.45 to 0.59 s against 0.23 to 0.28 s, with 0.40 s of
-system time over the two threads). A later factorisation of that block (0.28 s,
-timed inside lsq/detail/cholmod/supernodal_numeric.cpp on 2026-12-15) spends 0.15 and 0.17 s in the
-two threads' subtrees below the cut, 0.07 s in the updates into the two supernodes
-above it (420 columns, and the root's 1554: the top separator and the block-global
-parameters), the threads sharing the updates, and 0.035 s in the root's dense Cholesky
-on one thread. The assembly is bound by memory bandwidth and is the phase that slows most
-when the host is busy (0.38 to 0.56 us per observation at 8032 photos between a quiet
-and a busy hour before the rotation cache). Ordering the points by the first photo they
-touch, to keep the assembly's writes into the reduced system together, did not make it
-faster. The chord step (docs/adjustment.md, section 4: the confirming last iteration
-solves with the previous factor) saves one factorisation in four at every size.
-
-The simulator measures each photo against the candidate points within its ground reach
-only (models/simulation/simulator.cpp): the 516-photo block simulates in 0.8 s instead of 13.7 s
-with every photo against every candidate (the same 200376 image points), a cost that
-grew with photos times points (about an hour at 8032 photos); the 8032-photo block now
-simulates in 15 to 26 s.
 """
 
 
@@ -377,16 +339,6 @@ load average (1 min) before each run: {loads(runs)}.
 | photos | observations | solve s | iterations | covariance s | reliability s | quality s | quality / solve (per run) | sum r_i / redundancy |
 |---|---|---|---|---|---|---|---|---|
 | {r.get('photos', '?')} | {r.get('observations', '?')} | {solve:.2f} | {r.get('iterations', '?')} | {covariance:.2f} | {reliability:.2f} | {quality:.2f} | {', '.join(f'{x:.2f}' for x in ratios)} | {r.get('sum of redundancy numbers', '?').split(' ')[0]} / {r.get('redundancy', '?')} |
-
-Earlier runs on this block (seconds; covariance = cofactors, quality = covariance plus
-reliability), with what changed after each:
-
-| run | solve s | covariance s | reliability s | quality / solve | changed after this run |
-|---|---|---|---|---|---|
-| 2026-12-14, lsq at commit a0c44aa (load 9.6) | 9.9 | 72.5 | 6.3 | 8.0 | Takahashi recurrences per supernode instead of column by column with a binary search per entry (516-photo factor, n = 3222, 604k entries: 3.2 s to 0.18 s); cofactor blocks read whole instead of entry by entry; no hash map per point, no allocation per observation (in the run after it: 6.6 / 2.5 s, 0.75 of a 12.2 s solve) |
-| 2026-12-14, after the fixed-size assembly (quiet) | 2.78 | - | - | 0.995 | relaxed supernode amalgamation: a faster solve (1.7 to 2.2 s) but 50 % more factor entries, the recurrences then on a simplicial copy of the factor (copy and sort 0.40 s, recurrences 0.74 s of a 1.93 s covariance); moved onto CHOLMOD's supernodal factor (0.63 to 0.70 s); point cofactors from the assembly's caches instead of linearising every point again (0.50 to 0.38 s): ratio 1.1 to 1.2 |
-| 2026-12-15 01:47 UTC | 1.65 | 1.0 | - | 0.91 to 1.11 | tighter supernode merging (20 % fewer factor entries) was in this run; after it the chord step made the solve faster (1.46 s, one factorisation fewer) while the covariance still factors at the estimates: ratio 1.1 to 1.2 |
-| 2026-12-15 03:20 UTC | 1.48 | 1.02 | 0.74 | 1.17 to 1.33 | the rotation cache made the solve faster still (ratio 1.6); then the recurrences by LAPACK dpotri and BLAS dtrsm, dsymm, dgemm (0.40 to 0.17 s); Q_pr in one table on large pages instead of three heap allocations per point; reliability arrays written by the threads that compute them instead of zero-filled by one (a fresh 4 KiB page costs about 11 us on this VM); cofactor blocks read in place (Covariance::stored_cofactor); observations of 1 to 3 residual rows tested in fixed-size algebra |
 
 Eigen's OpenMP split of the mid-sized products made the supernodal recurrences 3 times
 slower on 2 threads, so each supernode's products run on one thread and the threads
