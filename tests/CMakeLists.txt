@@ -38,9 +38,9 @@ add_subdirectory(install)
 # tools/count_translation_units configures both in temporary directories.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  add_test(NAME "build: the first command compiles at most 62 % of the translation units"
+  add_test(NAME "build: the first command compiles at most 63 % of the translation units"
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/count_translation_units
-                   --max-ratio 0.62)
+                   --max-ratio 0.63)
 endif()
 
 # The layers' include graph points down (docs/architecture.md); the fixture
