@@ -56,7 +56,7 @@ struct Camera {
   CalibrationModel calibration = CalibrationModel::brown;
   std::array<double, 12> ebner{};  // Ebner b1..b12, m (used when calibration == ebner)
   double ebner_base = 0;           // Ebner base b, m: spacing of the 3x3 grid of Gruber points
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 struct Mount {
@@ -65,7 +65,7 @@ struct Mount {
   Eigen::Vector3d lever_m_camera = Eigen::Vector3d::Zero();  // GPS antenna offset, camera axes
   Eigen::Vector3d boresight_rad = Eigen::Vector3d::Zero();   // omega, phi, kappa camera->IMU
   double sync_s = 0;                                         // GPS/camera synchronisation offset dt
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 enum class StripT0 { first, mean, given };
@@ -74,7 +74,7 @@ struct Strip {
   std::string id;
   StripT0 t0_mode = StripT0::mean;
   double t0_s = 0;  // resolved reference time of drift parameters
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 struct Photo {
@@ -82,9 +82,9 @@ struct Photo {
   int mount = -1;
   int strip = -1;  // -1: belongs to no strip
   double t_s = 0;
-  std::optional<std::array<double, 6>> eo{};  // X, Y, Z (m), omega, phi, kappa (rad) approximation
-  std::optional<Eigen::Vector3d> velocity_m_s{};  // antenna velocity in frame axes
-  SourceLocation where{};
+  std::optional<std::array<double, 6>> eo;  // X, Y, Z (m), omega, phi, kappa (rad) approximation
+  std::optional<Eigen::Vector3d> velocity_m_s;  // antenna velocity in frame axes
+  SourceLocation where;
 };
 
 enum class PointKind { tie, control, check };
@@ -92,21 +92,21 @@ enum class PointKind { tie, control, check };
 struct Point {
   std::string id;
   PointKind kind = PointKind::tie;
-  std::optional<Eigen::Vector3d> approx{};  // tie: optional approximation
+  std::optional<Eigen::Vector3d> approx;  // tie: optional approximation
   // control and check: given coordinates; a component not observed is false
   Eigen::Vector3d given = Eigen::Vector3d::Zero();
   std::array<bool, 3> observed{false, false, false};
   Eigen::Vector3d sigma_m = Eigen::Vector3d::Constant(-1);  // control; -1: group default; 0: fixed
   // control: full a priori covariance (cov=, frame axes, m^2) in place of sigma_m
-  std::optional<Eigen::Matrix3d> covariance_m2{};
-  SourceLocation where{};
+  std::optional<Eigen::Matrix3d> covariance_m2;
+  SourceLocation where;
 };
 
 struct ImageObservation {
   int photo = -1, point = -1;
   Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d sigma_m = Eigen::Vector2d::Constant(-1);  // -1: group default
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 struct GpsObservation {
@@ -115,8 +115,8 @@ struct GpsObservation {
   std::array<bool, 3> observed{true, true, true};        // X, Y, Z; unobserved ones not read
   Eigen::Vector3d sigma_m = Eigen::Vector3d::Constant(-1);
   // full a priori covariance (cov=, frame axes, m^2) in place of sigma_m
-  std::optional<Eigen::Matrix3d> covariance_m2{};
-  SourceLocation where{};
+  std::optional<Eigen::Matrix3d> covariance_m2;
+  SourceLocation where;
 };
 
 struct ImuObservation {
@@ -125,8 +125,8 @@ struct ImuObservation {
   std::array<bool, 3> observed{true, true, true};
   Eigen::Vector3d sigma_rad = Eigen::Vector3d::Constant(-1);
   // full a priori covariance (cov=, roll-pitch-heading, rad^2) in place of sigma_rad
-  std::optional<Eigen::Matrix3d> covariance_rad2{};
-  SourceLocation where{};
+  std::optional<Eigen::Matrix3d> covariance_rad2;
+  SourceLocation where;
 };
 
 enum class DriftScope { none, block, strip };
@@ -134,27 +134,27 @@ enum class DriftScope { none, block, strip };
 struct GpsDrift {
   DriftScope scope = DriftScope::none;
   bool shift = false, velocity = false;
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 struct ImuDrift {
   DriftScope scope = DriftScope::none;
   bool offset = false, rate = false;
   std::array<bool, 3> angles{true, true, true};  // roll, pitch, heading
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 struct DatumTransfer {
   bool shift = false, scale = false, rotation = false;
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 // `estimate NAME` / `sigma.NAME=`: resolved by the problem builder, which
 // knows every parameter name; an unknown name is an InputError at `where`.
 struct EstimateRequest {
   std::string name;
-  std::optional<double> sigma{};  // SI units; absent: free
-  SourceLocation where{};
+  std::optional<double> sigma;  // SI units; absent: free
+  SourceLocation where;
 };
 
 // `fix NAME...`: a photo, a point or one of their components (photo.ID,
@@ -162,7 +162,7 @@ struct EstimateRequest {
 // problem builder like EstimateRequest.
 struct FixRequest {
   std::string name;
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 // `datum free [points=all|ID,...]`: a free-network adjustment whose datum is
@@ -171,7 +171,7 @@ struct FixRequest {
 struct FreeNetwork {
   bool free = false;
   std::vector<std::string> points;
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 // The `sigma` record: per-component sigmas of the records that give none
@@ -181,7 +181,7 @@ struct DefaultSigmas {
   Eigen::Vector3d gps_m = Eigen::Vector3d::Constant(0.05);
   Eigen::Vector3d imu_rad = Eigen::Vector3d::Constant(0.003 * 3.14159265358979323846 / 180.0);
   Eigen::Vector3d control_m = Eigen::Vector3d::Constant(0.02);
-  SourceLocation where{};  // of the `sigma` record; line 0: none, the values above are built in
+  SourceLocation where;  // of the `sigma` record; line 0: none, the values above are built in
 };
 
 enum class Robust { off, huber, danish };
@@ -196,7 +196,7 @@ struct AdjustSettings {
   Robust robust = Robust::off;
   // Huber's k or the Danish c (robust=huber:K, danish:C; > 0 and finite);
   // absent: the function's default (lsq/robust_weights.hpp: k = 1.5, c = 3).
-  std::optional<double> robust_constant{};
+  std::optional<double> robust_constant;
   // A group losing a larger share of its observations to rejections is
   // warned about (models/pipeline/rejection_guard.hpp); 0 < share <= 1.
   double max_rejected_share = 0.2;
@@ -214,7 +214,7 @@ struct CalibrationCarryOver {
   bool weighted = false;
   Eigen::MatrixXd covariance;  // weighted: sigma0^2 Q of the stored result, SI^2
   Eigen::VectorXd values;      // the stored estimates of `names`, SI
-  SourceLocation where{};
+  SourceLocation where;
 };
 
 struct Block {
@@ -236,7 +236,7 @@ struct Block {
   FreeNetwork free_network;
   DefaultSigmas sigmas;
   AdjustSettings adjust;
-  std::optional<CalibrationCarryOver> calibration{};
+  std::optional<CalibrationCarryOver> calibration;
   // What the reading of the project did beyond its records, for the report
   // (e.g. the observations interpolated from a trajectory).
   std::vector<std::string> notes;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 using namespace alidade::models;
 
@@ -26,24 +27,42 @@ Block two_strip_block() {
   Block block;
   block.frame.kind = FrameKind::local;
   block.cameras.push_back({.id = "cam", .c = 0.153, .where = {"block.adj", 1}});
-  block.mounts.push_back({.id = "m1", .camera = 0});
-  block.strips.push_back({.id = "s1"});
-  block.strips.push_back({.id = "s2"});
-  block.points.push_back({.id = "t1", .approx = Eigen::Vector3d(750, 250, 0)});
+  // Records whose members are not all defaulted are filled member by member
+  // (a designated initializer that leaves one out draws GCC's
+  // -Wmissing-field-initializers).
+  Mount mount;
+  mount.id = "m1";
+  mount.camera = 0;
+  block.mounts.push_back(mount);
+  for (const char* id : {"s1", "s2"}) {
+    Strip strip;
+    strip.id = id;
+    block.strips.push_back(strip);
+  }
+  Point tie;
+  tie.id = "t1";
+  tie.approx = Eigen::Vector3d(750, 250, 0);
+  block.points.push_back(tie);
   for (int i = 0; i < 8; ++i) {
     const int strip = i / 4, k = i % 4;
     const double east = strip == 0 ? 500.0 * k : 1500.0 - 500.0 * k;
-    Photo photo{.id = std::string("p").append(std::to_string(i)),
-                .mount = 0,
-                .strip = strip,
-                .t_s = 10.0 * i};
+    Photo photo;
+    photo.id = std::string("p").append(std::to_string(i));
+    photo.mount = 0;
+    photo.strip = strip;
+    photo.t_s = 10.0 * i;
     photo.where = {"block.adj", 10 + i};
     block.photos.push_back(photo);
-    block.gps.push_back({.photo = i, .position_m = Eigen::Vector3d(east, 500.0 * strip, 1000)});
+    GpsObservation gps;
+    gps.photo = i;
+    gps.position_m = Eigen::Vector3d(east, 500.0 * strip, 1000);
+    block.gps.push_back(gps);
     const double heading = (strip == 0 ? 90.0 : 270.0) + (k % 2 ? 1.0 : -1.0);
-    block.imu.push_back({.photo = i,
-                         .rph_rad = Eigen::Vector3d(0, 0, heading * kDeg),
-                         .where = {"imu.adj", 1 + i}});
+    ImuObservation imu;
+    imu.photo = i;
+    imu.rph_rad = Eigen::Vector3d(0, 0, heading * kDeg);
+    imu.where = {"imu.adj", 1 + i};
+    block.imu.push_back(imu);
     block.images.push_back({.photo = i,
                             .point = 0,
                             .xy_m = Eigen::Vector2d(0.01, -0.02),
@@ -118,10 +137,12 @@ TEST_CASE("plausibility: a height-only control point is checked on its height al
   Block block = two_strip_block();
   block.frame.kind = FrameKind::utm;
   for (GpsObservation& gps : block.gps) gps.position_m += Eigen::Vector3d(415000, 4594000, 0);
-  block.points[0] = {.id = "h1",
-                     .kind = PointKind::control,
-                     .given = Eigen::Vector3d(0, 0, 312),
-                     .observed = {false, false, true}};
+  Point height_control;
+  height_control.id = "h1";
+  height_control.kind = PointKind::control;
+  height_control.given = Eigen::Vector3d(0, 0, 312);
+  height_control.observed = {false, false, true};
+  block.points[0] = height_control;
   CHECK(message_of(check_frame_coordinates, block).empty());
   block.points[0].given.z() = 4204355;  // an ECEF Z as a height
   CHECK_THAT(message_of(check_frame_coordinates, block), Catch::Contains("point h1"));
@@ -153,15 +174,25 @@ TEST_CASE("plausibility: one direction of flight cannot tell a heading unit from
 TEST_CASE("plausibility: suspect records are warnings naming their record") {
   Block block = two_strip_block();
   block.images.erase(block.images.begin() + 2);  // photo p2 keeps its GPS and IMU
-  block.points.push_back({.id = "T999", .where = {"points.adj", 7}});
-  block.points.push_back({.id = "c1",
-                          .kind = PointKind::control,
-                          .observed = {true, true, true},
-                          .sigma_m = Eigen::Vector3d::Zero(),
-                          .where = {"points.adj", 8}});
-  block.estimates.push_back({.name = "mount.m1.boresight", .where = {"block.adj", 20}});
-  block.estimates.push_back({.name = "mount.m1.boresight.kappa", .where = {"block.adj", 21}});
-  block.estimates.push_back({.name = "mount.m1.boresightx", .where = {"block.adj", 22}});
+  Point unmeasured;
+  unmeasured.id = "T999";
+  unmeasured.where = {"points.adj", 7};
+  block.points.push_back(unmeasured);
+  Point fixed_control;
+  fixed_control.id = "c1";
+  fixed_control.kind = PointKind::control;
+  fixed_control.observed = {true, true, true};
+  fixed_control.sigma_m = Eigen::Vector3d::Zero();
+  fixed_control.where = {"points.adj", 8};
+  block.points.push_back(fixed_control);
+  const std::pair<const char*, int> requests[] = {
+      {"mount.m1.boresight", 20}, {"mount.m1.boresight.kappa", 21}, {"mount.m1.boresightx", 22}};
+  for (const auto& [name, line] : requests) {
+    EstimateRequest request;
+    request.name = name;
+    request.where = {"block.adj", line};
+    block.estimates.push_back(request);
+  }
   const Warnings warnings = find_suspect_records(block);
   REQUIRE(warnings.size() == 5);  // p2; T999 and c1 unmeasured; the overlap; c1 fixed
   CHECK(warnings[0].check == "photo_without_images");
