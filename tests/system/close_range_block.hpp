@@ -59,7 +59,7 @@ inline models::Block close_range_block(bool self_calibration, unsigned seed = 7)
   for (int q = 0; q < 40; ++q) {
     truth.emplace_back(1.5 * uniform(rng), 1.5 * uniform(rng), 0.5 + 0.5 * uniform(rng));
     models::Point point;
-    point.id = "p" + std::to_string(q);
+    point.id = std::string("p").append(std::to_string(q));
     point.approx = truth.back() + 0.02 * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
     block.points.push_back(point);
   }

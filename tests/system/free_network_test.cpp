@@ -255,7 +255,8 @@ TEST_CASE("free network: points=ID,... takes the minimum trace over the listed p
           "[system][datum]") {
   Block free = testing::close_range_block(/*self_calibration=*/false);
   free.free_network.free = true;
-  for (int q = 0; q < 10; ++q) free.free_network.points.push_back("p" + std::to_string(q));
+  for (int q = 0; q < 10; ++q)
+    free.free_network.points.push_back(std::string("p").append(std::to_string(q)));
   const AdjustmentResult r_free = adjusted(free);
   CHECK(r_free.datum_detail.find("p0, p1") != std::string::npos);
 
