@@ -70,7 +70,7 @@ inline models::Block close_range_block(bool self_calibration, unsigned seed = 7)
         looking_at(centre, Eigen::Vector3d(0, 0, 0.5), p % 2 ? std::numbers::pi / 2 : 0.0);
     const Eigen::Vector3d opk = models::opk_from_rotation(r);
     models::Photo photo;
-    photo.id = "P" + std::to_string(p);
+    photo.id = std::string("P").append(std::to_string(p));
     photo.mount = 0;
     const double deg = std::numbers::pi / 180;
     photo.eo =
