@@ -31,7 +31,7 @@ using ConstBlock = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
 // slot_reduced[k], whose columns start at slot_column[k] of the point's
 // 3 x n matrix, stored column-major at values + value_begin[p]. One
 // allocation for all points instead of three per point, and the values on
-// large pages (lsq/huge_pages.hpp): 150 MB for the 2000-photo block of bench/.
+// large pages (base/huge_pages.hpp): 150 MB for the 2000-photo block of bench/.
 struct PointCofactorTable {
   std::vector<std::int64_t> slot_begin, value_begin;
   std::vector<int> slot_reduced, slot_column;

@@ -27,11 +27,22 @@ alidade_test_suite(alidade_lsq_tests lsq alidade::lsq SuiteSparse::CHOLMOD)
 alidade_test_suite(alidade_models_tests models alidade::models)
 alidade_test_suite(alidade_io_tests io alidade::io)
 alidade_test_suite(alidade_system_tests system alidade::io)
+alidade_test_suite(alidade_nist_tests nist alidade::nist)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 add_subdirectory(install)
+
+# The README's first command (tools/setup) compiles the program and what it
+# links, a share of the translation units the second compiles:
+# tools/count_translation_units configures both in temporary directories.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "build: the first command compiles at most 60 % of the translation units"
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/count_translation_units
+                   --max-ratio 0.60)
+endif()
 
 # The layers' include graph points down (docs/architecture.md); each fixture
 # plants one violation and shows that the check fails on it.

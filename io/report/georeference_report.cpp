@@ -46,8 +46,8 @@ void write_table_1(const models::AdjustmentResult& r, std::ostream& out) {
       continue;
     }
     std::string line = fmt::format("{:<16} {:>5}", c.point, c.rays);
-    for (int a = 0; a < 3; ++a) line += " " + metres(c.difference(a));
-    for (int a = 0; a < 3; ++a) line += " " + metres(c.predicted_sigma(a));
+    for (int a = 0; a < 3; ++a) line += fmt::format(" {}", metres(c.difference(a)));
+    for (int a = 0; a < 3; ++a) line += fmt::format(" {}", metres(c.predicted_sigma(a)));
     report::write_line(out, line);
   }
   const models::CheckpointStatistics& s = r.checkpoint_statistics;
@@ -55,9 +55,9 @@ void write_table_1(const models::AdjustmentResult& r, std::ostream& out) {
   std::string predicted = fmt::format("{:<22}", "RMS predicted");
   std::string ratio = fmt::format("{:<22}", "observed / predicted");
   for (int a = 0; a < 3; ++a) {
-    observed += " " + metres(s.difference[a].rms);
-    predicted += " " + metres(s.predicted_sigma[a].rms);
-    ratio += " " + metres(s.observed_over_predicted[a]);
+    observed += fmt::format(" {}", metres(s.difference[a].rms));
+    predicted += fmt::format(" {}", metres(s.predicted_sigma[a].rms));
+    ratio += fmt::format(" {}", metres(s.observed_over_predicted[a]));
   }
   report::write_line(out, observed);
   report::write_line(out, predicted);

@@ -1,7 +1,8 @@
 # The include graph points down the layers (docs/architecture.md):
 #   base <- lsq <- models <- io <- cli
-# and the benchmarks (bench/) stand beside cli. Checked for every #include of
-# the folders base, lsq, models, io, cli and bench:
+# with nist (the NIST StRD check of the engine, for the tests and benchmarks)
+# on models, and the benchmarks (bench/) beside cli. Checked for every #include of
+# the folders base, lsq, models, io, cli, nist and bench:
 #   - a library header is spelled "alidade/<folder>/..." (as installed);
 #   - no layer includes a layer above it; io/files includes nothing of
 #     alidade but base and io/files;
@@ -16,12 +17,13 @@
 # Run as
 #   cmake -DSOURCE_DIR=<repository> -P include_graph.cmake
 # and fails with one line per offending #include.
-set(libraries "base|lsq|models|io|cli")
-set(forbidden_base "alidade/(lsq|models|io|cli)/")
-set(forbidden_lsq "alidade/(models|io|cli)/")
-set(forbidden_models "alidade/(io|cli)/")
-set(forbidden_io "alidade/cli/")
-set(forbidden_io_files "alidade/(lsq|models|cli)/|alidade/io/(project|formats|report)/")
+set(libraries "base|lsq|models|io|cli|nist")
+set(forbidden_base "alidade/(lsq|models|io|cli|nist)/")
+set(forbidden_lsq "alidade/(models|io|cli|nist)/")
+set(forbidden_models "alidade/(io|cli|nist)/")
+set(forbidden_io "alidade/(cli|nist)/")
+set(forbidden_nist "alidade/(io|cli)/")
+set(forbidden_io_files "alidade/(lsq|models|cli|nist)/|alidade/io/(project|formats|report)/")
 set(forbidden_bench "alidade/cli/")
 set(violations "")
 
@@ -50,7 +52,7 @@ function(check_include layer relative target)
   set(violations ${violations} ${found} PARENT_SCOPE)
 endfunction()
 
-foreach(layer base lsq models io cli bench)
+foreach(layer base lsq models io cli nist bench)
   file(GLOB_RECURSE sources "${SOURCE_DIR}/${layer}/*.hpp" "${SOURCE_DIR}/${layer}/*.cpp")
   foreach(source ${sources})
     file(STRINGS "${source}" includes REGEX "^#include [\"<]")

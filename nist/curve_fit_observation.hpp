@@ -9,18 +9,18 @@
 #pragma once
 
 #include "alidade/lsq/observation_model.hpp"
-#include "alidade/models/observations/regression_function.hpp"
+#include "alidade/nist/regression_function.hpp"
 
 #include <memory>
 #include <string>
 
-namespace alidade::models {
+namespace alidade::nist {
 
 class CurveFitObservation final : public lsq::DynamicObservationModel {
  public:
   explicit CurveFitObservation(std::shared_ptr<const RegressionFunction> function);
 
-  std::string kind() const override { return "curve-fit " + function_->name(); }
+  std::string kind() const override { return std::string("curve-fit ").append(function_->name()); }
   bool evaluate(const double* data, const double* const* blocks, double* residual,
                 double* const* jacobians) const override;
 
@@ -28,4 +28,4 @@ class CurveFitObservation final : public lsq::DynamicObservationModel {
   std::shared_ptr<const RegressionFunction> function_;
 };
 
-}  // namespace alidade::models
+}  // namespace alidade::nist
