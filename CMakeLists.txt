@@ -17,6 +17,7 @@ option(ALIDADE_BUILD_BENCH "Build the benchmarks (never run by the tests)" ON)
 option(ALIDADE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(alidade_include_directory)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)
