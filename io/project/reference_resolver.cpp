@@ -1,6 +1,7 @@
 #include "alidade/io/project/reference_resolver.hpp"
 
 #include "alidade/lsq/huge_pages.hpp"
+#include "alidade/models/drift_reference.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -157,33 +158,13 @@ void resolve_per_photo(Observations& observations, const std::vector<std::string
   }
 }
 
-void resolve_strip_times(ParseState& state) {
-  auto& strips = state.block.strips;
-  std::vector<double> earliest(strips.size(), std::numeric_limits<double>::infinity());
-  std::vector<double> sum(strips.size(), 0.0);
-  std::vector<std::size_t> count(strips.size(), 0);
-  for (const auto& photo : state.block.photos) {
-    if (photo.strip < 0) continue;
-    const auto s = static_cast<std::size_t>(photo.strip);
-    earliest[s] = std::min(earliest[s], photo.t_s);
-    sum[s] += photo.t_s;
-    ++count[s];
-  }
-  for (std::size_t s = 0; s < strips.size(); ++s) {
-    if (count[s] == 0) fail_at(strips[s].where, "strip has no photos", strips[s].id);
-    if (strips[s].t0_mode == models::StripT0::first) strips[s].t0_s = earliest[s];
-    if (strips[s].t0_mode == models::StripT0::mean) strips[s].t0_s = sum[s] / count[s];
-  }
-}
-
 void check_drift_scopes(const ParseState& state) {
   const auto& block = state.block;
-  if (!block.strips.empty()) return;
-  if (block.gps_drift.scope == models::DriftScope::strip) {
+  if (models::drift_scope_lacks_strips(block, block.gps_drift.scope)) {
     fail_at(block.gps_drift.where, "gps_drift scope=strip, but the project has no strips",
             "scope=strip");
   }
-  if (block.imu_drift.scope == models::DriftScope::strip) {
+  if (models::drift_scope_lacks_strips(block, block.imu_drift.scope)) {
     fail_at(block.imu_drift.where, "imu_drift scope=strip, but the project has no strips",
             "scope=strip");
   }
@@ -197,7 +178,7 @@ void resolve_references(ParseState& state) {
   resolve_images(state);
   resolve_per_photo(state.block.gps, state.gps_photo, "gps", state);
   resolve_per_photo(state.block.imu, state.imu_photo, "imu", state);
-  resolve_strip_times(state);
+  models::resolve_strip_reference_times(state.block);  // models/drift_reference.hpp
   check_drift_scopes(state);
 }
 

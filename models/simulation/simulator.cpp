@@ -1,6 +1,7 @@
 // Synthetic blocks with their truth; see simulator.hpp.
 #include "alidade/models/simulation/simulator.hpp"
 
+#include "alidade/models/drift_reference.hpp"
 #include "alidade/models/geometry/frames.hpp"
 #include "alidade/models/geometry/rotation.hpp"
 #include "alidade/models/observations/gps_observation.hpp"
@@ -157,23 +158,21 @@ std::vector<PhotoGeometry> fly_strips(const SimulationSpec& spec, SimulatedBlock
     Strip strip;
     strip.id = planned.id;
     strip.t0_mode = StripT0::mean;
-    double sum_t = 0;
     for (size_t p = 0; p < planned.en_m.size(); ++p) {
       Photo photo;
       photo.id = planned.id + "_" + (p < 9 ? "0" : "") + std::to_string(p + 1);
       photo.mount = 0;
       photo.strip = static_cast<int>(s);
       photo.t_s = clock_s + p * planned.interval_s;
-      sum_t += photo.t_s;
       geometry.push_back(expose(spec, planned, static_cast<int>(p), motion, photo, out.truth));
       out.block.photos.push_back(std::move(photo));
     }
     clock_s += (planned.en_m.size() - 1) * planned.interval_s + spec.strip_gap_s;
-    strip.t0_s = sum_t / static_cast<double>(planned.en_m.size());
     out.block.strips.push_back(strip);
     out.truth.strip_velocity_m_s.push_back(planned.speed_m_s);
     out.truth.exposure_interval_s.push_back(planned.interval_s);
   }
+  resolve_strip_reference_times(out.block);
   return geometry;
 }
 
@@ -198,27 +197,6 @@ void set_drift_truth(const SimulationSpec& spec, SimulatedBlock& out) {
   out.block.gps_drift.scope = spec.gps_drift_scope;
   out.block.imu_drift.scope = spec.imu_drift_scope;
 }
-
-// The drift scope and the elapsed time t - t0 of a photo, as problem_builder forms them.
-class DriftClock {
- public:
-  explicit DriftClock(const Block& block) : block_(block) {
-    for (const Photo& photo : block.photos) block_t0_s_ += photo.t_s;
-    block_t0_s_ /= static_cast<double>(block.photos.size());
-  }
-  int scope_index(DriftScope scope, const Photo& photo) const {
-    return scope == DriftScope::strip ? photo.strip : 0;
-  }
-  double elapsed_s(DriftScope scope, const Photo& photo) const {
-    if (scope == DriftScope::strip) return photo.t_s - block_.strips[photo.strip].t0_s;
-    if (scope == DriftScope::block) return photo.t_s - block_t0_s_;
-    return 0.0;
-  }
-
- private:
-  const Block& block_;
-  double block_t0_s_ = 0;
-};
 
 // Per candidate point: truth, approximation and given coordinates.
 struct GroundPoints {
@@ -331,7 +309,7 @@ void keep_seen_points(const SimulationSpec& spec, const std::vector<Candidate>& 
 // evaluated at the observed position, so two passes settle it (its change
 // over the lever arm is < 1e-8 of a metre-long lever).
 void observe_gps(const SimulationSpec& spec, const std::vector<PhotoGeometry>& photos,
-                 const DriftClock& clock, SimulatedBlock& out) {
+                 const DriftReference& drift, SimulatedBlock& out) {
   const double noise = spec.add_noise ? 1.0 : 0.0;
   const SimulationTruth& truth = out.truth;
   const GpsObservationModel gps_model(spec.frame);
@@ -339,7 +317,7 @@ void observe_gps(const SimulationSpec& spec, const std::vector<PhotoGeometry>& p
   const double sync_block[1] = {spec.sync_s};
   for (size_t i = 0; i < photos.size(); ++i) {
     const Photo& photo = out.block.photos[i];
-    const int s = clock.scope_index(spec.gps_drift_scope, photo);
+    const int s = drift.scope_index(spec.gps_drift_scope, photo, photo.where);
     const double* blocks[6] = {truth.photo_eo[i].data(),    spec.lever_m_camera.data(),
                                truth.gps_shift_m[s].data(), truth.gps_velocity_m_s[s].data(),
                                spec.datum.data(),           sync_block};
@@ -347,7 +325,7 @@ void observe_gps(const SimulationSpec& spec, const std::vector<PhotoGeometry>& p
     double data[7] = {truth.photo_eo[i][0],
                       truth.photo_eo[i][1],
                       truth.photo_eo[i][2],
-                      clock.elapsed_s(spec.gps_drift_scope, photo),
+                      drift.elapsed_s(spec.gps_drift_scope, photo),
                       v.x(),
                       v.y(),
                       v.z()};
@@ -367,7 +345,7 @@ void observe_gps(const SimulationSpec& spec, const std::vector<PhotoGeometry>& p
 // IMU: the observed angles set to zero make the residual the prediction;
 // p_ref is what problem_builder passes (the GPS observation, else the
 // approximate projection centre).
-void observe_imu(const SimulationSpec& spec, const DriftClock& clock, SimulatedBlock& out) {
+void observe_imu(const SimulationSpec& spec, const DriftReference& drift, SimulatedBlock& out) {
   const double noise = spec.add_noise ? 1.0 : 0.0;
   const SimulationTruth& truth = out.truth;
   Block& block = out.block;
@@ -375,14 +353,14 @@ void observe_imu(const SimulationSpec& spec, const DriftClock& clock, SimulatedB
   Random imu_noise(spec.seed, Stream::imu);
   for (size_t i = 0; i < block.photos.size(); ++i) {
     const Photo& photo = block.photos[i];
-    const int s = clock.scope_index(spec.imu_drift_scope, photo);
+    const int s = drift.scope_index(spec.imu_drift_scope, photo, photo.where);
     const double* blocks[4] = {truth.photo_eo[i].data(), spec.boresight_rad.data(),
                                truth.imu_offset_rad[s].data(), truth.imu_rate_rad_s[s].data()};
     const Eigen::Vector3d p_ref =
         spec.with_gps ? block.gps[i].position_m
                       : Eigen::Vector3d((*photo.eo)[0], (*photo.eo)[1], (*photo.eo)[2]);
     const double data[7] = {
-        0, 0, 0, clock.elapsed_s(spec.imu_drift_scope, photo), p_ref.x(), p_ref.y(), p_ref.z()};
+        0, 0, 0, drift.elapsed_s(spec.imu_drift_scope, photo), p_ref.x(), p_ref.y(), p_ref.z()};
     Eigen::Vector3d rph;
     imu_model.evaluate(data, blocks, rph.data(), nullptr);
     const Eigen::Vector3d e = imu_noise.normal3(noise * spec.imu_sigma_rad);
@@ -412,9 +390,9 @@ SimulatedBlock simulate(const SimulationSpec& spec) {
   const GroundPoints points = place_points(spec, candidates, approx);
   keep_seen_points(spec, candidates, points,
                    observe_images(spec, candidates, points, photos, out.truth), out);
-  const DriftClock clock(out.block);
-  if (spec.with_gps) observe_gps(spec, photos, clock, out);
-  if (spec.with_imu) observe_imu(spec, clock, out);
+  const DriftReference drift(out.block);
+  if (spec.with_gps) observe_gps(spec, photos, drift, out);
+  if (spec.with_imu) observe_imu(spec, drift, out);
   return out;
 }
 
