@@ -1,12 +1,14 @@
 // Block -> lsq::Problem; see problem_builder.hpp.
 #include "alidade/models/problem_builder.hpp"
 
+#include "alidade/models/drift_reference.hpp"
 #include "alidade/models/free_network.hpp"
 #include "alidade/models/observations/calibration_prior.hpp"
 #include "alidade/models/observations/control_observation.hpp"
 #include "alidade/models/observations/gps_observation.hpp"
 #include "alidade/models/observations/image_observation.hpp"
 #include "alidade/models/observations/imu_observation.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 #include "alidade/models/photo_point_requests.hpp"
 
 #include <Eigen/Cholesky>
@@ -20,23 +22,11 @@
 namespace alidade::models {
 namespace {
 
-using Names = std::shared_ptr<const std::vector<std::string>>;
+using Family = ParameterFamilyId;
 
-Names names(std::vector<std::string> list) {
-  return std::make_shared<const std::vector<std::string>>(std::move(list));
+const ParameterFamily& family(Family id) {
+  return parameter_family(id);
 }
-
-const Names kPhotoNames = names({"X", "Y", "Z", "omega", "phi", "kappa"});
-const Names kPointNames = names({"X", "Y", "Z"});
-const Names kBrownNames = names({"c", "x0", "y0", "k1", "k2", "k3", "p1", "p2"});
-const Names kEbnerNames = names(
-    {"c", "x0", "y0", "b1", "b2", "b3", "b4", "b5", "b6", "b7", "b8", "b9", "b10", "b11", "b12"});
-const Names kXyzNames = names({"x", "y", "z"});
-const Names kAngleNames = names({"omega", "phi", "kappa"});
-const Names kSyncNames = names({"sync"});
-const Names kImuNames = names({"roll", "pitch", "heading"});
-const Names kDatumNames =
-    names({"shift.x", "shift.y", "shift.z", "scale", "rotation.x", "rotation.y", "rotation.z"});
 
 double or_default(double value, double fallback) {
   return value < 0 ? fallback : value;
@@ -62,7 +52,7 @@ Eigen::MatrixXd a_priori_covariance(const std::optional<Eigen::Matrix3d>& full,
 
 class Builder {
  public:
-  explicit Builder(const Block& block) : block_(block) {}
+  explicit Builder(const Block& block) : block_(block), drift_(block) {}
 
   BlockProblem build() {
     add_auxiliary_blocks();
@@ -81,16 +71,17 @@ class Builder {
   }
 
  private:
-  lsq::BlockId add_block(std::string name, const Names& components, std::span<const double> values,
-                         bool reported, bool eliminate = false) {
-    const auto id = out_.problem.add_block(std::move(name), components, values, eliminate);
+  lsq::BlockId add_block(std::string name, const ParameterFamily& family,
+                         std::span<const double> values, bool reported, bool eliminate = false) {
+    const auto id =
+        out_.problem.add_block(std::move(name), family.component_names(), values, eliminate);
     out_.reported.push_back(reported);
     return id;
   }
 
-  lsq::BlockId add_fixed(const std::string& name, const Names& components,
-                         std::vector<double> values, bool reported) {
-    const auto id = add_block(name, components, values, reported);
+  lsq::BlockId add_fixed(const std::string& name, const ParameterFamily& family,
+                         std::span<const double> values, bool reported) {
+    const auto id = add_block(name, family, values, reported);
     out_.problem.set_block_fixed(id);
     if (reported) {
       auxiliary_.push_back(id);
@@ -99,71 +90,51 @@ class Builder {
     return id;
   }
 
-  std::vector<std::string> scope_names(DriftScope scope, const SourceLocation& where) const {
-    if (scope != DriftScope::strip) return {"block"};
-    if (block_.strips.empty())
-      throw InputError(where, "drifts per strip, but no strip is declared");
-    std::vector<std::string> list;
-    for (const auto& strip : block_.strips) list.push_back(strip.id);
-    return list;
+  // The auxiliary blocks of the catalogue (parameter_catalogue.hpp): per
+  // owner, instance by instance, its families' blocks; held fixed but for
+  // the components their start frees.
+  void add_auxiliary_blocks() {
+    const auto catalogue = parameter_catalogue();
+    out_.family_blocks.assign(catalogue.size(), {});
+    for (std::size_t first = 0; first < catalogue.size();) {
+      std::size_t last = first;
+      while (last < catalogue.size() && catalogue[last].owner == catalogue[first].owner) ++last;
+      if (catalogue[first].auxiliary()) add_owner_blocks(catalogue.subspan(first, last - first));
+      first = last;
+    }
+    for (std::size_t k = 0; k < block_.cameras.size(); ++k) {
+      const lsq::BlockId brown = blocks_of(Family::camera_brown)[k];
+      out_.camera.push_back(brown >= 0 ? brown : blocks_of(Family::camera_ebner)[k]);
+    }
+    out_.lever = blocks_of(Family::mount_lever);
+    out_.boresight = blocks_of(Family::mount_boresight);
+    out_.sync = blocks_of(Family::mount_sync);
+    out_.gps_shift = blocks_of(Family::gps_drift_shift);
+    out_.gps_velocity = blocks_of(Family::gps_drift_velocity);
+    out_.imu_offset = blocks_of(Family::imu_drift_offset);
+    out_.imu_rate = blocks_of(Family::imu_drift_rate);
+    out_.datum = blocks_of(Family::datum).front();
   }
 
-  void add_auxiliary_blocks() {
-    for (const auto& camera : block_.cameras) {
-      std::vector<double> v;
-      if (camera.calibration == CalibrationModel::brown)
-        v = {camera.c, camera.x0, camera.y0, camera.k1, camera.k2, camera.k3, camera.p1, camera.p2};
-      else {
-        v = {camera.c, camera.x0, camera.y0};
-        v.insert(v.end(), camera.ebner.begin(), camera.ebner.end());
+  void add_owner_blocks(std::span<const ParameterFamily> families) {
+    const std::vector<std::string> instances = families.front().instances(block_);
+    for (std::size_t k = 0; k < instances.size(); ++k)
+      for (const ParameterFamily& f : families) {
+        auto& blocks = out_.family_blocks[static_cast<std::size_t>(f.id)];
+        blocks.resize(instances.size(), -1);
+        const std::optional<ParameterStart> start = f.start(block_, static_cast<int>(k));
+        if (!start) continue;
+        const lsq::BlockId b =
+            add_fixed(f.block_name(instances[k]), f, start->values, f.reported(block_));
+        for (int c = 0; c < f.size(); ++c)
+          if (start->free[static_cast<std::size_t>(c)])
+            out_.problem.set_component_state(b, c, lsq::ComponentState::free);
+        blocks[k] = b;
       }
-      out_.camera.push_back(add_fixed(
-          "camera." + camera.id,
-          camera.calibration == CalibrationModel::brown ? kBrownNames : kEbnerNames, v, true));
-    }
-    for (const auto& mount : block_.mounts) {
-      const auto& a = mount.lever_m_camera;
-      const auto& b = mount.boresight_rad;
-      out_.lever.push_back(
-          add_fixed("mount." + mount.id + ".lever", kXyzNames, {a.x(), a.y(), a.z()}, true));
-      out_.boresight.push_back(
-          add_fixed("mount." + mount.id + ".boresight", kAngleNames, {b.x(), b.y(), b.z()}, true));
-      out_.sync.push_back(add_fixed("mount." + mount.id, kSyncNames, {mount.sync_s}, true));
-    }
-    const auto& gd = block_.gps_drift;
-    const bool gps_used = gd.scope != DriftScope::none;
-    for (const auto& scope : scope_names(gd.scope, gd.where)) {
-      const std::string prefix = "gps_drift." + scope;
-      const auto shift = add_fixed(prefix + ".shift", kXyzNames, {0, 0, 0}, gps_used);
-      const auto velocity = add_fixed(prefix + ".velocity", kXyzNames, {0, 0, 0}, gps_used);
-      for (int c = 0; c < 3; ++c) {
-        if (gd.shift) out_.problem.set_component_state(shift, c, lsq::ComponentState::free);
-        if (gd.velocity) out_.problem.set_component_state(velocity, c, lsq::ComponentState::free);
-      }
-      out_.gps_shift.push_back(shift);
-      out_.gps_velocity.push_back(velocity);
-    }
-    const auto& id = block_.imu_drift;
-    const bool imu_used = id.scope != DriftScope::none;
-    for (const auto& scope : scope_names(id.scope, id.where)) {
-      const std::string prefix = "imu_drift." + scope;
-      const auto offset = add_fixed(prefix + ".offset", kImuNames, {0, 0, 0}, imu_used);
-      const auto rate = add_fixed(prefix + ".rate", kImuNames, {0, 0, 0}, imu_used);
-      for (int c = 0; c < 3; ++c) {
-        if (!id.angles[c]) continue;
-        if (id.offset) out_.problem.set_component_state(offset, c, lsq::ComponentState::free);
-        if (id.rate) out_.problem.set_component_state(rate, c, lsq::ComponentState::free);
-      }
-      out_.imu_offset.push_back(offset);
-      out_.imu_rate.push_back(rate);
-    }
-    const auto& dt = block_.datum;
-    const bool datum_used = dt.shift || dt.scale || dt.rotation;
-    out_.datum = add_fixed("datum", kDatumNames, {0, 0, 0, 0, 0, 0, 0}, datum_used);
-    for (int c = 0; c < 7; ++c) {
-      const bool free = (c < 3 && dt.shift) || (c == 3 && dt.scale) || (c > 3 && dt.rotation);
-      if (free) out_.problem.set_component_state(out_.datum, c, lsq::ComponentState::free);
-    }
+  }
+
+  const std::vector<lsq::BlockId>& blocks_of(Family id) const {
+    return out_.family_blocks[static_cast<std::size_t>(id)];
   }
 
   void apply_estimate_requests() {
@@ -198,7 +169,8 @@ class Builder {
       if (!photo.eo)
         throw InputError(photo.where, "photo has no approximate exterior orientation", photo.id);
       const auto& eo = *photo.eo;
-      out_.photo.push_back(add_block("photo." + photo.id, kPhotoNames, eo, true));
+      const ParameterFamily& photos = family(Family::photo);
+      out_.photo.push_back(add_block(photos.block_name(photo.id), photos, eo, true));
     }
     std::vector<int> image_count(block_.points.size(), 0);
     for (const auto& image : block_.images) ++image_count[image.point];
@@ -220,7 +192,9 @@ class Builder {
                              "control point has no approximation for its unobserved coordinates",
                              point.id);
       const std::array<double, 3> values{start.x(), start.y(), start.z()};
-      const auto id = add_block("point." + point.id, kPointNames, values, true, /*eliminate=*/true);
+      const ParameterFamily& points = family(Family::point);
+      const auto id =
+          add_block(points.block_name(point.id), points, values, true, /*eliminate=*/true);
       out_.point.push_back(id);
       if (point.kind == PointKind::control)
         for (int c = 0; c < 3; ++c)
@@ -288,19 +262,6 @@ class Builder {
     }
   }
 
-  int scope_index(DriftScope scope, const Photo& photo, const SourceLocation& where) const {
-    if (scope != DriftScope::strip) return 0;
-    if (photo.strip < 0)
-      throw InputError(where, "drifts are per strip, but the photo belongs to no strip", photo.id);
-    return photo.strip;
-  }
-
-  double reference_time(DriftScope scope, const Photo& photo) const {
-    if (scope == DriftScope::strip) return block_.strips[photo.strip].t0_s;
-    if (scope == DriftScope::block) return block_time0_;
-    return 0.0;
-  }
-
   // Antenna velocity for the synchronisation term (gps_observation.hpp).
   Eigen::Vector3d velocity(int photo) const {
     return antenna_velocity_m_s(block_, photo, gps_of_photo_, photos_of_strip_);
@@ -323,11 +284,6 @@ class Builder {
 
   void add_gps_observations() {
     auto& problem = out_.problem;
-    if (!block_.photos.empty()) {
-      double sum = 0;
-      for (const auto& p : block_.photos) sum += p.t_s;
-      block_time0_ = sum / static_cast<double>(block_.photos.size());
-    }
     gps_of_photo_.assign(block_.photos.size(), -1);
     for (size_t g = 0; g < block_.gps.size(); ++g)
       gps_of_photo_[block_.gps[g].photo] = static_cast<int>(g);
@@ -352,7 +308,7 @@ class Builder {
                 .emplace(obs.observed,
                          problem.add_model(make_gps_observation_model(block_.frame, obs.observed)))
                 .first;
-      const int s = scope_index(scope, photo, obs.where);
+      const int s = drift_.scope_index(scope, photo, obs.where);
       const lsq::BlockId blocks[6] = {out_.photo[obs.photo],
                                       out_.lever[photo.mount],
                                       out_.gps_shift[s],
@@ -361,9 +317,8 @@ class Builder {
                                       out_.sync[photo.mount]};
       const Eigen::Vector3d v = velocity(obs.photo);
       const Eigen::Vector3d antenna = reference_position(obs.photo);
-      const double data[7] = {
-          antenna.x(), antenna.y(), antenna.z(), photo.t_s - reference_time(scope, photo),
-          v.x(),       v.y(),       v.z()};
+      const double data[7] = {antenna.x(), antenna.y(), antenna.z(), drift_.elapsed_s(scope, photo),
+                              v.x(),       v.y(),       v.z()};
       out_.gps_observation[g] = problem.add_observation(
           found->second, blocks, data,
           a_priori_covariance(obs.covariance_m2, obs.sigma_m, block_.sigmas.gps_m, obs.observed),
@@ -386,14 +341,13 @@ class Builder {
                     .emplace(obs.observed, problem.add_model(std::make_shared<ImuObservationModel>(
                                                block_.frame, obs.observed)))
                     .first;
-      const int s = scope_index(scope, photo, obs.where);
+      const int s = drift_.scope_index(scope, photo, obs.where);
       const lsq::BlockId blocks[4] = {out_.photo[obs.photo], out_.boresight[photo.mount],
                                       out_.imu_offset[s], out_.imu_rate[s]};
       const Eigen::Vector3d p_ref = reference_position(obs.photo);
-      const double data[7] = {obs.rph_rad.x(), obs.rph_rad.y(),
-                              obs.rph_rad.z(), photo.t_s - reference_time(scope, photo),
-                              p_ref.x(),       p_ref.y(),
-                              p_ref.z()};
+      const double data[7] = {
+          obs.rph_rad.x(), obs.rph_rad.y(), obs.rph_rad.z(), drift_.elapsed_s(scope, photo),
+          p_ref.x(),       p_ref.y(),       p_ref.z()};
       out_.imu_observation[k] =
           problem.add_observation(found->second, blocks, data,
                                   a_priori_covariance(obs.covariance_rad2, obs.sigma_rad,
@@ -522,11 +476,11 @@ class Builder {
   }
 
   const Block& block_;
+  const DriftReference drift_;
   BlockProblem out_;
   std::vector<lsq::BlockId> auxiliary_;
   std::vector<int> gps_of_photo_;
   std::vector<std::vector<int>> photos_of_strip_;
-  double block_time0_ = 0;
 };
 
 }  // namespace
@@ -546,24 +500,11 @@ void store_estimates(const BlockProblem& built, Block& block) {
     const auto v = problem.values(built.point[p]);
     block.points[p].approx = Eigen::Vector3d(v[0], v[1], v[2]);
   }
-  for (size_t c = 0; c < block.cameras.size(); ++c) {
-    const auto v = problem.values(built.camera[c]);
-    auto& camera = block.cameras[c];
-    camera.c = v[0];
-    camera.x0 = v[1];
-    camera.y0 = v[2];
-    if (camera.calibration == CalibrationModel::brown) {
-      camera.k1 = v[3], camera.k2 = v[4], camera.k3 = v[5], camera.p1 = v[6], camera.p2 = v[7];
-    } else {
-      std::copy(v.begin() + 3, v.end(), camera.ebner.begin());
-    }
-  }
-  for (size_t m = 0; m < block.mounts.size(); ++m) {
-    const auto a = problem.values(built.lever[m]);
-    const auto b = problem.values(built.boresight[m]);
-    block.mounts[m].lever_m_camera = Eigen::Vector3d(a[0], a[1], a[2]);
-    block.mounts[m].boresight_rad = Eigen::Vector3d(b[0], b[1], b[2]);
-    block.mounts[m].sync_s = problem.values(built.sync[m])[0];
+  for (const ParameterFamily& family : parameter_catalogue()) {
+    if (!family.store) continue;
+    const auto& blocks = built.family_blocks[static_cast<std::size_t>(family.id)];
+    for (std::size_t k = 0; k < blocks.size(); ++k)
+      if (blocks[k] >= 0) family.store(block, static_cast<int>(k), problem.values(blocks[k]));
   }
 }
 

@@ -1,6 +1,9 @@
 // From a block to an lsq::Problem, and the estimates back.
 //
-// Parameter blocks and their names (docs/results.md):
+// Parameter blocks and their names (docs/results.md), the families of the
+// parameter catalogue (models/parameters/parameter_catalogue.hpp), which
+// creates the auxiliary blocks (owner by owner, instance by instance) and
+// writes their estimates back:
 //   photo.ID            X Y Z omega phi kappa         free, fixed or weighted
 //   point.ID            X Y Z                         free, fixed or weighted, eliminated (Schur)
 //   camera.ID           c x0 y0 k1 k2 k3 p1 p2        (Brown) or c x0 y0 b1..b12 (Ebner)
@@ -10,13 +13,12 @@
 //   gps_drift.SCOPE.shift / .velocity      x y z
 //   imu_drift.SCOPE.offset / .rate         roll pitch heading
 //   datum               shift.x shift.y shift.z scale rotation.x rotation.y rotation.z
-// SCOPE is `block` or the strip ID. Auxiliary parameters start fixed at their
-// given values (drifts and datum at zero) unless the `gps_drift`,
-// `imu_drift`, `datum_transfer` records or `estimate NAME` free them;
-// `sigma.NAME=` makes them weighted around the given value. A name that
-// stops at a group (mount.m1.lever, datum.shift, camera.rmk) means all its
-// components. Blocks the project does not use (drifts without a drift
-// record, say) are held fixed at zero and marked unreported.
+// SCOPE is `block` or the strip ID (models/drift_reference.hpp). Auxiliary parameters start fixed
+// at their given values (drifts and datum at zero) unless the `gps_drift`, `imu_drift`,
+// `datum_transfer` records or `estimate NAME` free them; `sigma.NAME=` makes them weighted around
+// the given value. A name that stops at a group (mount.m1.lever, datum.shift, camera.rmk) means all
+// its components. Blocks the project does not use (drifts without a drift record, say) are held
+// fixed at zero and marked unreported.
 //
 // Photos and points are free unless `fix` or `estimate ... sigma.NAME=`
 // names them (models/photo_point_requests.hpp); with `datum free` one photo
@@ -53,6 +55,10 @@ struct BlockProblem {
   std::vector<lsq::BlockId> gps_shift, gps_velocity;  // per scope (block: 1, strip: per strip)
   std::vector<lsq::BlockId> imu_offset, imu_rate;
   lsq::BlockId datum = -1;
+  // The auxiliary blocks per family of the parameter catalogue
+  // (models/parameters/parameter_catalogue.hpp), per instance of its owner
+  // (-1: none); the vectors above name the ones the observations use.
+  std::vector<std::vector<lsq::BlockId>> family_blocks;
   std::vector<bool> reported;                         // per lsq block
   std::vector<ObservationSource> source;              // per lsq observation
   std::vector<lsq::ObservationId> image_observation;  // per Block::images, -1 when left out

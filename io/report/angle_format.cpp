@@ -1,17 +1,13 @@
+// Angles in D M S and arc-seconds for reports (see angle_format.hpp).
 #include "alidade/io/report/angle_format.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <stdexcept>
 
 namespace alidade::io {
-
-double arcsec_from_rad(double angle_rad) {
-  return angle_rad * (180.0 / std::numbers::pi) * 3600.0;
-}
 
 std::string format_dms(double angle_rad, int second_decimals) {
   if (second_decimals < 0 || second_decimals > 9)

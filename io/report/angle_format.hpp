@@ -7,6 +7,8 @@
 // applies to the whole angle; an angle that rounds to zero has no sign.
 #pragma once
 
+#include "alidade/io/report/display_units.hpp"
+
 #include <string>
 
 namespace alidade::io {
@@ -16,8 +18,5 @@ std::string format_dms(double angle_rad, int second_decimals = 2);
 
 // `angle_rad` in arc-seconds with `decimals` decimals and the " sign: 2.12".
 std::string format_arcsec(double angle_rad, int decimals = 2);
-
-// Radians to arc-seconds.
-double arcsec_from_rad(double angle_rad);
 
 }  // namespace alidade::io

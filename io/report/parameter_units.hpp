@@ -10,10 +10,13 @@
 //  - A value is shown in the parameter's natural unit: arc-seconds for
 //    angles, arc-seconds per second for angular rates, mm for c, x0 and y0,
 //    um for the Ebner coefficients, m, s and m/s for lengths, times and
-//    velocities; other parameters as they are (SI).
+//    velocities (the display units of io/report/display_units.hpp); the
+//    plain-number parameters (datum scale, Brown coefficients) and names
+//    without a known kind as they are (SI).
 #pragma once
 
 #include "alidade/io/project/source_position.hpp"
+#include "alidade/io/report/display_units.hpp"
 
 #include <string_view>
 
@@ -23,11 +26,6 @@ namespace alidade::io {
 // models::InputError at `position` naming the text and the expected kind.
 double parse_parameter_value(std::string_view name, std::string_view text,
                              const SourcePosition& position);
-
-struct DisplayUnit {
-  double per_si = 1;           // shown value = SI value * per_si
-  std::string_view unit = "";  // appended to the number, e.g. "\"", " mm"
-};
 
 DisplayUnit display_unit(std::string_view name);
 

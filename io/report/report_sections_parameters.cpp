@@ -4,6 +4,8 @@
 #include "alidade/io/report/report_sections.hpp"
 
 #include "alidade/io/report/angle_format.hpp"
+#include "alidade/io/report/display_units.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 
 #include <fmt/format.h>
 
@@ -11,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -18,72 +21,80 @@ namespace alidade::io::report {
 
 namespace {
 
-enum class Unit { angle, angle_rate, length, velocity, time, scale, other };
-
-Unit unit_of(std::string_view name) {
-  const auto has = [&](std::string_view part) { return name.find(part) != std::string_view::npos; };
-  if (has(".boresight.") || has(".offset.") || has("datum.rotation.")) return Unit::angle;
-  if (has(".rate.")) return Unit::angle_rate;
-  if (has(".lever.") || has(".shift.")) return Unit::length;
-  if (has(".velocity.")) return Unit::velocity;
-  if (name.ends_with(".sync")) return Unit::time;
-  if (name == "datum.scale") return Unit::scale;
-  return Unit::other;
-}
+// The quantity of an auxiliary parameter (models/parameters/parameter_catalogue.hpp);
+// nullopt for a name outside the catalogue, shown as a plain number.
+using Quantity = std::optional<models::Quantity>;
 
 struct Formatted {
-  std::string given, value, difference, sigma;
+  std::string given, value, difference, prior, sigma;
 };
 
-// A quantity of the parameter's unit; `fine` with the precision of a
-// sigma or a difference (angles in arc-seconds rather than D M S).
-std::string format_quantity(Unit unit, double x, bool fine) {
-  switch (unit) {
-    case Unit::angle:
+// A quantity in its display unit (display_units.hpp); `fine` with the
+// precision of a sigma or a difference (angles in arc-seconds rather than
+// D M S).
+std::string format_quantity(Quantity quantity, double x, bool fine) {
+  using Q = models::Quantity;
+  if (!quantity) return fmt::format(fmt::runtime(fine ? "{:.3g}" : "{:.6g}"), x);
+  const std::string_view unit = display_unit(*quantity).unit;
+  const double shown = to_display(*quantity, x);
+  switch (*quantity) {
+    case Q::angle:
       return fine ? format_arcsec(x, 2) : format_dms(x, 2);
-    case Unit::angle_rate:
-      return format_arcsec(x, 4) + "/s";
-    case Unit::length:
-      return fmt::format("{:.4f} m", x);
-    case Unit::velocity:
-      return fmt::format("{:.6f} m/s", x);
-    case Unit::time:
-      return fmt::format("{:.6f} s", x);
-    case Unit::scale:
-      return fmt::format("{:.3f} ppm", x * 1e6);
-    case Unit::other:
-      break;
+    case Q::angular_rate:
+      return fmt::format("{:.4f}{}", shown, unit);
+    case Q::velocity:
+    case Q::time:
+      return fmt::format("{:.6f}{}", shown, unit);
+    case Q::scale:
+      return fmt::format("{:.3f}{}", shown, unit);
+    default:
+      return fmt::format("{:.4f}{}", shown, unit);
   }
-  return fmt::format(fmt::runtime(fine ? "{:.3g}" : "{:.6g}"), x);
+}
+
+bool is_fixed(const models::ParameterResult& p) {
+  return p.state == models::ParameterState::fixed;
+}
+
+const char* state_text(const models::ParameterResult& p) {
+  return models::parameter_state_name(p.state);
 }
 
 Formatted format_auxiliary(const models::ParameterResult& p) {
-  const Unit unit = unit_of(p.name);
-  const bool fixed = p.state == "fixed";
-  return {format_quantity(unit, p.given, false), format_quantity(unit, p.value, false),
-          fixed ? "-" : format_quantity(unit, p.difference, true),
-          fixed ? "-" : "(" + format_quantity(unit, p.sigma, true) + ")"};
+  const Quantity quantity = models::quantity_of_parameter(p.name);
+  const bool fixed = is_fixed(p);
+  const bool weighted = p.state == models::ParameterState::weighted;
+  return {format_quantity(quantity, p.given, false), format_quantity(quantity, p.value, false),
+          fixed ? "-" : format_quantity(quantity, p.difference, true),
+          weighted ? format_quantity(quantity, p.prior_sigma, true) : "-",
+          fixed ? "-" : "(" + format_quantity(quantity, p.sigma, true) + ")"};
 }
 
 std::string t_text(const models::ParameterResult& p) {
-  return p.state == "fixed" || p.sigma <= 0 ? "-" : fmt::format("{:.2f}", p.t_value);
+  return is_fixed(p) || p.sigma <= 0 ? "-" : fmt::format("{:.2f}", p.t_value);
+}
+
+// The catalogue's family of a single parameter; null for a name outside it.
+const models::ParameterFamily* family_of(const models::ParameterResult& p) {
+  const auto named = models::named_components(p.name);
+  return named.size() == 1 ? named[0].family : nullptr;
 }
 
 bool is_camera(const models::ParameterResult& p) {
-  return std::string_view(p.name).starts_with("camera.");
+  if (!p.auxiliary) return false;
+  const models::ParameterFamily* family = family_of(p);
+  return family && family->owner == models::ParameterOwner::camera;
 }
 
 // The ICC paper's Table 2: one row per mount, omega phi kappa with sigmas.
 void write_boresight_table(const models::AdjustmentResult& r, std::ostream& out) {
   std::map<std::string, std::array<const models::ParameterResult*, 3>> mounts;
-  static constexpr std::array<std::string_view, 3> kAngles{"omega", "phi", "kappa"};
   for (const auto& p : r.parameters) {
-    const std::string_view name = p.name;
-    const auto at = name.find(".boresight.");
-    if (!name.starts_with("mount.") || at == std::string_view::npos) continue;
-    const auto angle = std::find(kAngles.begin(), kAngles.end(), name.substr(at + 11));
-    if (angle == kAngles.end()) continue;
-    mounts[std::string(name.substr(6, at - 6))][angle - kAngles.begin()] = &p;
+    if (!p.auxiliary) continue;
+    const auto named = models::named_components(p.name);
+    if (named.size() != 1 || named[0].family->id != models::ParameterFamilyId::mount_boresight)
+      continue;
+    mounts[named[0].instance][static_cast<std::size_t>(named[0].component)] = &p;
   }
   if (mounts.empty()) return;
   out << "\nBoresight misalignment (camera to IMU) and standard deviations\n";
@@ -103,21 +114,22 @@ void write_boresight_table(const models::AdjustmentResult& r, std::ostream& out)
   }
 }
 
+// A camera parameter in its display unit: c, x0, y0 in mm, Brown's
+// coefficients in mm^-n, Ebner's in um.
 Formatted format_calibration(const models::ParameterResult& p) {
-  const std::string_view name = p.name;
-  const auto component = name.substr(name.rfind('.') + 1);
-  const bool fixed = p.state == "fixed";
-  const auto both = [&](double scale, const char* spec, const char* unit) {
-    const auto text = [&](double x) { return fmt::format(fmt::runtime(spec), x * scale) + unit; };
-    return Formatted{text(p.given), text(p.value), fixed ? "-" : text(p.difference),
-                     fixed ? "-" : text(p.sigma)};
+  const auto quantity =
+      models::quantity_of_parameter(p.name).value_or(models::Quantity::image_correction);
+  const bool fixed = is_fixed(p);
+  const bool weighted = p.state == models::ParameterState::weighted;
+  const char* spec = "{:.4e}";
+  if (quantity == models::Quantity::image_length) spec = "{:.4f}";
+  if (quantity == models::Quantity::image_correction) spec = "{:.2f}";
+  const auto text = [&](double x) {
+    return fmt::format(fmt::runtime(spec), to_display(quantity, x)) +
+           std::string(display_unit(quantity).unit);
   };
-  if (component == "c" || component == "x0" || component == "y0") return both(1e3, "{:.4f}", " mm");
-  if (component == "k1") return both(1e-6, "{:.4e}", " mm^-2");
-  if (component == "k2") return both(1e-12, "{:.4e}", " mm^-4");
-  if (component == "k3") return both(1e-18, "{:.4e}", " mm^-6");
-  if (component == "p1" || component == "p2") return both(1e-3, "{:.4e}", " mm^-1");
-  return both(1e6, "{:.2f}", " um");  // Ebner b1..b12
+  return {text(p.given), text(p.value), fixed ? "-" : text(p.difference),
+          weighted ? text(p.prior_sigma) : "-", fixed ? "-" : text(p.sigma)};
 }
 
 // Fixed auxiliary parameters folded per family (the name's first part:
@@ -141,7 +153,7 @@ std::string pattern_of(const std::string& name) {
 std::vector<FixedFamily> fixed_families(const models::AdjustmentResult& r) {
   std::vector<FixedFamily> families;
   for (const auto& p : r.parameters) {
-    if (!p.auxiliary || is_camera(p) || p.state != "fixed") continue;
+    if (!p.auxiliary || is_camera(p) || !is_fixed(p)) continue;
     const std::string family = p.name.substr(0, p.name.find('.'));
     const std::string value = format_auxiliary(p).value;
     auto it = std::find_if(families.begin(), families.end(),
@@ -157,7 +169,7 @@ std::vector<FixedFamily> fixed_families(const models::AdjustmentResult& r) {
 }
 
 bool folded(const std::vector<FixedFamily>& families, const models::ParameterResult& p) {
-  if (p.state != "fixed") return false;
+  if (!is_fixed(p)) return false;
   const std::string family = p.name.substr(0, p.name.find('.'));
   const std::string value = format_auxiliary(p).value;
   return std::any_of(families.begin(), families.end(), [&](const auto& f) {
@@ -181,35 +193,37 @@ void write_auxiliary_parameters(const models::AdjustmentResult& r, std::ostream&
                                [](const auto& p) { return p.auxiliary && !is_camera(p); });
   if (!any) return;
   heading(out, "Auxiliary parameters");
-  constexpr const char* kRow = "{:<40} {:>18} {:>18} {:>16} {:>16} {:>9}  {}\n";
-  out << fmt::format(fmt::runtime(kRow), "parameter", "given", "value", "difference", "(sigma)",
-                     "t", "state");
+  constexpr const char* kRow = "{:<40} {:>18} {:>18} {:>16} {:>16} {:>16} {:>9}  {}\n";
+  out << fmt::format(fmt::runtime(kRow), "parameter", "given", "value", "difference", "prior",
+                     "(sigma)", "t", "state");
   const std::vector<FixedFamily> families = fixed_families(r);
   for (const auto& p : r.parameters) {
     if (!p.auxiliary || is_camera(p) || folded(families, p)) continue;
     const auto f = format_auxiliary(p);
-    out << fmt::format(fmt::runtime(kRow), p.name, f.given, f.value, f.difference, f.sigma,
-                       t_text(p), p.state);
+    out << fmt::format(fmt::runtime(kRow), p.name, f.given, f.value, f.difference, f.prior, f.sigma,
+                       t_text(p), state_text(p));
   }
   write_fixed_families(families, out);
   out << "Angles in D M S with differences and sigmas in arc-seconds, drift rates per second;\n"
-         "difference = value - given; t = difference / sigma (H0: the given value holds).\n";
+         "difference = value - given; prior = the a priori sigma of a weighted parameter;\n"
+         "t = difference / sigma (H0: the given value holds).\n";
   write_boresight_table(r, out);
 }
 
 void write_camera_calibration(const models::AdjustmentResult& r, std::ostream& out) {
   if (std::none_of(r.parameters.begin(), r.parameters.end(), is_camera)) return;
   heading(out, "Camera calibration");
-  constexpr const char* kRow = "{:<32} {:>20} {:>20} {:>20} {:>20} {:>9}  {}\n";
-  out << fmt::format(fmt::runtime(kRow), "parameter", "given", "value", "difference", "sigma", "t",
-                     "state");
+  constexpr const char* kRow = "{:<32} {:>20} {:>20} {:>20} {:>20} {:>20} {:>9}  {}\n";
+  out << fmt::format(fmt::runtime(kRow), "parameter", "given", "value", "difference", "prior",
+                     "sigma", "t", "state");
   for (const auto& p : r.parameters) {
     if (!is_camera(p)) continue;
     const auto f = format_calibration(p);
-    out << fmt::format(fmt::runtime(kRow), p.name, f.given, f.value, f.difference, f.sigma,
-                       t_text(p), p.state);
+    out << fmt::format(fmt::runtime(kRow), p.name, f.given, f.value, f.difference, f.prior, f.sigma,
+                       t_text(p), state_text(p));
   }
-  out << "difference = value - given; t = difference / sigma (H0: the given value holds).\n";
+  out << "difference = value - given; prior = the a priori sigma of a weighted parameter;\n"
+         "t = difference / sigma (H0: the given value holds).\n";
 }
 
 void write_hypothesis_tests(const models::AdjustmentResult& r, std::ostream& out) {

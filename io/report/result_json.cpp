@@ -87,7 +87,8 @@ void write_parameters(JsonWriter& w, const models::AdjustmentResult& result) {
     w.member("value", parameter.value);
     w.member("difference", parameter.difference);
     w.member("sigma", parameter.sigma);
-    w.member("state", parameter.state);
+    w.member("prior_sigma", parameter.prior_sigma);
+    w.member("state", models::parameter_state_name(parameter.state));
     w.member("auxiliary", parameter.auxiliary);
     w.member("t_value", parameter.t_value);
     w.end_object();

@@ -2,9 +2,11 @@
 #include "alidade/models/observations/calibration_prior.hpp"
 
 #include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstddef>
 
 namespace alidade::models {
@@ -65,11 +67,15 @@ std::vector<int> calibration_prior_components(const Block& block) {
 }
 
 bool calibration_prior_weights(const Block& block, std::string_view name) {
-  if (!block.calibration || !block.calibration->weighted) return false;
-  const std::vector<int> kept = calibration_prior_components(block);
-  return std::any_of(kept.begin(), kept.end(), [&](int i) {
-    return block.calibration->names[static_cast<std::size_t>(i)] == name;
-  });
+  return calibration_prior_sigma(block, name).has_value();
+}
+
+std::optional<double> calibration_prior_sigma(const Block& block, std::string_view name) {
+  if (!block.calibration || !block.calibration->weighted) return std::nullopt;
+  for (const int i : calibration_prior_components(block))
+    if (block.calibration->names[static_cast<std::size_t>(i)] == name)
+      return std::sqrt(block.calibration->covariance(i, i));
+  return std::nullopt;
 }
 
 }  // namespace alidade::models
@@ -82,8 +88,10 @@ bool calibration_prior_weights(const Block& block, std::string_view name) {
 namespace alidade::models {
 namespace {
 
-constexpr const char* kAuxiliary[] = {"camera.ID", "mount.ID.lever", "mount.ID.boresight",
-                                      "mount.ID"};
+const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::camera_brown).pattern,
+                                  parameter_family(ParameterFamilyId::mount_lever).pattern,
+                                  parameter_family(ParameterFamilyId::mount_boresight).pattern,
+                                  parameter_family(ParameterFamilyId::mount_sync).pattern};
 
 double as_is(double si) {
   return si;

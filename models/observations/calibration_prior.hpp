@@ -18,6 +18,8 @@
 // holds by `fix NAME` (a carried name, or a prefix of it followed by a dot).
 #pragma once
 
+#include <optional>
+
 #include "alidade/lsq/observation_model.hpp"
 #include "alidade/models/block.hpp"
 
@@ -54,6 +56,10 @@ std::vector<int> calibration_prior_components(const Block& block);
 // reports call it weighted, though it is free in lsq (the prior is an
 // observation).
 bool calibration_prior_weights(const Block& block, std::string_view name);
+
+// The a priori sigma the prior gives the parameter `name` (the square root
+// of its carried variance, SI); nullopt when the prior does not weight it.
+std::optional<double> calibration_prior_sigma(const Block& block, std::string_view name);
 
 // Whether a `fix` request's name denotes the carried parameter `parameter`.
 bool fix_names_parameter(std::string_view request, std::string_view parameter);

@@ -5,6 +5,7 @@
 #include "alidade/models/geometry/frames.hpp"
 #include "alidade/models/geometry/rotation.hpp"
 #include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -192,8 +193,11 @@ namespace alidade::models {
 namespace {
 
 constexpr const char* kComponents[] = {"X", "Y", "Z"};
-constexpr const char* kAuxiliary[] = {"mount.ID.lever", "gps_drift.SCOPE.shift",
-                                      "gps_drift.SCOPE.velocity", "datum", "mount.ID"};
+const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::mount_lever).pattern,
+                                  parameter_family(ParameterFamilyId::gps_drift_shift).pattern,
+                                  parameter_family(ParameterFamilyId::gps_drift_velocity).pattern,
+                                  parameter_family(ParameterFamilyId::datum).pattern,
+                                  parameter_family(ParameterFamilyId::mount_sync).pattern};
 
 double metres(double length_m) {
   return length_m;

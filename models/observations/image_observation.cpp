@@ -5,6 +5,7 @@
 #include "alidade/models/geometry/frames.hpp"
 #include "alidade/models/geometry/rotation_cache.hpp"
 #include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 
 namespace alidade::models {
 
@@ -82,7 +83,7 @@ namespace alidade::models {
 namespace {
 
 constexpr const char* kComponents[] = {"x", "y"};
-constexpr const char* kAuxiliary[] = {"camera.ID"};
+const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::camera_brown).pattern};
 
 double micrometres_from_metres(double length_m) {
   return length_m * 1e6;

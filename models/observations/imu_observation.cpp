@@ -5,6 +5,7 @@
 #include "alidade/models/geometry/frames.hpp"
 #include "alidade/models/geometry/rotation.hpp"
 #include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 
 #include <cassert>
 #include <cmath>
@@ -97,8 +98,9 @@ namespace alidade::models {
 namespace {
 
 constexpr const char* kComponents[] = {"roll", "pitch", "heading"};
-constexpr const char* kAuxiliary[] = {"mount.ID.boresight", "imu_drift.SCOPE.offset",
-                                      "imu_drift.SCOPE.rate"};
+const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::mount_boresight).pattern,
+                                  parameter_family(ParameterFamilyId::imu_drift_offset).pattern,
+                                  parameter_family(ParameterFamilyId::imu_drift_rate).pattern};
 
 double arcsec_from_rad(double angle_rad) {
   return angle_rad * (180.0 / std::numbers::pi) * 3600.0;

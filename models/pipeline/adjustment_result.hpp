@@ -11,6 +11,7 @@
 #include "alidade/models/checks/warning.hpp"
 #include "alidade/models/pipeline/a_priori_sigmas.hpp"
 #include "alidade/models/pipeline/observation_rows.hpp"
+#include "alidade/models/pipeline/parameter_state.hpp"
 #include "alidade/models/pipeline/point_residuals.hpp"
 #include "alidade/models/pipeline/precision_summary.hpp"
 #include "alidade/models/pipeline/rejection_check.hpp"
@@ -21,22 +22,22 @@
 
 #include <cmath>
 #include <deque>
-
 #include <string>
 #include <vector>
 
 namespace alidade::models {
 
 struct ParameterResult {
-  std::string name;        // docs/results.md, e.g. mount.m1.boresight.omega
-  double value = 0;        // the estimate, SI
-  double sigma = 0;        // a posteriori: sigma0 * sqrt(cofactor); 0 when fixed
-  std::string state;       // "free", "fixed" or "weighted"
+  std::string name;  // docs/results.md, e.g. mount.m1.boresight.omega
+  double value = 0;  // the estimate, SI
+  double sigma = 0;  // a posteriori: sigma0 * sqrt(cofactor); 0 when fixed
+  ParameterState state = ParameterState::free;
   bool auxiliary = false;  // not a photo or point parameter
   double t_value = 0;      // difference / sigma (free and weighted auxiliary parameters):
                            // H0 "the parameter keeps its given value"
   double given = 0;        // the value given in the project (before the adjustment), SI
   double difference = 0;   // value - given, SI
+  double prior_sigma = 0;  // weighted: the a priori sigma, SI; 0 otherwise
 };
 
 struct CorrelationResult {

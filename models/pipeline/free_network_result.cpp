@@ -81,7 +81,7 @@ void fill_free_network_parameters(const BlockProblem& built, const lsq::SolverOp
       const Eigen::MatrixXd q = cofactors.cofactor(b, b);
       for (int c = 0; c < built.problem.block_size(b); ++c) {
         ParameterResult& parameter = *by_name.at(built.problem.component_name(b, c));
-        parameter.state = "free";
+        parameter.state = ParameterState::free;
         parameter.sigma = sigma0 * std::sqrt(std::max(q(c, c), 0.0));
       }
     }

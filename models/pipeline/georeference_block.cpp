@@ -51,7 +51,7 @@ void fill_photos_and_points(const Block& project, const Block& state,
     if (!precision.photo[i]) continue;
     for (int c = 0; c < 6; ++c) {
       ParameterResult p{"photo." + state.photos[i].id + "." + kPhoto[c], (*state.photos[i].eo)[c],
-                        sigma_of(precision.photo[i], c), "free"};
+                        sigma_of(precision.photo[i], c), ParameterState::free};
       p.given = project.photos[i].eo ? (*project.photos[i].eo)[c] : p.value;
       p.difference = p.value - p.given;
       result.parameters.push_back(p);
@@ -61,7 +61,8 @@ void fill_photos_and_points(const Block& project, const Block& state,
     if (!precision.point[q]) continue;
     for (int c = 0; c < 3; ++c) {
       ParameterResult p{"point." + state.points[q].id + "." + "XYZ"[c],
-                        (*state.points[q].approx)(c), sigma_of(precision.point[q], c), "free"};
+                        (*state.points[q].approx)(c), sigma_of(precision.point[q], c),
+                        ParameterState::free};
       const auto& given = project.points[q];
       p.given = given.kind == PointKind::tie ? (given.approx ? (*given.approx)(c) : p.value)
                                              : given.given(c);
@@ -84,12 +85,13 @@ void fill_auxiliary(const BlockProblem& built, const Block& block, AdjustmentRes
                                 std::count(built.point.begin(), built.point.end(), b) > 0;
     if (!built.reported[b] || photo_or_point) continue;
     for (int c = 0; c < problem.block_size(b); ++c) {
-      ParameterResult p{problem.component_name(b, c), problem.values(b)[c], 0, "fixed", true};
+      ParameterResult p{problem.component_name(b, c), problem.values(b)[c], 0,
+                        ParameterState::fixed, true};
       p.given = p.value;
       // A parameter the calibration held fixed (sigma 0) stays fixed.
       if (const auto it = carried_sigma.find(p.name); it != carried_sigma.end() && it->second > 0) {
-        p.state = "weighted";
-        p.sigma = it->second;
+        p.state = ParameterState::weighted;
+        p.sigma = p.prior_sigma = it->second;
       }
       result.parameters.push_back(p);
     }

@@ -1,7 +1,6 @@
 // The last state of an adjustment that was not solved (see last_state.hpp).
 #include "alidade/models/pipeline/last_state.hpp"
 
-#include "alidade/models/observations/calibration_prior.hpp"
 #include "alidade/models/observations/observation_kind.hpp"
 #include "alidade/models/pipeline/result_assembly.hpp"
 
@@ -56,12 +55,6 @@ std::vector<lsq::GroupStatistics> last_group_statistics(const lsq::Problem& prob
   return statistics;
 }
 
-const char* state_name(lsq::ComponentState state) {
-  return state == lsq::ComponentState::free       ? "free"
-         : state == lsq::ComponentState::weighted ? "weighted"
-                                                  : "fixed";
-}
-
 void last_parameters(const BlockProblem& built, const Eigen::VectorXd& given,
                      AdjustmentResult& result) {
   const lsq::Problem& problem = built.problem;
@@ -79,11 +72,11 @@ void last_parameters(const BlockProblem& built, const Eigen::VectorXd& given,
       parameter.given = given(problem.offset(b) + c);
       parameter.difference = parameter.value - parameter.given;
       parameter.auxiliary = !photo_or_point[static_cast<std::size_t>(b)];
-      parameter.state =
-          parameter.auxiliary && calibration_prior_weights(result.block, parameter.name)
-              ? "weighted"
-              : state_name(problem.state(b, c));
-      parameter.sigma = parameter.state == std::string("fixed") ? 0 : kNaN;
+      const ReportedState reported =
+          reported_state(problem, result.block, b, c, parameter.auxiliary);
+      parameter.state = reported.state;
+      parameter.prior_sigma = reported.prior_sigma;
+      parameter.sigma = parameter.state == ParameterState::fixed ? 0 : kNaN;
       parameter.t_value = kNaN;
       result.parameters.push_back(std::move(parameter));
     }

@@ -84,7 +84,7 @@ std::vector<SigmaSummary> sigma_summaries(const AdjustmentResult& result) {
     for (const char* component : quantity.components)
       accumulators.push_back({{quantity.name, component, 0, 0, 0, {}}, 0});
   for (const ParameterResult& p : result.parameters) {
-    if (p.state == "fixed" || p.auxiliary || !(p.sigma > 0)) continue;
+    if (p.state == ParameterState::fixed || p.auxiliary || !(p.sigma > 0)) continue;
     std::string_view id;
     const int k = accumulator_of(p.name, id);
     if (k < 0) continue;
@@ -139,7 +139,7 @@ PrecisionSummary summarise_precision(const AdjustmentResult& result) {
     if (s.quantity == std::string_view("tie point"))
       out.tie_points.push_back({"tie point " + s.component, out.largest_external * s.largest});
   for (const ParameterResult& p : result.parameters)
-    if (p.auxiliary && p.state != "fixed" && p.sigma > 0)
+    if (p.auxiliary && p.state != ParameterState::fixed && p.sigma > 0)
       out.auxiliary.push_back({p.name, out.largest_external * p.sigma});
   return out;
 }

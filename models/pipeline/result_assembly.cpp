@@ -43,11 +43,9 @@ void fill_block_parameters(const lsq::Problem& problem, const models::Block& blo
     parameter.difference = parameter.value - parameter.given;
     parameter.auxiliary = is_auxiliary;
     const auto state = problem.state(b, c);
-    parameter.state = state == lsq::ComponentState::free       ? "free"
-                      : state == lsq::ComponentState::weighted ? "weighted"
-                                                               : "fixed";
-    if (is_auxiliary && calibration_prior_weights(block, parameter.name))
-      parameter.state = "weighted";
+    const ReportedState reported = reported_state(problem, block, b, c, is_auxiliary);
+    parameter.state = reported.state;
+    parameter.prior_sigma = reported.prior_sigma;
     if (state != lsq::ComponentState::fixed) {
       parameter.sigma = sigma0 * std::sqrt(std::max(q(c, c), 0.0));
       if (is_auxiliary && parameter.sigma > 0)

@@ -247,7 +247,7 @@ TEST_CASE("sequential adjustment with a weighted calibration equals the joint ad
               << parameter(production_alone, name).sigma / production_alone.summary.sigma0
               << ", calibration alone +- "
               << parameter(calibration_alone, name).sigma / calibration_alone.summary.sigma0);
-    CHECK(s.state == "weighted");
+    CHECK(s.state == models::ParameterState::weighted);
     // The identity is exact for a linear model. Here the calibration's
     // normal equations enter the sequential run linearised at the
     // calibration's own solution, the joint run's at the joint solution:
@@ -285,9 +285,9 @@ TEST_CASE("the calibration prior in report.txt, its group and its errors",
     const auto result = models::adjust_block(block, {});
     REQUIRE(result.summary.converged());
     const auto& z = parameter(result, "mount.m1.lever.z");
-    CHECK(z.state == "fixed");
+    CHECK(z.state == models::ParameterState::fixed);
     CHECK(z.value == block.mounts[0].lever_m_camera.z());
-    CHECK(parameter(result, "mount.m1.lever.x").state == "weighted");
+    CHECK(parameter(result, "mount.m1.lever.x").state == models::ParameterState::weighted);
     const auto group = std::find_if(result.groups.begin(), result.groups.end(),
                                     [](const auto& g) { return g.name == "calibration"; });
     REQUIRE(group != result.groups.end());

@@ -28,7 +28,8 @@ inline models::ImageObservation image_of(int photo, int point) {
 }
 
 inline models::ParameterResult aux(const std::string& name, double value, double sigma) {
-  return {name, value, sigma, "free", true, value / sigma, 0.0, value};  // given 0
+  return {name, value,         sigma, models::ParameterState::free,
+          true, value / sigma, 0.0,   value};  // given 0
 }
 
 inline models::AdjustmentResult hand_built_result() {
@@ -119,8 +120,8 @@ inline models::AdjustmentResult hand_built_result() {
       aux("imu_drift.block.rate.heading", rad_from_arcsec(0.05), rad_from_arcsec(0.004)),
       aux("camera.rmk.c", 0.1530125, 0.0000042),
       aux("camera.rmk.x0", 0.0000105, 0.0000031),
-      {"camera.rmk.k1", 0, 0, "fixed", true, 0},
-      {"photo.p1.X", 400000.0, 0.05, "free", false, 0},
+      {"camera.rmk.k1", 0, 0, models::ParameterState::fixed, true, 0},
+      {"photo.p1.X", 400000.0, 0.05, models::ParameterState::free, false, 0},
   };
   r.correlations = {{"mount.m1.lever.x", "mount.m1.sync", 0.953},
                     {"mount.m1.lever.z", "camera.rmk.c", -0.912}};

@@ -172,8 +172,8 @@ TEST_CASE("report folds fixed auxiliary parameters of one family and value into 
   auto result = alidade::test::hand_built_result();
   for (const char* strip : {"s1", "s2"})
     for (const char* angle : {"roll", "pitch"})
-      result.parameters.push_back(
-          {fmt::format("imu_drift.{}.rate.{}", strip, angle), 0, 0, "fixed", true, 0});
+      result.parameters.push_back({fmt::format("imu_drift.{}.rate.{}", strip, angle), 0, 0,
+                                   models::ParameterState::fixed, true, 0});
   const auto text = report_of(result);
   CHECK(has(text,
             "4 imu_drift parameters fixed at 0.0000\"/s: imu_drift.*.rate.roll, "
