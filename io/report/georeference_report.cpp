@@ -1,18 +1,17 @@
 // report.txt of `alidade georeference` (see georeference_report.hpp).
 #include "alidade/io/report/georeference_report.hpp"
 
+#include "alidade/io/report/display_units.hpp"
+
 #include "alidade/io/report/report_sections.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace alidade::io {
 namespace {
-
-constexpr double kArcsecPerRad = 180.0 / std::numbers::pi * 3600.0;
 
 void write_overview(const models::AdjustmentResult& r, std::ostream& out) {
   report::heading(out, "Direct georeferencing: " + r.title);
@@ -87,8 +86,8 @@ void write_orientation_precision(const models::AdjustmentResult& r, std::ostream
   out << "           sX (m)  sY (m)  sZ (m)  s_omega (\")  s_phi (\")  s_kappa (\")\n";
   const auto row = [&](const char* label, const std::array<double, 6>& v, double scale) {
     out << fmt::format("{:<8} {:>8.3f} {:>7.3f} {:>7.3f} {:>12.1f} {:>10.1f} {:>12.1f}\n", label,
-                       v[0] * scale, v[1] * scale, v[2] * scale, v[3] * scale * kArcsecPerRad,
-                       v[4] * scale * kArcsecPerRad, v[5] * scale * kArcsecPerRad);
+                       v[0] * scale, v[1] * scale, v[2] * scale, arcsec_from_rad(v[3] * scale),
+                       arcsec_from_rad(v[4] * scale), arcsec_from_rad(v[5] * scale));
   };
   row("mean", sum, 1.0 / photos);
   row("largest", largest, 1.0);

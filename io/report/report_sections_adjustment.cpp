@@ -1,5 +1,6 @@
 // Report sections about the adjustment as a whole: failure banner, summary,
 // iterations, global test, variance components, residual RMS, convergence.
+#include "alidade/io/report/display_units.hpp"
 #include "alidade/io/report/report_sections.hpp"
 
 #include "alidade/models/observations/observation_kind.hpp"
@@ -38,14 +39,16 @@ void write_line(std::ostream& out, const std::string& text) {
 }
 
 std::string in_unit(const models::NaturalUnit& unit, double si, int decimals) {
-  if (std::string_view(unit.name).find('^') != std::string_view::npos)
-    return fmt::format("{:.3g}", unit.from_si(si));
-  return fmt::format("{:.{}f}", unit.from_si(si), decimals);
+  using Q = models::Quantity;
+  const bool per_image = unit == Q::per_image_1 || unit == Q::per_image_2 ||
+                         unit == Q::per_image_4 || unit == Q::per_image_6;
+  if (per_image) return fmt::format("{:.3g}", to_display(unit, si));
+  return fmt::format("{:.{}f}", to_display(unit, si), decimals);
 }
 
 int unit_decimals(const models::NaturalUnit& unit) {
-  if (unit.name == std::string_view("mm")) return 4;
-  return unit.name == std::string_view("m") ? 3 : 2;
+  if (unit == models::Quantity::image_length) return 4;
+  return unit == models::Quantity::length ? 3 : 2;
 }
 
 // The termination in words: "no convergence", "rank deficient", ...
@@ -197,7 +200,7 @@ void write_residual_rms(const models::AdjustmentResult& r, std::ostream& out) {
         line += fmt::format(" {:>8} {:>9} {:<6}", name, "-", "");
       else
         line += fmt::format(" {:>8} {:>9} {:<6}", name,
-                            in_unit(unit, g.rms[c], unit_decimals(unit)), unit.name);
+                            in_unit(unit, g.rms[c], unit_decimals(unit)), display_unit(unit).name);
     }
     write_line(out, line);
   }

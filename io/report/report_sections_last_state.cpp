@@ -8,6 +8,7 @@
 //     the worst first;
 //   - the largest |v / sigma| with their photo and point;
 //   - rank deficiency: each undetermined parameter with the remedy for its kind.
+#include "alidade/io/report/display_units.hpp"
 #include "alidade/io/report/report_sections.hpp"
 
 #include "alidade/models/observations/observation_kind.hpp"
@@ -92,12 +93,13 @@ void write_photos(const models::AdjustmentResult& r, std::ostream& out) {
   out << fmt::format("\nImage residuals per photo (worst {} of {} by RMS v/sigma):\n",
                      std::min(kWorstPhotos, worst.size()), worst.size());
   out << fmt::format("{:<12} {:>6} {:>12} {:>12} {:>12}\n", "photo", "rays",
-                     fmt::format("RMS x ({})", unit.name), fmt::format("RMS y ({})", unit.name),
-                     "RMS v/sigma");
+                     fmt::format("RMS x ({})", display_unit(unit).name),
+                     fmt::format("RMS y ({})", display_unit(unit).name), "RMS v/sigma");
   for (std::size_t k = 0; k < worst.size() && k < kWorstPhotos; ++k) {
     const PhotoSums& p = worst[k].second;
     out << fmt::format("{:<12} {:>6} {:>12.3g} {:>12.3g} {:>12.3g}\n", worst[k].first, p.rays,
-                       unit.from_si(p.x.rms()), unit.from_si(p.y.rms()), p.normalised.rms());
+                       to_display(unit, p.x.rms()), to_display(unit, p.y.rms()),
+                       p.normalised.rms());
   }
 }
 
@@ -117,11 +119,12 @@ void write_largest(const models::Block& block, std::vector<Normalised> all, std:
     const int c = all[i].component;
     const int full = o.components[static_cast<std::size_t>(c)];
     const models::NaturalUnit unit = kind.unit_of(block, full);
-    write_line(out, fmt::format("{:<8} {:<12} {:<16} {:<8} {:>14.4g} {:>10.3g} {:<7} {}", kind.name,
-                                o.photo.empty() ? "-" : o.photo, o.point.empty() ? "-" : o.point,
-                                kind.component_name(block, full),
-                                unit.from_si(o.residual[static_cast<std::size_t>(c)]), all[i].value,
-                                unit.name, o.rejected ? "rejected" : ""));
+    write_line(out,
+               fmt::format("{:<8} {:<12} {:<16} {:<8} {:>14.4g} {:>10.3g} {:<7} {}", kind.name,
+                           o.photo.empty() ? "-" : o.photo, o.point.empty() ? "-" : o.point,
+                           kind.component_name(block, full),
+                           to_display(unit, o.residual[static_cast<std::size_t>(c)]), all[i].value,
+                           display_unit(unit).name, o.rejected ? "rejected" : ""));
   }
 }
 

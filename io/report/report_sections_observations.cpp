@@ -1,5 +1,6 @@
 // Report sections about observations: check-point differences (the seed
 // paper's Table 1), data-snooping rejections and the largest residuals.
+#include "alidade/io/report/display_units.hpp"
 #include "alidade/io/report/report_sections.hpp"
 
 #include "alidade/models/observations/observation_kind.hpp"
@@ -90,12 +91,13 @@ void write_largest_residuals(const models::AdjustmentResult& r, std::ostream& ou
     const models::ObservationKindInfo& kind = models::describe(o.kind);
     const int c = all[i].component;
     const models::NaturalUnit unit = kind.unit_of(r.block, o.components[c]);
-    write_line(out, fmt::format(
-                        "{:<8} {:<12} {:<16} {:<8} {:>12} {:>8.2f} {:>7.3f} {:>12} {:<7} {}",
-                        kind.name, o.photo.empty() ? "-" : o.photo, o.point.empty() ? "-" : o.point,
-                        kind.component_name(r.block, o.components[c]),
-                        in_unit(unit, o.residual[c], 3), at(o.w, c), at(o.redundancy, c),
-                        in_unit(unit, at(o.mdb, c), 3), unit.name, o.rejected ? "rejected" : ""));
+    write_line(
+        out,
+        fmt::format("{:<8} {:<12} {:<16} {:<8} {:>12} {:>8.2f} {:>7.3f} {:>12} {:<7} {}", kind.name,
+                    o.photo.empty() ? "-" : o.photo, o.point.empty() ? "-" : o.point,
+                    kind.component_name(r.block, o.components[c]), in_unit(unit, o.residual[c], 3),
+                    at(o.w, c), at(o.redundancy, c), in_unit(unit, at(o.mdb, c), 3),
+                    display_unit(unit).name, o.rejected ? "rejected" : ""));
   }
   out << fmt::format(
       "v = computed - observed; w: Baarda w-test (critical {:.2f} at alpha0 = {}); r: redundancy "

@@ -67,7 +67,7 @@ Formatted format_auxiliary(const models::ParameterResult& p) {
   return {format_quantity(quantity, p.given, false), format_quantity(quantity, p.value, false),
           fixed ? "-" : format_quantity(quantity, p.difference, true),
           weighted ? format_quantity(quantity, p.prior_sigma, true) : "-",
-          fixed ? "-" : "(" + format_quantity(quantity, p.sigma, true) + ")"};
+          fixed ? "-" : fmt::format("({})", format_quantity(quantity, p.sigma, true))};
 }
 
 std::string t_text(const models::ParameterResult& p) {

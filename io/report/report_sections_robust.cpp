@@ -1,6 +1,7 @@
 // Report section of the robust reweighting (adjust robust=huber|danish):
 // the weight function, the rounds, and every down-weighted observation with
 // its residual components by name, standardised residual and final weight.
+#include "alidade/io/report/display_units.hpp"
 #include "alidade/io/report/report_sections.hpp"
 #include "alidade/models/observations/observation_kind.hpp"
 
@@ -34,10 +35,11 @@ std::string residuals(const models::Block& block, const models::RobustObservatio
 // The unit of the residuals: the kind's, or per component where they differ.
 std::string natural_unit_names(const models::Block& block, const models::RobustObservation& o) {
   const models::ObservationKindInfo& kind = models::describe(o.kind);
-  if (!kind.block_component_unit) return kind.unit.name;
+  if (!kind.block_component_unit) return std::string(display_unit(kind.unit).name);
   std::string names;
   for (const int c : o.components)
-    names += std::string(names.empty() ? "" : ",") + kind.unit_of(block, c).name;
+    names += std::string(names.empty() ? "" : ",") +
+             std::string(display_unit(kind.unit_of(block, c)).name);
   return names;
 }
 

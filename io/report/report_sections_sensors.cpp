@@ -3,6 +3,7 @@
 // per photo, strip by strip in time order, v = computed - observed in the
 // natural unit of each kind (models/observations/observation_kind.hpp);
 // '*' marks an observation rejected by data snooping, '-' a component not observed.
+#include "alidade/io/report/display_units.hpp"
 #include "alidade/io/report/report_sections.hpp"
 
 #include "alidade/models/observations/observation_kind.hpp"
@@ -38,10 +39,11 @@ PhotoRows photo_rows(const models::AdjustmentResult& r,
 
 std::string cells(const models::ObservationKindInfo& kind, const models::ObservationResult* o) {
   std::vector<std::string> text(static_cast<std::size_t>(kind.full_size()), "-");
-  const int decimals = kind.unit.name == std::string_view("m") ? 3 : 2;
+  const int decimals = kind.unit == models::Quantity::length ? 3 : 2;
   if (o != nullptr)
     for (std::size_t c = 0; c < o->residual.size(); ++c)
-      text[o->components[c]] = fmt::format("{:.{}f}", kind.unit.from_si(o->residual[c]), decimals);
+      text[o->components[c]] =
+          fmt::format("{:.{}f}", to_display(kind.unit, o->residual[c]), decimals);
   std::string line;
   for (const auto& t : text) line += fmt::format(" {:>11}", t);
   return line + (o != nullptr && o->rejected ? "*" : " ");
@@ -67,7 +69,8 @@ void write_photo_residuals(const models::AdjustmentResult& r, std::ostream& out)
   heading(out, "GPS and IMU residuals per photo, strip by strip");
   std::string units = "units:";
   for (const auto k : kinds)
-    units += fmt::format(" {} {}", models::describe(k).name, models::describe(k).unit.name);
+    units += fmt::format(" {} {}", models::describe(k).name,
+                         display_unit(models::describe(k).unit).name);
   out << units << "; v = computed - observed, '*' rejected\n";
   std::map<int, std::vector<int>> strips;  // strip (-1: none) -> photos
   for (const auto& [photo, _] : rows) strips[r.block.photos[photo].strip].push_back(photo);

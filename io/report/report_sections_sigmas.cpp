@@ -1,6 +1,7 @@
 // Report section: the a priori standard deviations in use per group and
 // their source (models/pipeline/a_priori_sigmas.hpp), in the natural unit of
 // the group's kind (models/observations/observation_kind.hpp).
+#include "alidade/io/report/display_units.hpp"
 #include "alidade/io/report/report_sections.hpp"
 
 #include "alidade/models/observations/observation_kind.hpp"
@@ -19,8 +20,9 @@ std::string sigma_range(const models::NaturalUnit& unit, double smallest, double
   if (std::isnan(smallest)) return "-";
   const int decimals = unit_decimals(unit);
   const std::string lo = in_unit(unit, smallest, decimals);
-  if (smallest == largest) return fmt::format("{} {}", lo, unit.name);
-  return fmt::format("{}-{} {}", lo, in_unit(unit, largest, decimals), unit.name);
+  const std::string_view name = display_unit(unit).name;
+  if (smallest == largest) return fmt::format("{} {}", lo, name);
+  return fmt::format("{}-{} {}", lo, in_unit(unit, largest, decimals), name);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The photo residual plots; see svg_plots_sensors.hpp.
 #include "alidade/io/report/svg_plots_sensors.hpp"
+#include "alidade/io/report/display_units.hpp"
 
 #include "alidade/io/report/svg_plots_plan.hpp"
 
@@ -30,8 +31,8 @@ Sample sample_of(const models::ObservationKindInfo& kind, const models::Observat
   Sample s{t_s, std::vector<double>(kind.full_size(), NAN),
            std::vector<double>(kind.full_size(), NAN)};
   for (std::size_t c = 0; c < o.residual.size(); ++c) {
-    s.v[o.components[c]] = kind.unit.from_si(o.residual[c]);
-    if (c < o.sigma.size()) s.sigma[o.components[c]] = kind.unit.from_si(o.sigma[c]);
+    s.v[o.components[c]] = to_display(kind.unit, o.residual[c]);
+    if (c < o.sigma.size()) s.sigma[o.components[c]] = to_display(kind.unit, o.sigma[c]);
   }
   return s;
 }
@@ -111,7 +112,8 @@ std::string photo_residual_plot(const models::AdjustmentResult& r,
     const Panel panel{100, 50 + c * (panel_h + 60), kWidthPx - 130, panel_h,
                       0,   std::max(total, 2.0),    -range,         range};
     doc.axes(panel, c == panels - 1 ? "photo (strips in order, time within a strip)" : "",
-             fmt::format("{} ({})", series.kind->component_name(c), series.kind->unit.name));
+             fmt::format("{} ({})", series.kind->component_name(c),
+                         display_unit(series.kind->unit).name));
     double first = 0;
     std::size_t colour = 0;
     for (const auto& [strip, samples] : series.strips) {

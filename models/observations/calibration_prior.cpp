@@ -93,47 +93,6 @@ const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::camera_bro
                                   parameter_family(ParameterFamilyId::mount_boresight).pattern,
                                   parameter_family(ParameterFamilyId::mount_sync).pattern};
 
-double as_is(double si) {
-  return si;
-}
-double millimetres(double m) {
-  return m * 1e3;
-}
-double micrometres(double m) {
-  return m * 1e6;
-}
-double per_mm(double per_m) {
-  return per_m * 1e-3;
-}
-double per_mm2(double per_m2) {
-  return per_m2 * 1e-6;
-}
-double per_mm4(double per_m4) {
-  return per_m4 * 1e-12;
-}
-double per_mm6(double per_m6) {
-  return per_m6 * 1e-18;
-}
-double arcsec(double rad) {
-  return rad * 180.0 / 3.14159265358979323846 * 3600.0;
-}
-
-NaturalUnit camera_unit(std::string_view component) {
-  if (component == "c" || component == "x0" || component == "y0") return {"mm", millimetres};
-  if (component == "k1") return {"mm^-2", per_mm2};
-  if (component == "k2") return {"mm^-4", per_mm4};
-  if (component == "k3") return {"mm^-6", per_mm6};
-  if (component == "p1" || component == "p2") return {"mm^-1", per_mm};
-  return {"um", micrometres};  // Ebner b1..b12
-}
-
-NaturalUnit unit_of_parameter(std::string_view name) {
-  if (name.starts_with("camera.")) return camera_unit(name.substr(name.rfind('.') + 1));
-  if (name.ends_with(".sync")) return {"s", as_is};
-  if (name.find(".lever.") != std::string_view::npos) return {"m", as_is};
-  return {"arcsec", arcsec};  // boresight omega, phi, kappa
-}
-
 int carried_count(const Block& block) {
   return block.calibration ? static_cast<int>(block.calibration->names.size()) : 0;
 }
@@ -142,8 +101,10 @@ std::string carried_name(const Block& block, int c) {
   return block.calibration->names[static_cast<std::size_t>(c)];
 }
 
+// The quantity of the carried parameter (models/parameters/parameter_catalogue.hpp).
 NaturalUnit carried_unit(const Block& block, int c) {
-  return unit_of_parameter(block.calibration->names[static_cast<std::size_t>(c)]);
+  return quantity_of_parameter(block.calibration->names[static_cast<std::size_t>(c)])
+      .value_or(Quantity::angle);
 }
 
 int none(const Block&, int) {
@@ -157,21 +118,22 @@ std::vector<int> observed(const Block& block, int index) {
 }  // namespace
 
 const ObservationKindInfo& calibration_prior_kind() {
-  static const ObservationKindInfo info{"calibration",
-                                        {},
-                                        {"SI", as_is},
-                                        ObservedQuantity::parameters,
-                                        "calibration",
-                                        kAuxiliary,
-                                        /*ray=*/false,
-                                        none,
-                                        none,
-                                        observed,
-                                        nullptr,
-                                        /*rejectable=*/false,
-                                        carried_count,
-                                        carried_name,
-                                        carried_unit};
+  static const ObservationKindInfo info{
+      "calibration",
+      {},
+      Quantity::length,  // unused: each component has its own (carried_unit)
+      ObservedQuantity::parameters,
+      "calibration",
+      kAuxiliary,
+      /*ray=*/false,
+      none,
+      none,
+      observed,
+      nullptr,
+      /*rejectable=*/false,
+      carried_count,
+      carried_name,
+      carried_unit};
   return info;
 }
 

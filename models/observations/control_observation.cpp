@@ -46,10 +46,6 @@ namespace {
 
 constexpr const char* kComponents[] = {"X", "Y", "Z"};
 
-double metres(double length_m) {
-  return length_m;
-}
-
 bool is_point(const Block& block, int index) {
   return index >= 0 && index < static_cast<int>(block.points.size());
 }
@@ -80,9 +76,9 @@ std::vector<int> observed(const Block& block, int index) {
 
 const ObservationKindInfo& control_observation_kind() {
   static const ObservationKindInfo info{
-      "control",        kComponents, {"m", metres}, ObservedQuantity::position,
+      "control",        kComponents, Quantity::length, ObservedQuantity::position,
       "control",        {},
-      /*ray=*/false,    no_photo,    point_of,      observed,
+      /*ray=*/false,    no_photo,    point_of,         observed,
       given_coordinates};
   return info;
 }

@@ -199,10 +199,6 @@ const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::mount_leve
                                   parameter_family(ParameterFamilyId::datum).pattern,
                                   parameter_family(ParameterFamilyId::mount_sync).pattern};
 
-double metres(double length_m) {
-  return length_m;
-}
-
 const GpsObservation* gps_at(const Block& block, int index) {
   return index >= 0 && index < static_cast<int>(block.gps.size())
              ? &block.gps[static_cast<std::size_t>(index)]
@@ -235,9 +231,9 @@ std::vector<int> observed(const Block& block, int index) {
 
 const ObservationKindInfo& gps_observation_kind() {
   static const ObservationKindInfo info{
-      "gps",           kComponents, {"m", metres}, ObservedQuantity::position,
+      "gps",           kComponents, Quantity::length, ObservedQuantity::position,
       "gps",           kAuxiliary,
-      /*ray=*/false,   photo_of,    no_point,      observed,
+      /*ray=*/false,   photo_of,    no_point,         observed,
       antenna_position};
   return info;
 }

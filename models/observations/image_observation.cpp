@@ -85,10 +85,6 @@ namespace {
 constexpr const char* kComponents[] = {"x", "y"};
 const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::camera_brown).pattern};
 
-double micrometres_from_metres(double length_m) {
-  return length_m * 1e6;
-}
-
 const ImageObservation* image_at(const Block& block, int index) {
   return index >= 0 && index < static_cast<int>(block.images.size())
              ? &block.images[static_cast<std::size_t>(index)]
@@ -114,7 +110,7 @@ std::vector<int> observed(const Block&, int) {
 const ObservationKindInfo& image_observation_kind() {
   static const ObservationKindInfo info{"image",
                                         kComponents,
-                                        {"um", micrometres_from_metres},
+                                        Quantity::image_correction,
                                         ObservedQuantity::image_coordinates,
                                         "image",
                                         kAuxiliary,

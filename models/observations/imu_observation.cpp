@@ -9,7 +9,6 @@
 
 #include <cassert>
 #include <cmath>
-#include <numbers>
 
 namespace alidade::models {
 
@@ -102,10 +101,6 @@ const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::mount_bore
                                   parameter_family(ParameterFamilyId::imu_drift_offset).pattern,
                                   parameter_family(ParameterFamilyId::imu_drift_rate).pattern};
 
-double arcsec_from_rad(double angle_rad) {
-  return angle_rad * (180.0 / std::numbers::pi) * 3600.0;
-}
-
 const ImuObservation* imu_at(const Block& block, int index) {
   return index >= 0 && index < static_cast<int>(block.imu.size())
              ? &block.imu[static_cast<std::size_t>(index)]
@@ -134,7 +129,7 @@ std::vector<int> observed(const Block& block, int index) {
 const ObservationKindInfo& imu_observation_kind() {
   static const ObservationKindInfo info{"imu",
                                         kComponents,
-                                        {"arcsec", arcsec_from_rad},
+                                        Quantity::angle,
                                         ObservedQuantity::attitude,
                                         "imu",
                                         kAuxiliary,

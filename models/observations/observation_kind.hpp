@@ -27,6 +27,8 @@
 // problem builder name the kinds one by one.
 #pragma once
 
+#include "alidade/models/parameters/quantity.hpp"
+
 #include <Eigen/Core>
 
 #include <optional>
@@ -41,11 +43,10 @@ struct Block;
 
 enum class ObservationKind { image, gps, imu, control, calibration };
 
-// The unit a report shows a kind's residuals, sigmas and MDBs in.
-struct NaturalUnit {
-  const char* name;              // "um", "m", "arcsec"
-  double (*from_si)(double si);  // from metres or radians
-};
+// The unit a report shows a kind's residuals, sigmas and MDBs in: the
+// display unit of their quantity (um for image coordinates, m, arcsec),
+// which io applies (io/report/display_units.hpp).
+using NaturalUnit = Quantity;
 
 // The quantity a kind's residuals are differences of; attitude is roll,
 // pitch, heading of a photo (the attitude plot, io/report/svg_plots.hpp);

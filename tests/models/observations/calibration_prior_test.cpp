@@ -106,12 +106,11 @@ TEST_CASE("calibration prior: the kept components, names and units", "[calibrati
   CHECK(kind.component_name(carried, 6) == "?");
   CHECK(kind.observed(carried, 0) == std::vector<int>{0, 1, 3, 4, 5});
   CHECK_FALSE(kind.rejectable);
-  // Units: c in mm, k1 in mm^-2 (1 m^-2 = 1e-6 mm^-2), the lever arm in m.
-  CHECK(std::string(kind.unit_of(carried, 0).name) == "mm");
-  CHECK(kind.unit_of(carried, 0).from_si(0.153) == Approx(153.0).epsilon(1e-15));
-  CHECK(std::string(kind.unit_of(carried, 2).name) == "mm^-2");
-  CHECK(kind.unit_of(carried, 2).from_si(1.0) == Approx(1e-6).epsilon(1e-15));
-  CHECK(std::string(kind.unit_of(carried, 5).name) == "m");
+  // Units: each carried parameter's quantity (c an image length, k1 in image
+  // units^-2, the lever arm a length), shown in mm, mm^-2 and m by io.
+  CHECK(kind.unit_of(carried, 0) == Quantity::image_length);
+  CHECK(kind.unit_of(carried, 2) == Quantity::per_image_2);
+  CHECK(kind.unit_of(carried, 5) == Quantity::length);
   // The other kinds keep their fixed sets whatever the block.
   CHECK(describe(ObservationKind::gps).full_size(carried) == 3);
   CHECK(describe(ObservationKind::gps).component_name(carried, 2) == "Z");

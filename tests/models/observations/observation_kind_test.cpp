@@ -100,8 +100,13 @@ TEST_CASE("observation kinds: distinct names, the documented full sets and units
       {"imu", {"roll", "pitch", "heading"}},
       {"control", {"X", "Y", "Z"}},
       {"calibration", {}}};  // the carried parameters (calibration_prior_test.cpp)
-  const std::map<std::string, std::string> units = {
-      {"image", "um"}, {"gps", "m"}, {"imu", "arcsec"}, {"control", "m"}, {"calibration", "SI"}};
+  // The quantities of the residuals (shown in um, m, arcsec: io/report/display_units.hpp);
+  // the calibration prior's components each have their parameter's (calibration_prior_test.cpp).
+  const std::map<std::string, Quantity> units = {{"image", Quantity::image_correction},
+                                                 {"gps", Quantity::length},
+                                                 {"imu", Quantity::angle},
+                                                 {"control", Quantity::length},
+                                                 {"calibration", Quantity::length}};
   std::set<std::string> names, groups;
   for (const ObservationKind kind : observation_kinds()) {
     const ObservationKindInfo& info = describe(kind);
@@ -115,21 +120,11 @@ TEST_CASE("observation kinds: distinct names, the documented full sets and units
     CHECK(info.full_size() == static_cast<int>(components.size()));
     CHECK(std::string(info.component_name(-1)) == "?");
     CHECK(std::string(info.component_name(info.full_size())) == "?");
-    CHECK(info.unit.name == units.at(info.name));
+    CHECK(info.unit == units.at(info.name));
   }
   CHECK(names.size() == observation_kinds().size());
   CHECK(names.size() == full_sets.size());
   CHECK(groups.size() == names.size());
-}
-
-TEST_CASE("observation kinds: natural units convert from SI") {
-  // 1 arcsec = pi / 648000 rad, 1 um = 1e-6 m; relative 1e-15 covers the
-  // rounding of the two products.
-  const double arcsec_rad = std::numbers::pi / 648000;
-  CHECK(describe(ObservationKind::imu).unit.from_si(arcsec_rad) == Approx(1.0).epsilon(1e-15));
-  CHECK(describe(ObservationKind::image).unit.from_si(2.5e-6) == Approx(2.5).epsilon(1e-15));
-  CHECK(describe(ObservationKind::gps).unit.from_si(0.125) == 0.125);
-  CHECK(describe(ObservationKind::control).unit.from_si(0.125) == 0.125);
 }
 
 TEST_CASE("observation kinds: groups are named by their kind") {
