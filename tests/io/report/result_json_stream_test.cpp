@@ -51,7 +51,8 @@ json parameters_json(const models::AdjustmentResult& result) {
                           {"value", parameter.value},
                           {"difference", parameter.difference},
                           {"sigma", parameter.sigma},
-                          {"state", parameter.state},
+                          {"prior_sigma", parameter.prior_sigma},
+                          {"state", models::parameter_state_name(parameter.state)},
                           {"auxiliary", parameter.auxiliary},
                           {"t_value", parameter.t_value}});
   return parameters;
