@@ -16,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 #include <numbers>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -120,11 +121,10 @@ TEST_CASE("parameter prior: the report shows the prior beside the posterior sigm
     const std::string line = report_line(out.report, std::string("mount.m1.boresight.") + angle);
     INFO(line);
     // The prior, 60.00", unbracketed, then the posterior sigma in brackets.
-    const auto prior = line.find(" 60.00\" (");
-    CHECK(prior != std::string::npos);
+    CHECK(std::regex_search(line, std::regex(R"( 60\.00"\s+\()")));
     CHECK(line.ends_with("weighted"));
   }
   const std::string lever = report_line(out.report, "mount.m1.lever.x");
   INFO(lever);
-  CHECK(lever.find(" - (") != std::string::npos);  // no prior for a free parameter
+  CHECK(std::regex_search(lever, std::regex(R"( -\s+\()")));  // no prior for a free parameter
 }
