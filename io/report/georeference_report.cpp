@@ -1,18 +1,17 @@
 // report.txt of `alidade georeference` (see georeference_report.hpp).
 #include "alidade/io/report/georeference_report.hpp"
 
+#include "alidade/io/report/display_units.hpp"
+
 #include "alidade/io/report/report_sections.hpp"
 
 #include <fmt/format.h>
 
 #include <array>
 #include <cmath>
-#include <numbers>
 
 namespace alidade::io {
 namespace {
-
-constexpr double kArcsecPerRad = 180.0 / std::numbers::pi * 3600.0;
 
 void write_overview(const models::AdjustmentResult& r, std::ostream& out) {
   report::heading(out, "Direct georeferencing: " + r.title);
@@ -75,8 +74,8 @@ void write_orientation_precision(const models::AdjustmentResult& r, std::ostream
     std::array<double, 6> v{};
     for (std::size_t c = 0; c < v.size(); ++c) v[c] = precision.sigma[c].*statistic;
     out << fmt::format("{:<8} {:>8.3f} {:>7.3f} {:>7.3f} {:>12.1f} {:>10.1f} {:>12.1f}\n", label,
-                       v[0], v[1], v[2], v[3] * kArcsecPerRad, v[4] * kArcsecPerRad,
-                       v[5] * kArcsecPerRad);
+                       v[0], v[1], v[2], arcsec_from_rad(v[3]), arcsec_from_rad(v[4]),
+                       arcsec_from_rad(v[5]));
   };
   row("mean", &models::ComponentStatistics::mean);
   row("largest", &models::ComponentStatistics::largest_abs);

@@ -2,9 +2,11 @@
 #include "alidade/models/observations/calibration_prior.hpp"
 
 #include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstddef>
 
 namespace alidade::models {
@@ -65,11 +67,15 @@ std::vector<int> calibration_prior_components(const Block& block) {
 }
 
 bool calibration_prior_weights(const Block& block, std::string_view name) {
-  if (!block.calibration || !block.calibration->weighted) return false;
-  const std::vector<int> kept = calibration_prior_components(block);
-  return std::any_of(kept.begin(), kept.end(), [&](int i) {
-    return block.calibration->names[static_cast<std::size_t>(i)] == name;
-  });
+  return calibration_prior_sigma(block, name).has_value();
+}
+
+std::optional<double> calibration_prior_sigma(const Block& block, std::string_view name) {
+  if (!block.calibration || !block.calibration->weighted) return std::nullopt;
+  for (const int i : calibration_prior_components(block))
+    if (block.calibration->names[static_cast<std::size_t>(i)] == name)
+      return std::sqrt(block.calibration->covariance(i, i));
+  return std::nullopt;
 }
 
 }  // namespace alidade::models
@@ -82,49 +88,10 @@ bool calibration_prior_weights(const Block& block, std::string_view name) {
 namespace alidade::models {
 namespace {
 
-constexpr const char* kAuxiliary[] = {"camera.ID", "mount.ID.lever", "mount.ID.boresight",
-                                      "mount.ID"};
-
-double as_is(double si) {
-  return si;
-}
-double millimetres(double m) {
-  return m * 1e3;
-}
-double micrometres(double m) {
-  return m * 1e6;
-}
-double per_mm(double per_m) {
-  return per_m * 1e-3;
-}
-double per_mm2(double per_m2) {
-  return per_m2 * 1e-6;
-}
-double per_mm4(double per_m4) {
-  return per_m4 * 1e-12;
-}
-double per_mm6(double per_m6) {
-  return per_m6 * 1e-18;
-}
-double arcsec(double rad) {
-  return rad * 180.0 / 3.14159265358979323846 * 3600.0;
-}
-
-NaturalUnit camera_unit(std::string_view component) {
-  if (component == "c" || component == "x0" || component == "y0") return {"mm", millimetres};
-  if (component == "k1") return {"mm^-2", per_mm2};
-  if (component == "k2") return {"mm^-4", per_mm4};
-  if (component == "k3") return {"mm^-6", per_mm6};
-  if (component == "p1" || component == "p2") return {"mm^-1", per_mm};
-  return {"um", micrometres};  // Ebner b1..b12
-}
-
-NaturalUnit unit_of_parameter(std::string_view name) {
-  if (name.starts_with("camera.")) return camera_unit(name.substr(name.rfind('.') + 1));
-  if (name.ends_with(".sync")) return {"s", as_is};
-  if (name.find(".lever.") != std::string_view::npos) return {"m", as_is};
-  return {"arcsec", arcsec};  // boresight omega, phi, kappa
-}
+const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::camera_brown).pattern,
+                                  parameter_family(ParameterFamilyId::mount_lever).pattern,
+                                  parameter_family(ParameterFamilyId::mount_boresight).pattern,
+                                  parameter_family(ParameterFamilyId::mount_sync).pattern};
 
 int carried_count(const Block& block) {
   return block.calibration ? static_cast<int>(block.calibration->names.size()) : 0;
@@ -134,8 +101,10 @@ std::string carried_name(const Block& block, int c) {
   return block.calibration->names[static_cast<std::size_t>(c)];
 }
 
+// The quantity of the carried parameter (models/parameters/parameter_catalogue.hpp).
 NaturalUnit carried_unit(const Block& block, int c) {
-  return unit_of_parameter(block.calibration->names[static_cast<std::size_t>(c)]);
+  return quantity_of_parameter(block.calibration->names[static_cast<std::size_t>(c)])
+      .value_or(Quantity::angle);
 }
 
 int none(const Block&, int) {
@@ -169,7 +138,7 @@ std::string carried_covariance(const Block& block) {
 const ObservationKindInfo& calibration_prior_kind() {
   static const ObservationKindInfo info{.name = "calibration",
                                         .components = {},
-                                        .unit = {"SI", as_is},
+                                        .unit = Quantity::length,  // unused: each component has its own (carried_unit)
                                         .quantity = ObservedQuantity::parameters,
                                         .group = "calibration",
                                         .auxiliary = kAuxiliary,

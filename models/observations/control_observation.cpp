@@ -46,10 +46,6 @@ namespace {
 
 constexpr const char* kComponents[] = {"X", "Y", "Z"};
 
-double metres(double length_m) {
-  return length_m;
-}
-
 bool is_point(const Block& block, int index) {
   return index >= 0 && index < static_cast<int>(block.points.size());
 }
@@ -93,7 +89,7 @@ int data_size(const Block&, int) {
 const ObservationKindInfo& control_observation_kind() {
   static const ObservationKindInfo info{.name = "control",
                                         .components = kComponents,
-                                        .unit = {"m", metres},
+                                        .unit = Quantity::length,
                                         .quantity = ObservedQuantity::position,
                                         .group = "control",
                                         .auxiliary = {},

@@ -5,6 +5,7 @@
 #include "alidade/models/geometry/frames.hpp"
 #include "alidade/models/geometry/rotation.hpp"
 #include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -192,12 +193,11 @@ namespace alidade::models {
 namespace {
 
 constexpr const char* kComponents[] = {"X", "Y", "Z"};
-constexpr const char* kAuxiliary[] = {"mount.ID.lever", "gps_drift.SCOPE.shift",
-                                      "gps_drift.SCOPE.velocity", "datum", "mount.ID"};
-
-double metres(double length_m) {
-  return length_m;
-}
+const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::mount_lever).pattern,
+                                  parameter_family(ParameterFamilyId::gps_drift_shift).pattern,
+                                  parameter_family(ParameterFamilyId::gps_drift_velocity).pattern,
+                                  parameter_family(ParameterFamilyId::datum).pattern,
+                                  parameter_family(ParameterFamilyId::mount_sync).pattern};
 
 const GpsObservation* gps_at(const Block& block, int index) {
   return index >= 0 && index < static_cast<int>(block.gps.size())
@@ -244,7 +244,7 @@ int data_size(const Block&, int) {
 const ObservationKindInfo& gps_observation_kind() {
   static const ObservationKindInfo info{.name = "gps",
                                         .components = kComponents,
-                                        .unit = {"m", metres},
+                                        .unit = Quantity::length,
                                         .quantity = ObservedQuantity::position,
                                         .group = "gps",
                                         .auxiliary = kAuxiliary,

@@ -5,6 +5,7 @@
 #include "alidade/models/geometry/frames.hpp"
 #include "alidade/models/geometry/rotation_cache.hpp"
 #include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 
 namespace alidade::models {
 
@@ -82,11 +83,7 @@ namespace alidade::models {
 namespace {
 
 constexpr const char* kComponents[] = {"x", "y"};
-constexpr const char* kAuxiliary[] = {"camera.ID"};
-
-double micrometres_from_metres(double length_m) {
-  return length_m * 1e6;
-}
+const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::camera_brown).pattern};
 
 const ImageObservation* image_at(const Block& block, int index) {
   return index >= 0 && index < static_cast<int>(block.images.size())
@@ -125,7 +122,7 @@ int data_size(const Block&, int) {
 const ObservationKindInfo& image_observation_kind() {
   static const ObservationKindInfo info{.name = "image",
                                         .components = kComponents,
-                                        .unit = {"um", micrometres_from_metres},
+                                        .unit = Quantity::image_correction,
                                         .quantity = ObservedQuantity::image_coordinates,
                                         .group = "image",
                                         .auxiliary = kAuxiliary,

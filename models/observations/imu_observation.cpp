@@ -5,10 +5,10 @@
 #include "alidade/models/geometry/frames.hpp"
 #include "alidade/models/geometry/rotation.hpp"
 #include "alidade/models/observations/observation_kind.hpp"
+#include "alidade/models/parameters/parameter_catalogue.hpp"
 
 #include <cassert>
 #include <cmath>
-#include <numbers>
 
 namespace alidade::models {
 
@@ -97,12 +97,9 @@ namespace alidade::models {
 namespace {
 
 constexpr const char* kComponents[] = {"roll", "pitch", "heading"};
-constexpr const char* kAuxiliary[] = {"mount.ID.boresight", "imu_drift.SCOPE.offset",
-                                      "imu_drift.SCOPE.rate"};
-
-double arcsec_from_rad(double angle_rad) {
-  return angle_rad * (180.0 / std::numbers::pi) * 3600.0;
-}
+const char* const kAuxiliary[] = {parameter_family(ParameterFamilyId::mount_boresight).pattern,
+                                  parameter_family(ParameterFamilyId::imu_drift_offset).pattern,
+                                  parameter_family(ParameterFamilyId::imu_drift_rate).pattern};
 
 const ImuObservation* imu_at(const Block& block, int index) {
   return index >= 0 && index < static_cast<int>(block.imu.size())
@@ -144,7 +141,7 @@ int data_size(const Block&, int) {
 const ObservationKindInfo& imu_observation_kind() {
   static const ObservationKindInfo info{.name = "imu",
                                         .components = kComponents,
-                                        .unit = {"arcsec", arcsec_from_rad},
+                                        .unit = Quantity::angle,
                                         .quantity = ObservedQuantity::attitude,
                                         .group = "imu",
                                         .auxiliary = kAuxiliary,
