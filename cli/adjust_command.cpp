@@ -1,11 +1,10 @@
 // The `adjust` sub-command (see adjust_command.hpp).
 #include "alidade/cli/adjust_command.hpp"
 #include "alidade/cli/calibration_options.hpp"
-#include "alidade/cli/factorization_option.hpp"
 #include "alidade/cli/output_directory.hpp"
 #include "alidade/cli/progress_printer.hpp"
 #include "alidade/cli/run_guarded.hpp"
-#include "alidade/cli/thread_count.hpp"
+#include "alidade/cli/shared_options.hpp"
 #include "alidade/cli/version.hpp"
 
 #include "alidade/io/project/project_parser.hpp"

@@ -1,5 +1,5 @@
 // `alidade adjust PROJECT.adj [--out DIR] [--threads N] [--factorization tree|cholmod]`
-// (docs/command-line.md; --factorization: cli/factorization_option.hpp):
+// (docs/command-line.md; --factorization: cli/shared_options.hpp):
 // parses the project, adjusts it (models/pipeline/adjust_block.hpp) with one line per
 // iteration on stderr (iteration, sigma0, largest correction / sigma,
 // damping, seconds), and writes DIR/result.json, DIR/residuals.csv,

@@ -1,9 +1,8 @@
 // The `bal` sub-command (see bal_command.hpp).
 #include "alidade/cli/bal_command.hpp"
-#include "alidade/cli/factorization_option.hpp"
 #include "alidade/cli/iteration_remark.hpp"
 #include "alidade/cli/run_guarded.hpp"
-#include "alidade/cli/thread_count.hpp"
+#include "alidade/cli/shared_options.hpp"
 
 #include "alidade/io/formats/bal_file.hpp"
 #include "alidade/io/formats/bal_solver_options.hpp"

@@ -2,7 +2,7 @@
 //              [--factorization tree|cholmod] [--covariance]`:
 // adjusts a Bundle Adjustment in the Large problem (io/formats/bal_file.hpp) with the
 // engine's default solver options (lsq/solver.hpp) except those given
-// (--factorization: cli/factorization_option.hpp), and
+// (--factorization: cli/shared_options.hpp), and
 // prints one line per iteration on stderr
 //     K  cost C  max |dx|/sigma R  lambda L  T s  at E s  [(rejected)]
 // (C the cost after an accepted step or of the rejected trial, T the

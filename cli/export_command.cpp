@@ -1,7 +1,7 @@
 // The `export` sub-command (see export_command.hpp).
 #include "alidade/cli/export_command.hpp"
-#include "alidade/cli/pixel_size_option.hpp"
 #include "alidade/cli/run_guarded.hpp"
+#include "alidade/cli/shared_options.hpp"
 
 #include "alidade/io/formats/colmap_export.hpp"
 #include "alidade/io/formats/colmap_text.hpp"

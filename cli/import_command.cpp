@@ -1,7 +1,7 @@
 // The `import` sub-command (see import_command.hpp).
 #include "alidade/cli/import_command.hpp"
-#include "alidade/cli/pixel_size_option.hpp"
 #include "alidade/cli/run_guarded.hpp"
+#include "alidade/cli/shared_options.hpp"
 
 #include "alidade/io/files/atomic_file.hpp"
 #include "alidade/io/formats/colmap_binary.hpp"

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace alidade::io {
 
@@ -30,6 +31,8 @@ class OutputError : public std::runtime_error {
 };
 
 // The reason for errno value `error_number`, as the system words it.
-std::string system_reason(int error_number);
+inline std::string system_reason(int error_number) {
+  return std::generic_category().message(error_number);
+}
 
 }  // namespace alidade::io

@@ -1,3 +1,10 @@
+// Checks of a finished adjustment, each in a section of its own; see result_checks.hpp.
+#include "alidade/models/checks/result_checks.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
 // sigma0 far from 1, or one group's own sigma0 far from 1 (see result_checks.hpp). sigma0^2 = v^T P
 // v / r estimates the factor by which the a priori variances are wrong; a group's own factor is its
 // Foerstner estimate over the factor in use (GroupResult::estimated_factor / variance_factor, its
@@ -5,11 +12,6 @@
 // its sigma ratio sqrt(factor) within a factor 1.5 of 10, 100 or 1000 (or their inverses) points at
 // a unit: a sigma given in mm where m was meant is 1000 times too large, image sigmas in um read as
 // mm likewise.
-#include "alidade/models/checks/result_checks.hpp"
-
-#include <cmath>
-#include <cstdio>
-#include <string>
 
 namespace alidade::models {
 namespace {
@@ -75,6 +77,63 @@ void hint_at_sigma0(AdjustmentResult& result) {
                   sigma0, group->name.c_str(), ratio, unit_hint(ratio).c_str());
   }
   result.warnings.push_back({"sigma0_units", text});
+}
+
+}  // namespace alidade::models
+
+// A group that nothing checks (see result_checks.hpp): its redundancy share
+// r / n (the sum of its redundancy numbers over its residual components)
+// below 1 % with three or more components. Its residuals are then near
+// zero whatever its errors, and no test sees them: either its a priori
+// sigmas are far below those of the other groups (gps=0.05mm where 0.05 m
+// was meant holds the projection centres fixed) or no other observation
+// determines what it observes (the minimum control of a datum).
+
+namespace alidade::models {
+namespace {
+
+constexpr double kSmallestShare = 0.01;
+constexpr std::int64_t kFewestComponents = 3;
+
+}  // namespace
+
+void warn_about_groups_without_redundancy(AdjustmentResult& result) {
+  if (!result.summary.converged()) return;
+  for (const GroupResult& group : result.groups) {
+    if (group.count < kFewestComponents) continue;
+    const double share = group.redundancy / static_cast<double>(group.count);
+    if (!(share < kSmallestShare)) continue;
+    char text[480];
+    std::snprintf(text, sizeof text,
+                  "group %s: redundancy %.2f of its %lld components (share %.4f): nothing checks "
+                  "it and no test sees its errors; its a priori sigmas far smaller than the other "
+                  "groups' (a sigma in mm where m was meant?), or no other observation determines "
+                  "what it observes",
+                  group.name.c_str(), group.redundancy, static_cast<long long>(group.count), share);
+    result.warnings.push_back({"group_without_redundancy", text});
+  }
+}
+
+}  // namespace alidade::models
+
+// vce=on: the groups whose redundancy is too small for their variance
+// factor to mean anything keep their a priori factor (see result_checks.hpp,
+// lsq/procedures/variance_components.hpp): the relative sigma of an
+// estimated factor is sqrt(2 / r).
+
+namespace alidade::models {
+
+void warn_about_kept_variance_factors(AdjustmentResult& result) {
+  const VarianceComponentResult& vce = result.variance_components;
+  for (const std::string& group : vce.kept) {
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "variance factor of %s not estimated: redundancy below %.0f (relative sigma of "
+                  "the factor above %.2f), a priori factor kept; give the group more observations "
+                  "or leave vce off",
+                  group.c_str(), vce.minimum_redundancy, std::sqrt(2 / vce.minimum_redundancy));
+    result.warnings.push_back({"variance_factor_kept", text});
+  }
 }
 
 }  // namespace alidade::models
