@@ -22,7 +22,7 @@ Block timed_block() {
   const int strips[] = {0, 0, 0, 1, -1};
   for (int p = 0; p < 5; ++p) {
     Photo& photo = block.photos.emplace_back();
-    photo.id = "p" + std::to_string(p);
+    photo.id = std::string("p").append(std::to_string(p));
     photo.t_s = times[p];
     photo.strip = strips[p];
   }

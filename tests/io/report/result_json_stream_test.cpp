@@ -257,8 +257,11 @@ models::AdjustmentResult result_with_every_section() {
   result.variance_components.kept = {"imu"};
   result.auxiliary_names = {"a", "b"};
   result.auxiliary_cofactors = Eigen::Matrix2d{{1.0 / 3.0, 0.1}, {0.1, 2.0}};
-  result.block.calibration =
-      models::CalibrationCarryOver{"cal/result.json", {"camera.cam.c"}, true, {}, {}};
+  models::CalibrationCarryOver calibration;
+  calibration.file = "cal/result.json";
+  calibration.names = {"camera.cam.c"};
+  calibration.weighted = true;
+  result.block.calibration = calibration;
   if (!result.checkpoints.empty())
     result.checkpoints.front().predicted_sigma = Eigen::Vector3d(0.1, 0.2, 0.3);
   return result;

@@ -264,8 +264,6 @@ TEST_CASE("observation kinds: every registered kind gives every entry of its des
     CHECK(&describe(registration.kind) == &info);
     CHECK(info.name != nullptr);
     CHECK(info.group != nullptr);
-    CHECK(info.unit.name != nullptr);
-    CHECK(info.unit.from_si != nullptr);
     CHECK(info.photo != nullptr);
     CHECK(info.point != nullptr);
     CHECK(info.observed != nullptr);

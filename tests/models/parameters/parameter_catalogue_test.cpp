@@ -99,7 +99,8 @@ Block two_mount_block() {
   block.cameras[1].calibration = CalibrationModel::ebner;
   block.mounts.resize(2);
   block.mounts[0].id = "m1";
-  block.mounts[1] = {.id = "m2", .camera = 1};
+  block.mounts[1].id = "m2";
+  block.mounts[1].camera = 1;
   block.mounts[1].boresight_rad = {0.001, -0.002, 0.003};
   block.strips.resize(2);
   block.strips[0].id = "s1";
@@ -107,8 +108,11 @@ Block two_mount_block() {
   block.photos.resize(1);
   block.photos[0].id = "p1";
   block.photos[0].eo = std::array<double, 6>{0, 0, 1000, 0, 0, 0};
-  block.gps_drift = {.scope = DriftScope::strip, .shift = true};
-  block.imu_drift = {.scope = DriftScope::block, .rate = true, .angles = {false, false, true}};
+  block.gps_drift.scope = DriftScope::strip;
+  block.gps_drift.shift = true;
+  block.imu_drift.scope = DriftScope::block;
+  block.imu_drift.rate = true;
+  block.imu_drift.angles = {false, false, true};
   block.datum.scale = true;
   return block;
 }

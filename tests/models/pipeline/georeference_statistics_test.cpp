@@ -16,7 +16,7 @@
 #include <string>
 
 using namespace alidade;
-using namespace alidade::io::test;
+using namespace alidade::testing;
 
 namespace {
 

@@ -1,3 +1,3 @@
 // A fixture for the include-graph test: a library header included without
 // its alidade/ prefix, which include_graph.cmake must reject.
-#include "alidade/lsq/problem.hpp"
+#include "lsq/problem.hpp"
