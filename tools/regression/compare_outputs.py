@@ -3,13 +3,14 @@
 
 Every number of each run's result.json and residuals.csv must agree to 1e-9
 relative (timing keys aside), report.txt must be identical apart from times
-(the seconds column of the iteration table and every "N.NNN s"), and the SVG
+(the seconds column of the iteration table and of the Timing table, every
+"N.NNN s" and every date), and the SVG
 plots and exit statuses identical. Paths under BEFORE and AFTER are compared
 as the same. Prints each difference and "differences: N"; exits 1 when N > 0.
 """
 import json, sys, os, re, math
 TOL = 1e-9
-TIME_KEYS = {"seconds", "time", "wall_seconds"}
+TIME_KEYS = {"seconds", "time", "wall_seconds", "started_utc"}
 bad = 0
 def close(a, b):
     if isinstance(a, float) and math.isnan(a) and isinstance(b, float) and math.isnan(b): return True
@@ -51,10 +52,18 @@ def csv(a, b, name):
             elif u != v: print(f"{name}:{i+1}: {u!r} vs {v!r}"); bad += 1
 TIME_RE = re.compile(r"\d+\.\d+ s\b|\d+(\.\d+)? ms\b|\b\d{4}-\d\d-\d\dT?[\d:]*Z?")
 ITER_RE = re.compile(r"^(\s+\d+\s+\S+\s+\S+\s+\S+\s+\S+\s+)\d+\.\d+(\s+[a-z])")
+PHASE_RE = re.compile(r"^(\S.*?\s+(\d+)?\s+)\d+\.\d{3}$")  # a Timing row: phase, times, seconds
+def masked(lines, root):
+    out, timing = [], False
+    for l in lines:
+        timing = l == "Timing" or (timing and l != "")
+        l = ITER_RE.sub(r"\1T\2", TIME_RE.sub("T", l.replace(root, "ROOT")))
+        out.append(PHASE_RE.sub(r"\1T", l) if timing else l)
+    return out
 def report(a, b, name):
     global bad
-    la = [ITER_RE.sub(r"\1T\2", TIME_RE.sub("T", l.replace(A, "ROOT"))) for l in open(a).read().splitlines()]
-    lb = [ITER_RE.sub(r"\1T\2", TIME_RE.sub("T", l.replace(B, "ROOT"))) for l in open(b).read().splitlines()]
+    la = masked(open(a).read().splitlines(), A)
+    lb = masked(open(b).read().splitlines(), B)
     if la != lb:
         import difflib
         d = list(difflib.unified_diff(la, lb, lineterm="", n=0))
